@@ -1,0 +1,964 @@
+"""The deformable chassis as a beam of N segments (MODEL.md §2): the user-facing API.
+
+Stations ``x`` run from the chassis front end (0) rearward to its rear end (``length``).
+Forces, moments, deflections and twist are in the unit's ISO 8855 axes (x forward, y left,
+z up): deflections positive along +y / +z, twist and ``mx`` positive by the right-hand rule
+about forward x (right side down). Heights ``z`` are in the unit frame, in which the neutral
+axis lies at ``neutral_axis_height``.
+
+Output sign conventions (see :class:`Deformation`): ``vertical_slope`` = dw/dx along the
+station (rear up = nose down = positive pitch about +y); ``bending_moment_vertical`` is
+positive sagging (EI w'' = M); ``torque`` is the torsional moment about forward x of all
+loads ahead of the station, so that dφ/dx = −T/GJ.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from truckdyn.core import beam as kernel
+
+G_STANDARD = 9.81  # m/s², MODEL.md §2.1
+
+
+class BeamInputError(ValueError):
+    """Invalid chassis, support or load data; the message names the field."""
+
+
+def _finite(value: float, name: str) -> float:
+    value = float(value)
+    if not math.isfinite(value):
+        raise BeamInputError(f"{name}: must be a finite number, got {value}")
+    return value
+
+
+# ----------------------------------------------------------------------------- springs
+
+
+@dataclass(frozen=True)
+class Spring:
+    """Force–deflection law of one support direction.
+
+    ``compression`` (m or rad) is how far the chassis has moved *towards* the support's
+    base (down for a vertical support: base − deflection); ``force`` (N or N m) is what the
+    support then exerts on the chassis, along +z, +y or +x. Piecewise linear through the
+    points, extrapolated linearly with the end slopes. ``rigid`` supports have no law.
+    """
+
+    compression: tuple[float, ...] = ()
+    force: tuple[float, ...] = ()
+    rigid: bool = False
+
+    @classmethod
+    def linear(cls, stiffness: float, name: str = "stiffness") -> Spring:
+        k = float(stiffness)
+        if math.isinf(k) and k > 0:
+            return cls.rigid_support()
+        if not math.isfinite(k) or k <= 0.0:
+            raise BeamInputError(f"{name}: stiffness must be positive, got {stiffness}")
+        return cls((-1.0, 1.0), (-k, k))
+
+    @classmethod
+    def rigid_support(cls) -> Spring:
+        return cls(rigid=True)
+
+    @classmethod
+    def table(cls, points: Sequence[Sequence[float]], name: str = "table") -> Spring:
+        """Piecewise-linear law from ``[[compression, force], ...]`` (at least two points)."""
+        pts = np.asarray(points, dtype=float)
+        if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
+            raise BeamInputError(f"{name}: expected at least two [compression, force] pairs")
+        if not np.all(np.isfinite(pts)):
+            raise BeamInputError(f"{name}: table values must be finite numbers")
+        if np.any(np.diff(pts[:, 0]) <= 0.0):
+            raise BeamInputError(f"{name}: compressions must increase strictly")
+        if np.any(np.diff(pts[:, 1]) < 0.0) or np.all(np.diff(pts[:, 1]) == 0.0):
+            raise BeamInputError(
+                f"{name}: force must not decrease with compression and must not be constant"
+            )
+        return cls(tuple(pts[:, 0]), tuple(pts[:, 1]))
+
+    @classmethod
+    def with_bump_stops(
+        cls,
+        stiffness: float,
+        jounce_clearance: float,
+        stop_stiffness: float,
+        rebound_clearance: float | None = None,
+        preload: float = 0.0,
+        name: str = "spring",
+    ) -> Spring:
+        """Linear spring ``preload + k δ`` stiffened by ``stop_stiffness`` beyond the stops.
+
+        A bump stop engages once the compression exceeds ``jounce_clearance``; a rebound
+        stop (optional) once the extension exceeds ``rebound_clearance``.
+        """
+        k = Spring.linear(stiffness, name).force[1]
+        ks = Spring.linear(stop_stiffness, f"{name}.stop_stiffness").force[1]
+        if jounce_clearance <= 0.0:
+            raise BeamInputError(f"{name}: jounce clearance must be positive")
+        c = [-1.0, 0.0, jounce_clearance, jounce_clearance + 1.0]
+        if rebound_clearance is not None:
+            if rebound_clearance <= 0.0:
+                raise BeamInputError(f"{name}: rebound clearance must be positive")
+            c = [-rebound_clearance - 1.0, -rebound_clearance, 0.0, jounce_clearance,
+                 jounce_clearance + 1.0]
+        c_arr = np.array(c)
+        f = preload + k * c_arr
+        f = f + ks * np.maximum(c_arr - jounce_clearance, 0.0)
+        if rebound_clearance is not None:
+            f = f + ks * np.minimum(c_arr + rebound_clearance, 0.0)
+        return cls(tuple(c_arr), tuple(f))
+
+    def force_at(self, compression: float) -> float:
+        """Support force (N or N m) at ``compression``."""
+        f, _ = kernel.spring_force(np.array(self.compression), np.array(self.force),
+                                   float(compression))
+        return float(f)
+
+
+SpringLike = Spring | float | str | Sequence[Sequence[float]] | None
+
+
+def as_spring(value: SpringLike, name: str) -> Spring | None:
+    """Spring from a number (stiffness), ``"rigid"``/∞, a ``[[compression, force]]`` table
+    or a :class:`Spring`; ``None`` means the direction is free."""
+    if value is None or isinstance(value, Spring):
+        return value
+    if isinstance(value, str):
+        if value.strip().lower() == "rigid":
+            return Spring.rigid_support()
+        raise BeamInputError(f"{name}: expected a stiffness, 'rigid' or a table, got {value!r}")
+    if isinstance(value, int | float | np.floating | np.integer):
+        if math.isnan(float(value)):
+            raise BeamInputError(f"{name}: stiffness is NaN")
+        return Spring.linear(float(value), name)
+    return Spring.table(value, name)
+
+
+# ---------------------------------------------------------------------------- inputs
+
+
+@dataclass(frozen=True)
+class Support:
+    """A support at station ``x`` (m): vertical, lateral and roll springs (None = free).
+
+    ``psi`` (rad): articulation angle of the support's roll axis from the chassis x axis;
+    its roll moment M acts as torsion M cos ψ and as vertical bending M sin ψ, and it resists
+    the chassis rotation about its own axis, φ cos ψ + θ sin ψ. ``base_z`` (m),
+    ``base_y`` (m), ``base_roll`` (rad) displace the support's base (a shim, an axle's motion).
+    """
+
+    x: float
+    kz: Spring | None = None
+    ky: Spring | None = None
+    k_roll: Spring | None = None
+    psi: float = 0.0
+    base_z: float = 0.0
+    base_y: float = 0.0
+    base_roll: float = 0.0
+
+    @classmethod
+    def of(
+        cls,
+        x: float,
+        kz: SpringLike = None,
+        ky: SpringLike = None,
+        k_roll: SpringLike = None,
+        psi: float = 0.0,
+        base_z: float = 0.0,
+        base_y: float = 0.0,
+        base_roll: float = 0.0,
+        name: str = "support",
+    ) -> Support:
+        """A support from loosely typed springs (numbers, ``"rigid"``, tables)."""
+        return cls(
+            _finite(x, f"{name}.x"),
+            as_spring(kz, f"{name}.kz"),
+            as_spring(ky, f"{name}.ky"),
+            as_spring(k_roll, f"{name}.k_roll"),
+            _finite(psi, f"{name}.psi"),
+            _finite(base_z, f"{name}.base_z"),
+            _finite(base_y, f"{name}.base_y"),
+            _finite(base_roll, f"{name}.base_roll"),
+        )
+
+    def springs(self) -> tuple[Spring | None, Spring | None, Spring | None]:
+        return self.kz, self.ky, self.k_roll
+
+
+@dataclass(frozen=True)
+class PointLoad:
+    """Forces (N) and moments (N m) at station ``x``, applied at (``y``, ``z``) in the unit
+    frame (``z`` None = on the neutral axis). A vertical force above the neutral axis rolls
+    with the chassis (roll feedback, MODEL.md §2.4)."""
+
+    x: float
+    fz: float = 0.0
+    fy: float = 0.0
+    mx: float = 0.0
+    my: float = 0.0
+    mz: float = 0.0
+    y: float = 0.0
+    z: float | None = None
+
+
+@dataclass(frozen=True)
+class UniformLoad:
+    """Distributed loads over stations [``x_start``, ``x_end``]: ``qz``, ``qy`` (N/m) and
+    torque ``tx`` (N m/m), applied at (``y``, ``z``) in the unit frame."""
+
+    x_start: float
+    x_end: float
+    qz: float = 0.0
+    qy: float = 0.0
+    tx: float = 0.0
+    y: float = 0.0
+    z: float | None = None
+
+
+Load = PointLoad | UniformLoad
+
+
+# --------------------------------------------------------------------------- results
+
+
+@dataclass(frozen=True)
+class SupportReaction:
+    """Force (N) and moment (N m) a support exerts on the chassis, ISO axes."""
+
+    x: float
+    fz: float
+    fy: float
+    mx: float
+    my: float
+
+    def to_dict(self) -> dict[str, float]:
+        return {"x": self.x, "fz": self.fz, "fy": self.fy, "mx": self.mx}
+
+
+@dataclass
+class Deformation:
+    """Chassis deformation at ``stations`` (m from the front end); SI units, ISO axes.
+
+    Deflections in m, slopes and twist in rad, moments and torque in N m, shears in N.
+    ``residuals`` are the solution's equilibrium residuals (N, N m), ``iterations`` the
+    Newton iterations (non-linear supports) and roll-feedback iterations it took.
+    """
+
+    stations: np.ndarray
+    vertical_deflection: np.ndarray
+    lateral_deflection: np.ndarray
+    twist: np.ndarray
+    vertical_slope: np.ndarray
+    lateral_slope: np.ndarray
+    bending_moment_vertical: np.ndarray
+    bending_moment_lateral: np.ndarray
+    shear_vertical: np.ndarray
+    shear_lateral: np.ndarray
+    torque: np.ndarray
+    support_reactions: list[SupportReaction]
+    residuals: dict[str, float]
+    iterations: dict[str, int]
+    _problem: _Problem = field(repr=False)
+
+    def at(self, stations: Iterable[float]) -> Deformation:
+        """The same solution evaluated at other stations (exact, anywhere on the chassis)."""
+        return self._problem.deformation(np.asarray(list(stations), dtype=float))
+
+    def to_dict(self) -> dict:
+        """The JSON form: the keys of ``truckdyn chassis solve --json``."""
+        return {
+            "stations": self.stations.tolist(),
+            "vertical_deflection": self.vertical_deflection.tolist(),
+            "lateral_deflection": self.lateral_deflection.tolist(),
+            "twist": self.twist.tolist(),
+            "vertical_slope": self.vertical_slope.tolist(),
+            "bending_moment_vertical": self.bending_moment_vertical.tolist(),
+            "bending_moment_lateral": self.bending_moment_lateral.tolist(),
+            "torque": self.torque.tolist(),
+            "support_reactions": [r.to_dict() for r in self.support_reactions],
+            "residuals": dict(self.residuals),
+        }
+
+
+@dataclass(frozen=True)
+class ResolveCheck:
+    """The error estimate of MODEL.md §2.5: residuals of a kept solution under new loads."""
+
+    force: float  # N, |ΣF| of the new loads with the kept reactions
+    moment: float  # N m, |ΣM| about the front end
+    support_mismatch: float  # m or rad, worst support deflection off its spring law
+    needs_resolve: bool
+
+
+class BeamSolveError(RuntimeError):
+    """A solve that did not converge; the message says why and what to change."""
+
+
+# --------------------------------------------------------------------------- chassis
+
+
+class BeamChassis:
+    """A chassis beam: N segments, their stiffness and mass, and its supports.
+
+    Parameters (arrays of one value per segment): ``lengths`` (m), ``EI_vertical`` and
+    ``EI_lateral`` (N m²), ``GJ`` (N m²/rad), ``mass`` (kg, default 0), ``cg_y`` and
+    ``cg_z`` (m, unit frame; default on the neutral axis). Geometry-only work (the support
+    influence matrix) is done once here; each :meth:`solve` is one O(N) pass per plane.
+    """
+
+    def __init__(
+        self,
+        lengths: Sequence[float] | np.ndarray,
+        EI_vertical: Sequence[float] | np.ndarray | float,
+        EI_lateral: Sequence[float] | np.ndarray | float,
+        GJ: Sequence[float] | np.ndarray | float,
+        supports: Sequence[Support],
+        mass: Sequence[float] | np.ndarray | float = 0.0,
+        cg_y: Sequence[float] | np.ndarray | float = 0.0,
+        cg_z: Sequence[float] | np.ndarray | float | None = None,
+        neutral_axis_height: float = 0.0,
+    ) -> None:
+        lengths = np.asarray(lengths, dtype=float).ravel()
+        n = lengths.size
+        if n < 1:
+            raise BeamInputError("segments: need at least one segment")
+        if not np.all(np.isfinite(lengths)) or np.any(lengths <= 0.0):
+            raise BeamInputError("segments: every segment length must be positive and finite")
+        self.neutral_axis_height = _finite(neutral_axis_height, "neutral_axis_height")
+
+        def per_segment(value, name: str, rule: str) -> np.ndarray:
+            arr = np.asarray(value, dtype=float)
+            arr = np.full(n, float(arr)) if arr.ndim == 0 else arr.ravel()
+            if arr.size != n:
+                raise BeamInputError(f"{name}: expected {n} values (one per segment), got {arr.size}")
+            if not np.all(np.isfinite(arr)):
+                raise BeamInputError(f"{name}: values must be finite numbers")
+            if rule == "positive" and np.any(arr <= 0.0):
+                raise BeamInputError(f"{name}: must be positive, got {arr.min():g}")
+            if rule == "nonnegative" and np.any(arr < 0.0):
+                raise BeamInputError(f"{name}: must not be negative, got {arr.min():g}")
+            return arr
+
+        self.lengths = lengths
+        self.x_nodes = np.concatenate(([0.0], np.cumsum(lengths)))
+        self.length = float(self.x_nodes[-1])
+        self.EI_vertical = per_segment(EI_vertical, "EI_vertical", "positive")
+        self.EI_lateral = per_segment(EI_lateral, "EI_lateral", "positive")
+        self.GJ = per_segment(GJ, "GJ", "positive")
+        self.mass = per_segment(mass, "mass", "nonnegative")
+        self.cg_y = per_segment(cg_y, "cg_y", "any")
+        self.cg_z = per_segment(
+            self.neutral_axis_height if cg_z is None else cg_z, "cg_z", "any"
+        )
+        self.supports = tuple(supports)
+        self._check_supports()
+        self._inv = (1.0 / self.EI_vertical, 1.0 / self.EI_lateral, 1.0 / self.GJ)
+        self._layout_supports()
+
+    # -- construction helpers
+
+    @classmethod
+    def from_properties(
+        cls,
+        length: float,
+        segments: int | Sequence[float],
+        EI_vertical: float | Sequence[Sequence[float]],
+        EI_lateral: float | Sequence[Sequence[float]],
+        GJ: float | Sequence[Sequence[float]],
+        supports: Sequence[Support],
+        mass_per_length: float | Sequence[Sequence[float]] = 0.0,
+        neutral_axis_height: float = 0.0,
+    ) -> BeamChassis:
+        """Chassis from properties along it: each a number or a piecewise-constant table
+        ``[[x_from, value], ...]``. ``segments`` is a count (equal lengths) or the list of
+        lengths; a node is added at every table breakpoint that does not fall on one, so
+        that each segment has one value and the answer stays exact."""
+        length = _finite(length, "length")
+        if length <= 0.0:
+            raise BeamInputError(f"length: must be positive, got {length}")
+        if isinstance(segments, int | np.integer):
+            if segments < 1:
+                raise BeamInputError(f"segments: need at least one, got {segments}")
+            nodes = np.linspace(0.0, length, int(segments) + 1)
+        else:
+            seg = np.asarray(segments, dtype=float)
+            if seg.ndim != 1 or seg.size < 1 or np.any(seg <= 0.0):
+                raise BeamInputError("segments: lengths must be a list of positive numbers")
+            if abs(seg.sum() - length) > 1e-9 * length:
+                raise BeamInputError(
+                    f"segments: lengths add up to {seg.sum():g} m, not length {length:g} m"
+                )
+            nodes = np.concatenate(([0.0], np.cumsum(seg)))
+            nodes[-1] = length
+        tables = {
+            "EI_vertical": EI_vertical,
+            "EI_lateral": EI_lateral,
+            "GJ": GJ,
+            "mass_per_length": mass_per_length,
+        }
+        breaks = []
+        parsed = {}
+        for name, value in tables.items():
+            parsed[name] = _property_table(value, name, length)
+            breaks.extend(parsed[name][0][1:])
+        for b in breaks:
+            if np.min(np.abs(nodes - b)) > 1e-12 * length:
+                nodes = np.sort(np.append(nodes, b))
+        mids = 0.5 * (nodes[:-1] + nodes[1:])
+        lengths = np.diff(nodes)
+
+        def value_at(name: str) -> np.ndarray:
+            xs, vals = parsed[name]
+            return vals[np.searchsorted(xs, mids, side="right") - 1]
+
+        return cls(
+            lengths,
+            value_at("EI_vertical"),
+            value_at("EI_lateral"),
+            value_at("GJ"),
+            supports,
+            mass=value_at("mass_per_length") * lengths,
+            neutral_axis_height=neutral_axis_height,
+        )
+
+    def _check_supports(self) -> None:
+        if not self.supports:
+            raise BeamInputError("supports: at least two are needed")
+        for i, s in enumerate(self.supports):
+            if not 0.0 <= s.x <= self.length:
+                raise BeamInputError(
+                    f"supports[{i}].x: {s.x} m is outside the chassis [0, {self.length:g}] m"
+                )
+        for d, name, need in ((0, "kz", 2), (1, "ky", 2), (2, "k_roll", 1)):
+            xs = [s.x for s in self.supports if s.springs()[d] is not None]
+            if len(set(xs)) < need:
+                raise BeamInputError(
+                    f"supports: {name} is given at {len(set(xs))} distinct station(s); "
+                    f"the chassis needs at least {need} to be held "
+                    + ("in that bending plane" if need == 2 else "in roll")
+                )
+
+    def _layout_supports(self) -> None:
+        """Unknown layout, support items and the geometry-only matrices B and E."""
+        sup = self.supports
+        K = len(sup)
+        idx: list[list[int | None]] = [[None, None, None] for _ in range(K)]
+        n = 0
+        consts = {}
+        for d, const_names in ((0, ("w0", "theta0")), (1, ("v0", "lambda0")), (2, ("phi0",))):
+            for k, s in enumerate(sup):
+                if s.springs()[d] is not None:
+                    idx[k][d] = n
+                    n += 1
+            for c in const_names:
+                consts[c] = n
+                n += 1
+        self._n_unknowns = n
+        self._u_index = idx
+        self._i_const = np.array(
+            [consts["w0"], consts["theta0"], consts["v0"], consts["lambda0"], consts["phi0"]],
+            dtype=np.int64,
+        )
+        order = np.argsort([s.x for s in sup], kind="stable")
+        self._sup_order = order
+        self._sup_query = np.array([sup[k].x for k in order])
+        rank = np.empty(K, dtype=np.int64)
+        rank[order] = np.arange(K)
+        # support items: (plane, station, kind, u index, coefficient)
+        items = []
+        for k, s in enumerate(sup):
+            cos_psi, sin_psi = math.cos(s.psi), math.sin(s.psi)
+            if idx[k][0] is not None:
+                items.append((0, s.x, kernel.FORCE, idx[k][0], 1.0))
+            if idx[k][1] is not None:
+                items.append((1, s.x, kernel.FORCE, idx[k][1], 1.0))
+            if idx[k][2] is not None:
+                items.append((2, s.x, kernel.COUPLE, idx[k][2], cos_psi))
+                if sin_psi != 0.0:  # roll moment about a yawed axis bends the chassis
+                    items.append((0, s.x, kernel.COUPLE, idx[k][2], -sin_psi))
+        self._support_items = items
+        rows = []
+        for k, s in enumerate(sup):
+            for d in range(3):
+                if idx[k][d] is not None:
+                    rows.append((k, d))
+        self._rows = rows
+        self._row_query = np.array([rank[k] for k, _ in rows], dtype=np.int64)
+        self._row_kind = np.array([d for _, d in rows], dtype=np.int64)
+        self._row_cos = np.array([math.cos(sup[k].psi) for k, _ in rows])
+        self._row_sin = np.array([math.sin(sup[k].psi) for k, _ in rows])
+        self._row_dir = np.array([3 * k + d for k, d in rows], dtype=np.int64)
+        self._row_u = np.array([idx[k][d] for k, d in rows], dtype=np.int64)
+        ptr = [0]
+        comp: list[float] = []
+        force: list[float] = []
+        rigid = np.zeros(3 * K, dtype=np.bool_)
+        base = np.zeros(3 * K)
+        for k, s in enumerate(sup):
+            for d, spring in enumerate(s.springs()):
+                base[3 * k + d] = (s.base_z, s.base_y, s.base_roll)[d]
+                if spring is None or spring.rigid:
+                    rigid[3 * k + d] = spring is not None
+                    comp += [-1.0, 1.0]
+                    force += [-1.0, 1.0]
+                else:
+                    comp += list(spring.compression)
+                    force += list(spring.force)
+                ptr.append(len(comp))
+        self._tab_ptr = np.array(ptr, dtype=np.int64)
+        self._tab_comp = np.array(comp)
+        self._tab_force = np.array(force)
+        self._rigid = rigid
+        self._base = base
+        # B (station values at supports) and E (rear-end totals), column by column
+        empty = _Items.empty()
+        layout = empty.with_supports(items)
+        n_c = len(rows)
+        B = np.zeros((n_c, n))
+        E = np.zeros((5, n))
+        q = self._sup_query
+        for j in range(n):
+            u = np.zeros(n)
+            u[j] = 1.0
+            out_v, out_l, out_t, totals = self._deform(layout, u, q)
+            E[:, j] = totals
+            B[:, j] = self._station_values(out_v, out_l, out_t)
+        self._B = B
+        self._E = E
+
+    def _station_values(self, out_v, out_l, out_t) -> np.ndarray:
+        rq, kind = self._row_query, self._row_kind
+        w = out_v[rq, 3]
+        v = out_l[rq, 3]
+        phi_eff = self._row_cos * out_t[rq, 1] + self._row_sin * out_v[rq, 2]
+        return np.where(kind == 0, w, np.where(kind == 1, v, phi_eff))
+
+    def _deform(self, layout: _Items, u: np.ndarray, queries: np.ndarray):
+        nq = queries.size
+        out_v = np.empty((nq, 4))
+        out_l = np.empty((nq, 4))
+        out_t = np.empty((nq, 2))
+        totals = kernel.deform(
+            self.x_nodes, *self._inv, *layout.arrays(), *layout.support_arrays(),
+            u, self._i_const, queries, out_v, out_l, out_t,
+        )
+        return out_v, out_l, out_t, np.array(totals)
+
+    # -- loads
+
+    def items(
+        self,
+        loads: Sequence[Load],
+        gravity: float = 0.0,
+        lateral_acceleration: float = 0.0,
+        segment_load: str = "uniform",
+        roll_feedback: bool = True,
+    ) -> _Items:
+        """The load items of one load case (applied loads, segment weights, supports)."""
+        if segment_load not in ("uniform", "point"):
+            raise BeamInputError(
+                f"segment_load: expected 'uniform' or 'point', got {segment_load!r}"
+            )
+        g = _finite(gravity, "gravity")
+        ay = _finite(lateral_acceleration, "lateral_acceleration")
+        z_na = self.neutral_axis_height
+        b = _ItemBuilder()
+        L = self.length
+        for i, load in enumerate(loads):
+            name = f"loads[{i}]"
+            h = 0.0 if load.z is None else _finite(load.z, f"{name}.z") - z_na
+            y = _finite(load.y, f"{name}.y")
+            if isinstance(load, PointLoad):
+                x = _finite(load.x, f"{name}.x")
+                if not 0.0 <= x <= L:
+                    raise BeamInputError(f"{name}.x: {x} m is outside the chassis [0, {L:g}] m")
+                fz, fy, mx, my, mz = (
+                    _finite(getattr(load, k), f"{name}.{k}") for k in ("fz", "fy", "mx", "my", "mz")
+                )
+                b.point(x, fz, fy, mx - h * fy + y * fz, my, mz)
+                if roll_feedback and h != 0.0 and fz != 0.0:
+                    b.feedback_couple(x, -h * fz)
+            elif isinstance(load, UniformLoad):
+                xs = _finite(load.x_start, f"{name}.x_start")
+                xe = _finite(load.x_end, f"{name}.x_end")
+                if not 0.0 <= xs < xe <= L:
+                    raise BeamInputError(
+                        f"{name}: [x_start, x_end] = [{xs}, {xe}] m must satisfy "
+                        f"0 <= x_start < x_end <= {L:g} m"
+                    )
+                qz, qy, tx = (_finite(getattr(load, k), f"{name}.{k}") for k in ("qz", "qy", "tx"))
+                b.uniform(xs, xe, qz, qy, tx - h * qy + y * qz)
+                if roll_feedback and h != 0.0 and qz != 0.0:
+                    inner = self.x_nodes[(self.x_nodes > xs) & (self.x_nodes < xe)]
+                    edges = np.concatenate(([xs], inner, [xe]))
+                    b.feedback_pieces(edges, -h * qz)
+            else:
+                raise BeamInputError(f"{name}: not a PointLoad or UniformLoad: {load!r}")
+        if (g != 0.0 or ay != 0.0) and np.any(self.mass > 0.0):
+            fz = -self.mass * g
+            fy = -self.mass * ay
+            h = self.cg_z - z_na
+            tx = self.cg_y * fz - h * fy
+            if segment_load == "point":
+                mids = 0.5 * (self.x_nodes[:-1] + self.x_nodes[1:])
+                b.points(mids, fz, fy, tx)
+                if roll_feedback and g != 0.0 and np.any(h != 0.0):
+                    sel = (h != 0.0) & (fz != 0.0)
+                    for x, c in zip(mids[sel], (-h * fz)[sel], strict=True):
+                        b.feedback_couple(float(x), float(c))
+            else:
+                b.segment_steps(self.x_nodes, fz / self.lengths, fy / self.lengths,
+                                tx / self.lengths)
+                if roll_feedback and g != 0.0 and np.any(h != 0.0):
+                    for i in np.nonzero((h != 0.0) & (fz != 0.0))[0]:
+                        b.feedback_pieces(self.x_nodes[i:i + 2], float(-h[i] * fz[i] / self.lengths[i]))
+        return b.build().with_supports(self._support_items)
+
+    # -- solving
+
+    def solve(
+        self,
+        loads: Sequence[Load] = (),
+        *,
+        gravity: float = 0.0,
+        lateral_acceleration: float = 0.0,
+        stations: Iterable[float] | None = None,
+        segment_load: str = "uniform",
+        roll_feedback: bool = True,
+        tol: float = 1e-12,
+        max_newton: int = 50,
+        max_feedback: int = 200,
+    ) -> Deformation:
+        """Solve the chassis under ``loads`` plus its own weight (``gravity``, m/s²) and
+        lateral inertia (``lateral_acceleration``, m/s², d'Alembert load −m a_y).
+
+        ``segment_load``: the segments' mass loads as a uniform load over each segment, or
+        as a point load at its centre. ``stations``: where to report (default: all nodes).
+        """
+        layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
+        problem = _Problem(self, layout, tol, max_newton, max_feedback)
+        problem.run()
+        q = self.x_nodes if stations is None else np.asarray(list(stations), dtype=float)
+        return problem.deformation(q)
+
+    def check_resolve(
+        self,
+        deformation: Deformation,
+        loads: Sequence[Load] = (),
+        *,
+        gravity: float = 0.0,
+        lateral_acceleration: float = 0.0,
+        force_tol: float,
+        moment_tol: float,
+        mismatch_tol: float = math.inf,
+        segment_load: str = "uniform",
+        roll_feedback: bool = True,
+    ) -> ResolveCheck:
+        """Error estimate (MODEL.md §2.5): keep ``deformation`` under new loads, or re-solve?
+
+        The kept reactions and twist are put against the new loads: the force (N) and
+        moment (N m, about the front end) they leave unbalanced, and how far the supports
+        are off their spring laws (m or rad). ``needs_resolve`` when any exceeds its tolerance.
+        """
+        old = deformation._problem
+        if old.chassis is not self:
+            raise BeamInputError("deformation: was solved for another chassis")
+        layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
+        problem = _Problem(self, layout, old.tol, old.max_newton, old.max_feedback)
+        problem.u = old.u.copy()
+        problem.set_feedback_from(old)
+        force, moment, mismatch = problem.residuals()
+        return ResolveCheck(
+            force, moment, mismatch,
+            bool(force > force_tol or moment > moment_tol or mismatch > mismatch_tol),
+        )
+
+
+def solve(chassis: BeamChassis, loads: Sequence[Load] = (), **options) -> Deformation:
+    """Solve ``chassis`` under ``loads``; see :meth:`BeamChassis.solve` for the options."""
+    return chassis.solve(loads, **options)
+
+
+def _property_table(value, name: str, length: float) -> tuple[np.ndarray, np.ndarray]:
+    """(x_from, value) arrays of a number or a piecewise-constant table."""
+    if np.ndim(value) == 0:
+        v = _finite(value, name)
+        return np.array([0.0]), np.array([v])
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] < 1:
+        raise BeamInputError(f"{name}: expected a number or a table [[x_from, value], ...]")
+    if not np.all(np.isfinite(arr)):
+        raise BeamInputError(f"{name}: table values must be finite numbers")
+    if arr[0, 0] != 0.0:
+        raise BeamInputError(f"{name}: the table must start at x_from = 0, not {arr[0, 0]:g}")
+    if np.any(np.diff(arr[:, 0]) <= 0.0) or arr[-1, 0] >= length:
+        raise BeamInputError(
+            f"{name}: x_from must increase strictly and stay below length {length:g} m"
+        )
+    return arr[:, 0], arr[:, 1]
+
+
+# ------------------------------------------------------------------------ load items
+
+
+@dataclass
+class _Items:
+    """Sorted load items of the three planes, with the support and feedback item slots."""
+
+    pos: tuple[np.ndarray, np.ndarray, np.ndarray]
+    kind: tuple[np.ndarray, np.ndarray, np.ndarray]
+    amp: tuple[np.ndarray, np.ndarray, np.ndarray]
+    sup_plane: np.ndarray
+    sup_item: np.ndarray
+    sup_u: np.ndarray
+    sup_coef: np.ndarray
+    fb_item: np.ndarray  # torsion item indices
+    fb_coef: np.ndarray
+    fb_query_pos: np.ndarray  # sorted stations where the feedback reads φ
+    fb_query_idx: np.ndarray
+
+    @classmethod
+    def empty(cls) -> _Items:
+        e = np.zeros(0)
+        ei = np.zeros(0, dtype=np.int64)
+        return cls((e, e, e), (ei, ei, ei), (e, e, e), ei, ei, ei, e, ei, e, e, ei)
+
+    def arrays(self):
+        return (self.pos[0], self.kind[0], self.amp[0], self.pos[1], self.kind[1], self.amp[1],
+                self.pos[2], self.kind[2], self.amp[2])
+
+    def support_arrays(self):
+        return self.sup_plane, self.sup_item, self.sup_u, self.sup_coef
+
+    def with_supports(self, support_items) -> _Items:
+        """A copy with the support items merged in (amplitudes set from the unknowns)."""
+        pos = [list(p) for p in self.pos]
+        kind = [list(k) for k in self.kind]
+        tags = [[("load", i) for i in range(len(p))] for p in self.pos]
+        for s, (plane, x, knd, _, _) in enumerate(support_items):
+            pos[plane].append(x)
+            kind[plane].append(knd)
+            tags[plane].append(("support", s))
+        new_pos, new_kind, new_amp = [], [], []
+        where = {}
+        for plane in range(3):
+            p = np.array(pos[plane], dtype=float)
+            order = np.argsort(p, kind="stable")
+            new_pos.append(p[order])
+            new_kind.append(np.array(kind[plane], dtype=np.int64)[order])
+            amp = np.concatenate((self.amp[plane], np.zeros(len(pos[plane]) - len(self.amp[plane]))))
+            new_amp.append(amp[order])
+            for new_i, old_i in enumerate(order):
+                where[(plane, *tags[plane][old_i])] = new_i
+        sup_item = np.array(
+            [where[(plane, "support", s)] for s, (plane, *_r) in enumerate(support_items)],
+            dtype=np.int64,
+        )
+        fb_item = np.array([where[(2, "load", int(i))] for i in self.fb_item], dtype=np.int64)
+        return _Items(
+            tuple(new_pos), tuple(new_kind), tuple(new_amp),
+            np.array([it[0] for it in support_items], dtype=np.int64), sup_item,
+            np.array([it[3] for it in support_items], dtype=np.int64),
+            np.array([it[4] for it in support_items], dtype=float),
+            fb_item, self.fb_coef, self.fb_query_pos, self.fb_query_idx,
+        )
+
+
+class _ItemBuilder:
+    """Collects items plane by plane (0 vertical, 1 lateral, 2 torsion)."""
+
+    def __init__(self) -> None:
+        self.pos: list[list[np.ndarray]] = [[], [], []]
+        self.kind: list[list[np.ndarray]] = [[], [], []]
+        self.amp: list[list[np.ndarray]] = [[], [], []]
+        self.fb: list[tuple[int, float, float]] = []  # (torsion item, coefficient, station)
+
+    def _add(self, plane: int, pos, kind: int, amp) -> None:
+        pos = np.atleast_1d(np.asarray(pos, dtype=float))
+        amp = np.broadcast_to(np.asarray(amp, dtype=float), pos.shape)
+        keep = amp != 0.0
+        self.pos[plane].append(pos[keep])
+        self.kind[plane].append(np.full(int(keep.sum()), kind, dtype=np.int64))
+        self.amp[plane].append(amp[keep])
+
+    def point(self, x, fz, fy, tx, my, mz) -> None:
+        self._add(0, x, kernel.FORCE, fz)
+        self._add(0, x, kernel.COUPLE, -my)  # M = −(y-moment of the loads ahead)
+        self._add(1, x, kernel.FORCE, fy)
+        self._add(1, x, kernel.COUPLE, mz)
+        self._add(2, x, kernel.COUPLE, tx)
+
+    def points(self, xs, fz, fy, tx) -> None:
+        self._add(0, xs, kernel.FORCE, fz)
+        self._add(1, xs, kernel.FORCE, fy)
+        self._add(2, xs, kernel.COUPLE, tx)
+
+    def uniform(self, xs, xe, qz, qy, tx) -> None:
+        for plane, q in ((0, qz), (1, qy), (2, tx)):
+            self._add(plane, [xs, xe], kernel.STEP, [q, -q])
+
+    def segment_steps(self, x_nodes, qz, qy, tx) -> None:
+        """Per-segment uniform loads as one step per node (the jump of the load density)."""
+        for plane, q in ((0, qz), (1, qy), (2, tx)):
+            jumps = np.diff(np.concatenate(([0.0], q, [0.0])))
+            self._add(plane, x_nodes, kernel.STEP, jumps)
+
+    def _torsion_slot(self, x: float, kind: int) -> int:
+        n = sum(len(p) for p in self.pos[2])
+        self.pos[2].append(np.array([x]))
+        self.kind[2].append(np.array([kind], dtype=np.int64))
+        self.amp[2].append(np.zeros(1))
+        return n
+
+    def feedback_couple(self, x: float, coef: float) -> None:
+        """A torque ``coef · φ(x)`` at ``x`` (roll feedback of a load above the axis)."""
+        self.fb.append((self._torsion_slot(x, kernel.COUPLE), coef, x))
+
+    def feedback_pieces(self, edges: np.ndarray, coef: float) -> None:
+        """Distributed torque ``coef · φ(mid)`` over each piece between ``edges``."""
+        for a, b in zip(edges[:-1], edges[1:], strict=True):
+            mid = 0.5 * (a + b)
+            self.fb.append((self._torsion_slot(float(a), kernel.STEP), coef, mid))
+            self.fb.append((self._torsion_slot(float(b), kernel.STEP), -coef, mid))
+
+    def build(self) -> _Items:
+        pos, kind, amp = [], [], []
+        for plane in range(3):
+            pos.append(np.concatenate(self.pos[plane]) if self.pos[plane] else np.zeros(0))
+            kind.append(np.concatenate(self.kind[plane]) if self.kind[plane]
+                        else np.zeros(0, dtype=np.int64))
+            amp.append(np.concatenate(self.amp[plane]) if self.amp[plane] else np.zeros(0))
+        fb_item = np.array([f[0] for f in self.fb], dtype=np.int64)
+        fb_coef = np.array([f[1] for f in self.fb], dtype=float)
+        stations = np.array([f[2] for f in self.fb], dtype=float)
+        q_pos, q_idx = np.unique(stations, return_inverse=True)
+        e = np.zeros(0)
+        ei = np.zeros(0, dtype=np.int64)
+        return _Items(tuple(pos), tuple(kind), tuple(amp), ei, ei, ei, e, fb_item, fb_coef,
+                      q_pos, q_idx.astype(np.int64))
+
+
+_STATUS_WORDS = {
+    kernel.NEWTON_NOT_CONVERGED: (
+        "the non-linear supports did not converge; check that every spring table rises "
+        "with compression and covers the loads (raise max_newton if it is close)"
+    ),
+    kernel.ROLL_FEEDBACK_DIVERGED: (
+        "the roll feedback diverged: the weight above the neutral axis overturns the chassis "
+        "faster than its roll supports restore it (the chassis is unstable in roll)"
+    ),
+}
+
+
+class _Problem:
+    """One load case on one chassis: its items, its unknowns and how it was solved."""
+
+    def __init__(self, chassis: BeamChassis, layout: _Items, tol, max_newton, max_feedback):
+        self.chassis = chassis
+        self.layout = layout
+        self.tol = tol
+        self.max_newton = max_newton
+        self.max_feedback = max_feedback
+        self.u = np.zeros(chassis._n_unknowns)
+        self.iterations = {"newton": 0, "roll_feedback": 0}
+
+    def run(self) -> None:
+        c = self.chassis
+        lay = self.layout
+        delta = np.zeros(len(c._rows))
+        try:
+            status, newton, feedback = kernel.solve_supports(
+                c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
+                c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
+                *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
+                c._rigid, delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
+                int(c._i_const[4]), float(self.tol), int(self.max_newton),
+                int(self.max_feedback), self.u,
+            )
+        except np.linalg.LinAlgError as err:
+            raise BeamSolveError(
+                "the support system is singular: two rigid supports at one station, or a "
+                "plane held only by springs on flat branches of their tables"
+            ) from err
+        if status != kernel.OK:
+            raise BeamSolveError(_STATUS_WORDS[status])
+        self.iterations = {"newton": int(newton), "roll_feedback": int(feedback)}
+
+    def set_feedback_from(self, other: _Problem) -> None:
+        """Roll-feedback torques of this load set at the twist of another solution."""
+        lay = self.layout
+        if lay.fb_item.size == 0:
+            return
+        _, _, out_t, _ = other.chassis._deform(other.layout, other.u, lay.fb_query_pos)
+        lay.amp[2][lay.fb_item] = lay.fb_coef * out_t[lay.fb_query_idx, 1]
+
+    def residuals(self) -> tuple[float, float, float]:
+        """|ΣF| (N), |ΣM| about the front end (N m), worst support-law mismatch."""
+        c = self.chassis
+        out_v, out_l, out_t, tot = c._deform(self.layout, self.u, c._sup_query)
+        Vv, Mv, Vl, Ml, T = tot
+        L = c.length
+        # rear-end moments to moments about the front end: M_front = M(L) − V L
+        force = math.hypot(Vv, Vl)
+        moment = math.sqrt(T**2 + (Mv - Vv * L) ** 2 + (Ml - Vl * L) ** 2)
+        s = c._station_values(out_v, out_l, out_t)
+        mismatch = 0.0
+        for i, (k, d) in enumerate(c._rows):
+            spring = c.supports[k].springs()[d]
+            base = c._base[3 * k + d]
+            if spring.rigid:
+                mismatch = max(mismatch, abs(s[i] - base))
+                continue
+            comp = np.array(spring.compression)
+            f, k_t = kernel.spring_force(comp, np.array(spring.force), base - s[i])
+            R = self.u[c._row_u[i]]
+            mismatch = max(mismatch, abs(R - f) / k_t if k_t > 0 else (math.inf if R != f else 0.0))
+        return force, moment, mismatch
+
+    def deformation(self, stations: np.ndarray) -> Deformation:
+        c = self.chassis
+        st = np.asarray(stations, dtype=float).ravel()
+        if not np.all(np.isfinite(st)) or st.size == 0:
+            raise BeamInputError("stations: expected finite numbers")
+        if st.min() < 0.0 or st.max() > c.length:
+            raise BeamInputError(f"stations: must lie on the chassis [0, {c.length:g}] m")
+        order = np.argsort(st, kind="stable")
+        out_v, out_l, out_t, _ = c._deform(self.layout, self.u, st[order])
+        inv = np.empty_like(order)
+        inv[order] = np.arange(order.size)
+        out_v, out_l, out_t = out_v[inv], out_l[inv], out_t[inv]
+        force, moment, _ = self.residuals()
+        reactions = []
+        for k, s in enumerate(c.supports):
+            iz, iy, ir = c._u_index[k]
+            m_roll = 0.0 if ir is None else self.u[ir]
+            reactions.append(SupportReaction(
+                s.x,
+                0.0 if iz is None else float(self.u[iz]),
+                0.0 if iy is None else float(self.u[iy]),
+                float(m_roll * math.cos(s.psi)),
+                float(m_roll * math.sin(s.psi)),
+            ))
+        return Deformation(
+            stations=st,
+            vertical_deflection=out_v[:, 3],
+            lateral_deflection=out_l[:, 3],
+            twist=out_t[:, 1],
+            vertical_slope=out_v[:, 2],
+            lateral_slope=out_l[:, 2],
+            bending_moment_vertical=out_v[:, 1],
+            bending_moment_lateral=out_l[:, 1],
+            shear_vertical=out_v[:, 0],
+            shear_lateral=out_l[:, 0],
+            torque=out_t[:, 0],
+            support_reactions=reactions,
+            residuals={"force": force, "moment": moment},
+            iterations=dict(self.iterations),
+            _problem=self,
+        )
