@@ -264,7 +264,7 @@ class Deformation:
     support_reactions: list[SupportReaction]
     residuals: dict[str, float]
     iterations: dict[str, int]
-    _problem: _Problem = field(repr=False)
+    _problem: BeamLoadCase = field(repr=False)
 
     def at(self, stations: Iterable[float]) -> Deformation:
         """The same solution evaluated at other stations (exact, anywhere on the chassis)."""
@@ -622,6 +622,22 @@ class BeamChassis:
 
     # -- solving
 
+    def load_case(
+        self,
+        loads: Sequence[Load] = (),
+        *,
+        gravity: float = 0.0,
+        lateral_acceleration: float = 0.0,
+        segment_load: str = "uniform",
+        roll_feedback: bool = True,
+        tol: float = 1e-12,
+        max_newton: int = 50,
+        max_feedback: int = 200,
+    ) -> BeamLoadCase:
+        """The loads laid out for repeated compiled solves (see :class:`BeamLoadCase`)."""
+        layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
+        return BeamLoadCase(self, layout, tol, max_newton, max_feedback)
+
     def solve(
         self,
         loads: Sequence[Load] = (),
@@ -641,9 +657,11 @@ class BeamChassis:
         ``segment_load``: the segments' mass loads as a uniform load over each segment, or
         as a point load at its centre. ``stations``: where to report (default: all nodes).
         """
-        layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
-        problem = _Problem(self, layout, tol, max_newton, max_feedback)
-        problem.run()
+        problem = self.load_case(loads, gravity=gravity,
+                                 lateral_acceleration=lateral_acceleration,
+                                 segment_load=segment_load, roll_feedback=roll_feedback,
+                                 tol=tol, max_newton=max_newton, max_feedback=max_feedback)
+        problem.solve()
         q = self.x_nodes if stations is None else np.asarray(list(stations), dtype=float)
         return problem.deformation(q)
 
@@ -670,7 +688,7 @@ class BeamChassis:
         if old.chassis is not self:
             raise BeamInputError("deformation: was solved for another chassis")
         layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
-        problem = _Problem(self, layout, old.tol, old.max_newton, old.max_feedback)
+        problem = BeamLoadCase(self, layout, old.tol, old.max_newton, old.max_feedback)
         problem.u = old.u.copy()
         problem.set_feedback_from(old)
         force, moment, mismatch = problem.residuals()
@@ -856,8 +874,13 @@ _STATUS_WORDS = {
 }
 
 
-class _Problem:
-    """One load case on one chassis: its items, its unknowns and how it was solved."""
+class BeamLoadCase:
+    """One load case on one chassis, laid out for the compiled kernels.
+
+    :meth:`solve` is the re-solve a time simulation repeats (one compiled call: one pass
+    per plane for the applied loads and the small support system); :meth:`deformation`
+    evaluates the solution at any stations. Update load amplitudes in place between solves
+    through ``layout.amp`` (positions fixed), as a simulation does."""
 
     def __init__(self, chassis: BeamChassis, layout: _Items, tol, max_newton, max_feedback):
         self.chassis = chassis
@@ -868,7 +891,8 @@ class _Problem:
         self.u = np.zeros(chassis._n_unknowns)
         self.iterations = {"newton": 0, "roll_feedback": 0}
 
-    def run(self) -> None:
+    def solve(self) -> None:
+        """Solve for the support reactions and rigid-motion constants (``self.u``)."""
         c = self.chassis
         lay = self.layout
         delta = np.zeros(len(c._rows))
@@ -890,7 +914,7 @@ class _Problem:
             raise BeamSolveError(_STATUS_WORDS[status])
         self.iterations = {"newton": int(newton), "roll_feedback": int(feedback)}
 
-    def set_feedback_from(self, other: _Problem) -> None:
+    def set_feedback_from(self, other: BeamLoadCase) -> None:
         """Roll-feedback torques of this load set at the twist of another solution."""
         lay = self.layout
         if lay.fb_item.size == 0:

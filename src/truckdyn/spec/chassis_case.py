@@ -1,0 +1,165 @@
+"""Chassis case files (``schema_version: 1``): a beam chassis, its supports and a load case.
+
+Keys and units are those of the README's "Chassis case files": stations ``x`` in m from the
+front end rearward, ISO 8855 forces and moments (N, N m), stiffnesses N/m or N m/rad, a
+stiffness may be the word ``rigid`` or a ``[[compression, force], ...]`` table.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from truckdyn.chassis.beam import (
+    BeamChassis,
+    BeamInputError,
+    Load,
+    PointLoad,
+    Support,
+    UniformLoad,
+)
+from truckdyn.spec.files import SpecError, StrictModel, load
+
+Number = float | int
+Table = list[tuple[Number, Number]]
+Property = Number | Table
+Stiffness = Number | Literal["rigid"] | Table
+
+
+class ChassisSpec(StrictModel):
+    length: Number = Field(gt=0, description="m")
+    segments: int | list[Number] = Field(description="a count (equal lengths) or lengths, m")
+    EI_vertical: Property = Field(description="N m², number or [[x_from, value], ...]")
+    EI_lateral: Property = Field(description="N m²")
+    GJ: Property = Field(description="N m²/rad")
+    mass_per_length: Property = Field(0.0, description="kg/m")
+    neutral_axis_height: Number = Field(0.0, description="m, unit frame")
+
+
+_POINT_KEYS = {"kind", "x", "fz", "fy", "mx", "my", "mz", "y", "z"}
+_UNIFORM_KEYS = {"kind", "x_start", "x_end", "qz", "qy", "tx", "y", "z"}
+
+
+class LoadSpec(StrictModel):
+    """A point load (fz, fy in N; mx, my, mz in N m) or a uniform load (qz, qy in N/m;
+    tx in N m/m); ``y``, ``z`` place it in the unit frame (default: on the neutral axis)."""
+
+    kind: Literal["point", "uniform"]
+    x: Number | None = None
+    x_start: Number | None = None
+    x_end: Number | None = None
+    fz: Number = 0.0
+    fy: Number = 0.0
+    mx: Number = 0.0
+    my: Number = 0.0
+    mz: Number = 0.0
+    qz: Number = 0.0
+    qy: Number = 0.0
+    tx: Number = 0.0
+    y: Number = 0.0
+    z: Number | None = None
+
+    @model_validator(mode="after")
+    def _keys_of_kind(self) -> LoadSpec:
+        allowed = _POINT_KEYS if self.kind == "point" else _UNIFORM_KEYS
+        wrong = sorted(set(self.model_fields_set) - allowed)
+        if wrong:
+            raise ValueError(
+                f"a {self.kind} load does not take {', '.join(wrong)} "
+                f"(it takes {', '.join(sorted(allowed - {'kind'}))})"
+            )
+        needed = ("x",) if self.kind == "point" else ("x_start", "x_end")
+        missing = [k for k in needed if getattr(self, k) is None]
+        if missing:
+            raise ValueError(f"a {self.kind} load needs {', '.join(missing)}")
+        return self
+
+    def to_load(self) -> Load:
+        if self.kind == "point":
+            return PointLoad(self.x, self.fz, self.fy, self.mx, self.my, self.mz, self.y, self.z)
+        return UniformLoad(self.x_start, self.x_end, self.qz, self.qy, self.tx, self.y, self.z)
+
+
+class SupportSpec(StrictModel):
+    """A support; each stiffness a number, ``rigid``, a table, or omitted (free)."""
+
+    x: Number
+    kz: Stiffness | None = None
+    ky: Stiffness | None = None
+    k_roll: Stiffness | None = None
+    psi: Number = Field(0.0, description="rad, articulation angle of the support's axis")
+    base_z: Number = 0.0
+    base_y: Number = 0.0
+    base_roll: Number = 0.0
+
+
+class ChassisCase(StrictModel):
+    schema_version: Literal[1]
+    name: str = ""
+    description: str = ""
+    chassis: ChassisSpec
+    gravity: Number = Field(0.0, description="m/s², weight of the chassis mass")
+    lateral_acceleration: Number = Field(0.0, description="m/s², inertia of the chassis mass")
+    segment_load: Literal["uniform", "point"] = "uniform"
+    roll_feedback: bool = True
+    loads: list[LoadSpec] = []
+    supports: list[SupportSpec]
+
+
+def _stiffness(value):
+    return None if value is None else value if isinstance(value, str) else (
+        [list(p) for p in value] if isinstance(value, list) else float(value)
+    )
+
+
+def build(case: ChassisCase) -> tuple[BeamChassis, list[Load], dict]:
+    """The chassis, its loads and the solve options of a validated case."""
+    supports = [
+        Support.of(
+            s.x, _stiffness(s.kz), _stiffness(s.ky), _stiffness(s.k_roll), s.psi,
+            s.base_z, s.base_y, s.base_roll, name=f"supports[{i}]",
+        )
+        for i, s in enumerate(case.supports)
+    ]
+    c = case.chassis
+    chassis = BeamChassis.from_properties(
+        c.length,
+        c.segments if isinstance(c.segments, int) else [float(v) for v in c.segments],
+        c.EI_vertical,
+        c.EI_lateral,
+        c.GJ,
+        supports,
+        mass_per_length=c.mass_per_length,
+        neutral_axis_height=c.neutral_axis_height,
+    )
+    options = {
+        "gravity": float(case.gravity),
+        "lateral_acceleration": float(case.lateral_acceleration),
+        "segment_load": case.segment_load,
+        "roll_feedback": case.roll_feedback,
+    }
+    return chassis, [ld.to_load() for ld in case.loads], options
+
+
+def load_case(path: str | Path) -> tuple[BeamChassis, list[Load], dict]:
+    """Read, validate and build a chassis case file; errors name the file and key path."""
+    case = load(ChassisCase, path)
+    try:
+        chassis, loads, options = build(case)
+        # load positions are checked against the chassis here, not at the first solve
+        chassis.items(loads, **options)
+    except BeamInputError as err:
+        raise SpecError(f"{path}: {_chassis_key(err)}") from None
+    return chassis, loads, options
+
+
+def _chassis_key(err: BeamInputError) -> str:
+    """Chassis-property messages name their key under ``chassis.``."""
+    text = str(err)
+    head = text.split(":", 1)[0]
+    if head in {"length", "segments", "EI_vertical", "EI_lateral", "GJ", "mass_per_length",
+                "mass", "neutral_axis_height"}:
+        return f"chassis.{text}"
+    return text
