@@ -8,9 +8,10 @@ stiffness may be the word ``rigid`` or a ``[[compression, force], ...]`` table.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+import math
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import BeforeValidator, Field, model_validator
 
 from truckdyn.chassis.beam import (
     BeamChassis,
@@ -23,9 +24,42 @@ from truckdyn.chassis.beam import (
 from truckdyn.spec.files import SpecError, StrictModel, load
 
 Number = float | int
-Table = list[tuple[Number, Number]]
-Property = Number | Table
-Stiffness = Number | Literal["rigid"] | Table
+
+
+def _number(value: object) -> float | None:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    return float(value) if math.isfinite(value) else None
+
+
+def _table(value: object, what: str) -> list[list[float]]:
+    if not isinstance(value, list) or not value:
+        raise ValueError(f"expected {what}")
+    rows = []
+    for row in value:
+        pair = [_number(v) for v in row] if isinstance(row, list) else []
+        if len(pair) != 2 or None in pair:
+            raise ValueError(f"expected {what}; the row {row!r} is not two finite numbers")
+        rows.append(pair)
+    return rows
+
+
+def _property(value: object) -> float | list[list[float]]:
+    v = _number(value)
+    return v if v is not None else _table(value, "a finite number or a table [[x_from, value], ...]")
+
+
+def _stiffness(value: object) -> float | str | list[list[float]]:
+    if value == "rigid":
+        return value
+    v = _number(value)
+    return v if v is not None else _table(
+        value, "a finite number, the word rigid, or a table [[compression, force], ...]"
+    )
+
+
+Property = Annotated[float | list[list[float]], BeforeValidator(_property)]
+Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffness)]
 
 
 class ChassisSpec(StrictModel):
@@ -108,17 +142,11 @@ class ChassisCase(StrictModel):
     supports: list[SupportSpec]
 
 
-def _stiffness(value):
-    return None if value is None else value if isinstance(value, str) else (
-        [list(p) for p in value] if isinstance(value, list) else float(value)
-    )
-
-
 def build(case: ChassisCase) -> tuple[BeamChassis, list[Load], dict]:
     """The chassis, its loads and the solve options of a validated case."""
     supports = [
         Support.of(
-            s.x, _stiffness(s.kz), _stiffness(s.ky), _stiffness(s.k_roll), s.psi,
+            s.x, s.kz, s.ky, s.k_roll, s.psi,
             s.base_z, s.base_y, s.base_roll, name=f"supports[{i}]",
         )
         for i, s in enumerate(case.supports)
@@ -159,7 +187,9 @@ def _chassis_key(err: BeamInputError) -> str:
     """Chassis-property messages name their key under ``chassis.``."""
     text = str(err)
     head = text.split(":", 1)[0]
+    if head == "mass":
+        return f"chassis.mass_per_length{text[len(head):]}"
     if head in {"length", "segments", "EI_vertical", "EI_lateral", "GJ", "mass_per_length",
-                "mass", "neutral_axis_height"}:
+                "neutral_axis_height"}:
         return f"chassis.{text}"
     return text

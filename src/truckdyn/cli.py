@@ -1,0 +1,162 @@
+"""The ``truckdyn`` command: a thin shell over the Python API.
+
+Bad input prints one line naming the file, the key and what is wrong, and exits with 2;
+a solve that fails prints why and exits with 1.
+"""
+
+from __future__ import annotations
+
+import math
+from importlib import resources
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+
+app = typer.Typer(
+    help=(
+        "truckdyn: simulator of heavy commercial vehicles.\n\n"
+        "Start with `truckdyn demo`, which solves the shipped flatbed semi-trailer chassis and "
+        "writes a JSON summary and a plot. `truckdyn chassis --help` lists the chassis tools. "
+        "Units are SI, axes ISO 8855 (x forward, y left, z up)."
+    ),
+    no_args_is_help=True,
+    add_completion=False,
+)
+chassis_app = typer.Typer(
+    help=(
+        "Deformable chassis (beam model): solve a chassis case file, identify EI and GJ from "
+        "field tests. Stations x run from the chassis front end (0) rearward."
+    ),
+    no_args_is_help=True,
+)
+app.add_typer(chassis_app, name="chassis")
+
+
+def _fail(message: str, code: int) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+def _parse_stations(text: str | None) -> list[float] | None:
+    if text is None:
+        return None
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        _fail(f"--stations: expected numbers separated by commas, got {text!r}", 2)
+    if not values or not all(math.isfinite(v) for v in values):
+        _fail(f"--stations: expected finite numbers separated by commas, got {text!r}", 2)
+    return values
+
+
+def _summary(name: str, d) -> str:
+    lines = [f"chassis case: {name}", "support reactions (force and moment on the chassis):"]
+    lines.append(f"  {'x [m]':>8} {'fz [kN]':>10} {'fy [kN]':>10} {'mx [kN m]':>10}")
+    for r in d.support_reactions:
+        lines.append(f"  {r.x:8.3f} {r.fz / 1e3:10.3f} {r.fy / 1e3:10.3f} {r.mx / 1e3:10.3f}")
+    i = int(np.argmax(np.abs(d.vertical_deflection)))
+    j = int(np.argmax(np.abs(d.twist)))
+    lines.append(
+        f"largest vertical deflection: {d.vertical_deflection[i] * 1e3:.3f} mm at x = "
+        f"{d.stations[i]:.3f} m"
+    )
+    lines.append(
+        f"largest twist: {np.degrees(d.twist[j]):.4f} deg at x = {d.stations[j]:.3f} m; "
+        f"front-to-rear twist {np.degrees(d.twist[-1] - d.twist[0]):.4f} deg"
+    )
+    lines.append(
+        f"residuals: force {d.residuals['force']:.3g} N, moment {d.residuals['moment']:.3g} N m"
+    )
+    return "\n".join(lines)
+
+
+def _solve_case(case: Path, stations: list[float] | None):
+    from truckdyn.chassis.beam import BeamInputError, BeamSolveError
+    from truckdyn.spec.chassis_case import load_case
+    from truckdyn.spec.files import SpecError
+
+    try:
+        chassis, loads, options = load_case(case)
+        return chassis.solve(loads, stations=stations, **options)
+    except SpecError as err:
+        _fail(str(err), 2)
+    except BeamInputError as err:
+        _fail(f"{case}: {err}", 2)
+    except BeamSolveError as err:
+        _fail(f"{case}: {err}", 1)
+
+
+def _write_outputs(d, name: str, json_out: Path | None, plot_out: Path | None) -> None:
+    from truckdyn.io.results import write_json
+
+    if json_out is not None:
+        typer.echo(f"wrote {write_json(json_out, d.to_dict())}")
+    if plot_out is not None:
+        from truckdyn.io.plots import plot_chassis_deformation
+
+        plot_chassis_deformation(d, plot_out, title=name)
+        typer.echo(f"wrote {plot_out}")
+
+
+@chassis_app.command("solve")
+def chassis_solve(
+    case: Annotated[Path, typer.Argument(help="chassis case file (YAML, schema_version 1)")],
+    stations: Annotated[
+        str | None,
+        typer.Option(help="comma-separated stations x [m] to report (default: every node)"),
+    ] = None,
+    json_out: Annotated[
+        Path | None, typer.Option("--json", help="write the results as JSON here")
+    ] = None,
+    plot: Annotated[
+        Path | None, typer.Option(help="write a plot of deflection, moment and twist (PNG)")
+    ] = None,
+) -> None:
+    """Solve a chassis case: deflections, twist, moments and support reactions."""
+    d = _solve_case(case, _parse_stations(stations))
+    typer.echo(_summary(case.name, d))
+    _write_outputs(d, case.stem, json_out, plot)
+
+
+@chassis_app.command("identify")
+def chassis_identify(
+    test: Annotated[Path, typer.Argument(help="field-test file (YAML): bending or torsion")],
+    json_out: Annotated[
+        Path | None, typer.Option("--json", help="write the identified values as JSON here")
+    ] = None,
+) -> None:
+    """Identify EI (bending test) or GJ (torsion test) from a field test."""
+    from truckdyn.io.results import write_json
+    from truckdyn.spec.field_test import format_result, identify_file
+    from truckdyn.spec.files import SpecError
+
+    try:
+        result = identify_file(test)
+    except (SpecError, ValueError) as err:
+        _fail(str(err), 2)
+    typer.echo(format_result(result))
+    if json_out is not None:
+        typer.echo(f"wrote {write_json(json_out, result)}")
+
+
+def shipped_chassis(name: str) -> Path:
+    """Path of a chassis case shipped with truckdyn (``data/chassis/NAME.yaml``)."""
+    return Path(str(resources.files("truckdyn") / "data" / "chassis" / f"{name}.yaml"))
+
+
+@app.command()
+def demo(
+    out: Annotated[Path, typer.Option(help="folder for the results")] = Path("results/demo"),
+) -> None:
+    """Run the flagship case: the flatbed semi-trailer chassis in a 0.2 g turn."""
+    case = shipped_chassis("flatbed")
+    d = _solve_case(case, None)
+    typer.echo(_summary("flatbed (shipped)", d))
+    _write_outputs(d, "flatbed semi-trailer chassis, 0.2 g left turn",
+                   out / "flatbed.json", out / "flatbed.png")
+
+
+if __name__ == "__main__":
+    app()
