@@ -632,7 +632,7 @@ class BeamChassis:
         roll_feedback: bool = True,
         tol: float = 1e-12,
         max_newton: int = 50,
-        max_feedback: int = 200,
+        max_feedback: int = 1000,
     ) -> BeamLoadCase:
         """The loads laid out for repeated compiled solves (see :class:`BeamLoadCase`)."""
         layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
@@ -649,7 +649,7 @@ class BeamChassis:
         roll_feedback: bool = True,
         tol: float = 1e-12,
         max_newton: int = 50,
-        max_feedback: int = 200,
+        max_feedback: int = 1000,
     ) -> Deformation:
         """Solve the chassis under ``loads`` plus its own weight (``gravity``, m/s²) and
         lateral inertia (``lateral_acceleration``, m/s², d'Alembert load −m a_y).

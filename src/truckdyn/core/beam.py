@@ -140,12 +140,20 @@ def sweep_torsion(x_nodes, inv_GJ, item_pos, item_kind, item_amp, queries, phi0,
 
 
 @njit(cache=True)
-def spring_force(comp, force, delta):
-    """Piecewise-linear force at compression ``delta`` and its slope (linear extrapolation)."""
+def spring_branch(comp, delta):
+    """Index j of the table piece [comp[j], comp[j+1]] that holds ``delta`` (end pieces
+    extend to ±∞)."""
     n = comp.shape[0]
     j = 0
     while j < n - 2 and delta > comp[j + 1]:
         j += 1
+    return j
+
+
+@njit(cache=True)
+def spring_force(comp, force, delta):
+    """Piecewise-linear force at compression ``delta`` and its slope (linear extrapolation)."""
+    j = spring_branch(comp, delta)
     slope = (force[j + 1] - force[j]) / (comp[j + 1] - comp[j])
     return force[j] + slope * (delta - comp[j]), slope
 
@@ -257,21 +265,27 @@ def solve_supports(
                     A[r, row_u[i]] = 1.0
                     rhs[r] = f
             u[:] = _solve_equilibrated(A, rhs)
+            # piecewise-linear laws: converged once every compression stays on the piece
+            # it was linearised on (a small overlap at the kinks stops flip-flopping)
             converged = True
             for i in range(n_c):
                 d_i = row_dir[i]
                 if rigid[d_i]:
                     continue
-                s_i = p[i]
-                for j in range(n):
-                    s_i += B[i, j] * u[j]
-                delta[i] = base[d_i] - s_i
                 lo = tab_ptr[d_i]
                 hi = tab_ptr[d_i + 1]
-                f, _k = spring_force(tab_comp[lo:hi], tab_force[lo:hi], delta[i])
-                R = u[row_u[i]]
-                if abs(R - f) > tol * (abs(R) + abs(f)) + 1e-300:
+                comp = tab_comp[lo:hi]
+                j = spring_branch(comp, delta[i])
+                s_i = p[i]
+                for jj in range(n):
+                    s_i += B[i, jj] * u[jj]
+                new_delta = base[d_i] - s_i
+                slack = 1e-12 * (comp[hi - lo - 1] - comp[0])
+                if (j > 0 and new_delta < comp[j] - slack) or (
+                    j < hi - lo - 2 and new_delta > comp[j + 1] + slack
+                ):
                     converged = False
+                delta[i] = new_delta
             if converged:
                 break
         if not converged:
