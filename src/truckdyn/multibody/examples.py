@@ -1,0 +1,128 @@
+"""Reference trees for tests and benchmarks: the 44-DOF tractor + 3-axle semi-trailer of
+MODEL.md §1 and random trees of any size."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .joints import JOINT_KINDS
+from .model import Model, TreeBuilder
+
+
+def _box(mass: float, lx: float, ly: float, lz: float) -> np.ndarray:
+    """Principal moments of a uniform box [kg·m²]."""
+    return mass / 12.0 * np.array([ly**2 + lz**2, lx**2 + lz**2, lx**2 + ly**2])
+
+
+def _wheel(mass: float, radius: float, width: float) -> np.ndarray:
+    """Principal moments of a wheel spinning about y [kg·m²]."""
+    spin = 0.5 * mass * radius**2
+    tilt = mass * (3.0 * radius**2 + width**2) / 12.0
+    return np.array([tilt, spin, tilt])
+
+
+def tractor_semitrailer(springs: bool = True) -> Model:
+    """The reference 4x2 tractor with a 3-axle semi-trailer as a 44-DOF tree (MODEL.md §1).
+
+    Tractor: front frame on a free joint (6), rear frame on a torsion joint (1), cabin (6) and
+    engine/gearbox (6) on free joints, steer and drive axles on bounce + roll (2 + 2), two steer
+    and two drive wheel spins (drive twins paired). Fifth wheel: the coupler plate on pitch + yaw
+    (2) and the trailer's front frame on a roll joint (1: the fifth wheel's roll stiffness).
+    Trailer: three frame masses joined by two torsion joints (2), three axles on bounce + roll (6),
+    six wheel spins, and two payload blocks fixed to the frame. 25 bodies, nq = 47, nv = 44.
+
+    With ``springs``, every joint carries a spring/damper (stand-ins for the suspension, mount and
+    coupling force elements; the root's spring holds the vehicle as tyres would), wheel spins only
+    a bearing damper. The rest pose is the design pose at ride height (root origin 1 m high).
+    """
+    b = TreeBuilder()
+
+    def sd(k: float, c: float) -> dict:
+        return {"stiffness": k, "damping": c} if springs else {}
+
+    root6 = {"stiffness": [4e6, 4e6, 4e6, 6e6, 6e7, 6e7], "damping": [4e4] * 3 + [6e4] * 3}
+    b.add_body("tractor_front", "world", "free", mass=3500.0, com=(0.0, 0.0, 0.05),
+               inertia=_box(3500.0, 3.0, 1.0, 0.4), translation=(0.0, 0.0, 1.0),
+               q_rest=(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0), **(root6 if springs else {}))
+    b.add_body("tractor_rear", "tractor_front", "revolute", axis=(1.0, 0.0, 0.0), mass=2500.0,
+               com=(-1.5, 0.0, 0.05), inertia=_box(2500.0, 3.0, 1.0, 0.4),
+               translation=(-1.5, 0.0, 0.0), **sd(2.0e6, 2.0e4))
+    mount6 = {"stiffness": [2e5, 2e5, 4e5, 3e5, 3e5, 2e5], "damping": [4e3] * 3 + [3e3] * 3}
+    b.add_body("cabin", "tractor_front", "free", mass=1400.0, com=(0.0, 0.0, 0.8),
+               inertia=_box(1400.0, 2.0, 2.4, 2.2), translation=(0.9, 0.0, 0.5),
+               q_rest=(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0), **(mount6 if springs else {}))
+    b.add_body("engine", "tractor_front", "free", mass=1200.0, com=(0.0, 0.0, 0.0),
+               inertia=_box(1200.0, 1.6, 0.9, 1.0), translation=(0.3, 0.0, -0.1),
+               **(mount6 if springs else {}))
+    axle = {"mass": 900.0, "inertia": _box(900.0, 0.3, 2.0, 0.3)}
+    b.add_body("steer_axle", "tractor_front", "bounce_roll", translation=(1.0, 0.0, -0.5),
+               **axle, **sd(6e5, 2e4))
+    b.add_body("drive_axle", "tractor_rear", "bounce_roll", translation=(-1.5, 0.0, -0.5),
+               **axle, **sd(8e5, 3e4))
+    b.add_body("coupler", "tractor_rear", "pitch_yaw", mass=150.0, inertia=_box(150.0, 1.2, 1.2, 0.2),
+               translation=(-1.0, 0.0, 0.3), **sd(5e4, 2e3))
+    b.add_body("trailer_front", "coupler", "revolute", axis=(1.0, 0.0, 0.0), mass=4000.0,
+               com=(-2.5, 0.0, 0.3), inertia=_box(4000.0, 5.0, 2.5, 0.6), translation=(0.0, 0.0, 0.1),
+               **sd(3e6, 3e4))
+    b.add_body("trailer_mid", "trailer_front", "revolute", axis=(1.0, 0.0, 0.0), mass=3500.0,
+               com=(-2.0, 0.0, 0.3), inertia=_box(3500.0, 4.0, 2.5, 0.6), translation=(-5.0, 0.0, 0.0),
+               **sd(2.5e6, 2.5e4))
+    b.add_body("trailer_rear", "trailer_mid", "revolute", axis=(1.0, 0.0, 0.0), mass=3000.0,
+               com=(-2.0, 0.0, 0.3), inertia=_box(3000.0, 4.0, 2.5, 0.6), translation=(-4.0, 0.0, 0.0),
+               **sd(2.5e6, 2.5e4))
+    b.add_body("payload_front", "trailer_front", "fixed", mass=6000.0,
+               inertia=_box(6000.0, 2.0, 2.4, 1.5), translation=(-3.0, 0.0, 1.2))
+    b.add_body("payload_rear", "trailer_rear", "fixed", mass=5000.0,
+               inertia=_box(5000.0, 2.0, 2.4, 1.5), translation=(-2.0, 0.0, 1.2))
+    for n, x in (("trailer_axle_1", -0.2), ("trailer_axle_2", -1.5), ("trailer_axle_3", -2.8)):
+        b.add_body(n, "trailer_rear", "bounce_roll", translation=(x, 0.0, -0.6),
+                   mass=700.0, inertia=_box(700.0, 0.3, 2.0, 0.3), **sd(5e5, 2e4))
+    wheels = [("steer_axle", "steer", 60.0), ("drive_axle", "drive", 120.0)] + [
+        (f"trailer_axle_{k}", f"trailer_{k}", 60.0) for k in (1, 2, 3)
+    ]
+    for parent, tag, mass in wheels:
+        for side, y in (("left", 0.95), ("right", -0.95)):
+            b.add_body(f"wheel_{tag}_{side}", parent, "revolute", axis=(0.0, 1.0, 0.0), mass=mass,
+                       inertia=_wheel(mass, 0.5, 0.3), translation=(0.0, y, 0.0), **sd(0.0, 5.0))
+    return b.build()
+
+
+def random_tree(n_bodies: int, rng: np.random.Generator, kinds: tuple[str, ...] | None = None,
+                gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)) -> Model:  # fmt: skip
+    """A random tree of ``n_bodies`` bodies: random parents, joint types (all of
+    :data:`JOINT_KINDS` unless ``kinds``; body 0 always free), placements, axes, masses, centres
+    of mass and physically valid inertias, and random joint springs/dampers."""
+    kinds = tuple(JOINT_KINDS) if kinds is None else kinds
+    b = TreeBuilder(gravity=gravity)
+    for i in range(n_bodies):
+        kind = "free" if i == 0 else str(rng.choice(kinds))
+        parent = "world" if i == 0 else f"b{rng.integers(0, i)}"
+        A = rng.normal(size=(3, 3))
+        Q, _ = np.linalg.qr(A)
+        Q *= np.sign(np.linalg.det(Q))
+        # principal moments from a random box: always satisfy the triangle inequality
+        mass = float(rng.uniform(0.5, 50.0))
+        moments = _box(mass, *rng.uniform(0.1, 2.0, size=3))
+        nv = JOINT_KINDS[kind].nv
+        axis = None
+        if JOINT_KINDS[kind].has_axis:
+            axis = rng.normal(size=3)
+            axis /= np.linalg.norm(axis)
+        R0, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        R0 *= np.sign(np.linalg.det(R0))
+        b.add_body(f"b{i}", parent, kind, mass=mass, com=rng.normal(scale=0.3, size=3),
+                   inertia=Q @ np.diag(moments) @ Q.T, translation=rng.normal(scale=0.5, size=3),
+                   rotation=R0, axis=axis, stiffness=rng.uniform(0.0, 100.0, size=nv),
+                   damping=rng.uniform(0.0, 2.0, size=nv))  # fmt: skip
+    return b.build()
+
+
+def random_state(model: Model, rng: np.random.Generator, scale: float = 1.0) -> tuple:
+    """Random coordinates (unit quaternions), velocities and accelerations of a model."""
+    q = model.rest_q() + scale * rng.normal(size=model.nq)
+    a = model.arrays
+    for i, kind in enumerate(model.joint_kinds):
+        if kind == "free":
+            k = a.iq[i] + 3
+            q[k : k + 4] /= np.linalg.norm(q[k : k + 4])
+    return q, scale * rng.normal(size=model.nv), scale * rng.normal(size=model.nv)
