@@ -825,6 +825,8 @@ class _ItemBuilder:
         """Per-segment uniform loads as one step per node (the jump of the load density)."""
         for plane, q in ((0, qz), (1, qy), (2, tx)):
             jumps = np.diff(np.concatenate(([0.0], q, [0.0])))
+            # equal densities differ by round-off (m_i / l_i): no item where nothing changes
+            jumps[np.abs(jumps) <= 1e-14 * np.max(np.abs(q), initial=0.0)] = 0.0
             self._add(plane, x_nodes, kernel.STEP, jumps)
 
     def _torsion_slot(self, x: float, kind: int) -> int:
@@ -867,6 +869,10 @@ _STATUS_WORDS = {
         "the non-linear supports did not converge; check that every spring table rises "
         "with compression and covers the loads (raise max_newton if it is close)"
     ),
+    kernel.SINGULAR: (
+        "the support system is singular: two rigid supports at one station, or a plane "
+        "held only by springs on flat branches of their tables"
+    ),
     kernel.ROLL_FEEDBACK_DIVERGED: (
         "the roll feedback diverged: the weight above the neutral axis overturns the chassis "
         "faster than its roll supports restore it (the chassis is unstable in roll)"
@@ -896,20 +902,14 @@ class BeamLoadCase:
         c = self.chassis
         lay = self.layout
         delta = np.zeros(len(c._rows))
-        try:
-            status, newton, feedback = kernel.solve_supports(
-                c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
-                c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
-                *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
-                c._rigid, delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
-                int(c._i_const[4]), float(self.tol), int(self.max_newton),
-                int(self.max_feedback), self.u,
-            )
-        except np.linalg.LinAlgError as err:
-            raise BeamSolveError(
-                "the support system is singular: two rigid supports at one station, or a "
-                "plane held only by springs on flat branches of their tables"
-            ) from err
+        status, newton, feedback = kernel.solve_supports(
+            c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
+            c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
+            *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
+            c._rigid, delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
+            int(c._i_const[4]), float(self.tol), int(self.max_newton),
+            int(self.max_feedback), self.u,
+        )
         if status != kernel.OK:
             raise BeamSolveError(_STATUS_WORDS[status])
         self.iterations = {"newton": int(newton), "roll_feedback": int(feedback)}

@@ -17,7 +17,9 @@ the state just ahead of any item at the same station (left limit).
 
 Torsion is marched the same way with (t, T, φ): T is the sum of torsional moments ahead of
 the station (about forward x, right-hand) and ``φ' = φ − (T d + t d²/2) / GJ`` with φ the
-twist about forward x (positive right side down).
+twist about forward x (positive right side down). (MODEL.md writes φ' = φ + T l / GJ for a
+twist measured about the marching direction, rearward; about forward x the sign flips.)
+A run of segments of equal stiffness with no event inside is marched in one step.
 """
 
 from __future__ import annotations
@@ -62,6 +64,9 @@ def sweep_bending(x_nodes, inv_EI, item_pos, item_kind, item_amp, queries, w0, t
             target = item_pos[ii] if take_item else s
             while True:
                 node = x_nodes[seg + 1]
+                if node < target and seg < n_seg - 1 and inv_EI[seg + 1] == inv_EI[seg]:
+                    seg += 1  # same stiffness on: march over this node in one go
+                    continue
                 stop = target if (node >= target or seg == n_seg - 1) else node
                 d = stop - pos
                 if d > 0.0:
@@ -117,6 +122,9 @@ def sweep_torsion(x_nodes, inv_GJ, item_pos, item_kind, item_amp, queries, phi0,
             target = item_pos[ii] if take_item else s
             while True:
                 node = x_nodes[seg + 1]
+                if node < target and seg < n_seg - 1 and inv_GJ[seg + 1] == inv_GJ[seg]:
+                    seg += 1  # same stiffness on: march over this node in one go
+                    continue
                 stop = target if (node >= target or seg == n_seg - 1) else node
                 d = stop - pos
                 if d > 0.0:
@@ -159,18 +167,58 @@ def spring_force(comp, force, delta):
 
 
 @njit(cache=True)
-def _solve_equilibrated(A, b):
-    """Solve A x = b after scaling rows, then columns, to unit max-norm (mixed units)."""
+def _solve_small(A, b, x):
+    """Solve A x = b in place (A, b overwritten) for the small support system.
+
+    Rows, then columns, are scaled to unit max-norm (the unknowns mix N, N m, m and rad),
+    then Gaussian elimination with partial pivoting. Returns False if A is singular.
+    A hand-written solver: LAPACK through NumPy costs more here than the whole O(N) pass.
+    """
     n = A.shape[0]
-    r = np.empty(n)
-    c = np.empty(n)
+    col = np.empty(n)
     for i in range(n):
-        r[i] = 1.0 / max(np.max(np.abs(A[i, :])), 1e-300)
-    As = A * r.reshape((n, 1))
+        m = 0.0
+        for j in range(n):
+            m = max(m, abs(A[i, j]))
+        if m == 0.0:
+            return False
+        for j in range(n):
+            A[i, j] /= m
+        b[i] /= m
     for j in range(n):
-        c[j] = 1.0 / max(np.max(np.abs(As[:, j])), 1e-300)
-    As = As * c.reshape((1, n))
-    return np.linalg.solve(As, b * r) * c
+        m = 0.0
+        for i in range(n):
+            m = max(m, abs(A[i, j]))
+        if m == 0.0:
+            return False
+        col[j] = 1.0 / m
+        for i in range(n):
+            A[i, j] *= col[j]
+    for k in range(n):
+        piv = k
+        for i in range(k + 1, n):
+            if abs(A[i, k]) > abs(A[piv, k]):
+                piv = i
+        if abs(A[piv, k]) < 1e-300:
+            return False
+        if piv != k:
+            for j in range(n):
+                A[k, j], A[piv, j] = A[piv, j], A[k, j]
+            b[k], b[piv] = b[piv], b[k]
+        for i in range(k + 1, n):
+            f = A[i, k] / A[k, k]
+            if f != 0.0:
+                for j in range(k + 1, n):
+                    A[i, j] -= f * A[k, j]
+                b[i] -= f * b[k]
+    for k in range(n - 1, -1, -1):
+        acc = b[k]
+        for j in range(k + 1, n):
+            acc -= A[k, j] * x[j]
+        x[k] = acc / A[k, k]
+    for j in range(n):
+        x[j] *= col[j]
+    return True
 
 
 @njit(cache=True)
@@ -264,7 +312,8 @@ def solve_supports(
                     A[r, :] = 0.0
                     A[r, row_u[i]] = 1.0
                     rhs[r] = f
-            u[:] = _solve_equilibrated(A, rhs)
+            if not _solve_small(A, rhs, u):
+                return SINGULAR, newton, fb_iter
             # piecewise-linear laws: converged once every compression stays on the piece
             # it was linearised on (a small overlap at the kinks stops flip-flopping)
             converged = True
