@@ -96,7 +96,8 @@ def _describe(error: dict) -> str:
         return "required key is missing"
     if kind == "literal_error" and error["loc"] and error["loc"][-1] == "schema_version":
         return f"unsupported schema_version {error['input']!r} (this truckdyn reads 1)"
-    return f"{error['msg']} (got {error['input']!r})" if "input" in error else error["msg"]
+    msg = error["msg"].removeprefix("Value error, ")
+    return f"{msg} (got {error['input']!r})" if "input" in error else msg
 
 
 def validate(model: type[M], data: Any, path: str | Path) -> M:
