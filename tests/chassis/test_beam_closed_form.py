@@ -5,6 +5,7 @@ sagging moment positive, twist right-hand about forward x. Every case puts loads
 stations between nodes, and is run from N = 1 to N = 10 000 segments.
 """
 
+import itertools
 import math
 
 import numpy as np
@@ -123,7 +124,7 @@ def unit_load_deflection(x0, P, a, breaks_EI, x_supports):
 
     edges = sorted({x_a, x_b, a, x0, *[b for b, _ in breaks_EI if x_a < b < x_b]})
     total = 0.0
-    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+    for lo, hi in itertools.pairwise(edges):
         mid = 0.5 * (lo + hi)
         ei = [v for b, v in breaks_EI if b <= mid][-1]
         f = [moment(x, a, P) * moment(x, x0, -1.0) for x in (lo, mid, hi)]

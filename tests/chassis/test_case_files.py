@@ -79,7 +79,7 @@ def test_bad_input_names_file_and_key(tmp_path, old, new, message):
 
 
 def test_missing_file_and_broken_yaml(tmp_path):
-    with pytest.raises(SpecError, match="nope.yaml: cannot read"):
+    with pytest.raises(SpecError, match=r"nope\.yaml: cannot read"):
         load_case(tmp_path / "nope.yaml")
     with pytest.raises(SpecError, match=r"broken.yaml \(line 2.*not valid YAML"):
         load_case(write(tmp_path, "a: [1, 2\nb: 3\n", "broken.yaml"))

@@ -14,6 +14,7 @@ loads ahead of the station, so that dφ/dx = −T/GJ.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -336,7 +337,9 @@ class BeamChassis:
             arr = np.asarray(value, dtype=float)
             arr = np.full(n, float(arr)) if arr.ndim == 0 else arr.ravel()
             if arr.size != n:
-                raise BeamInputError(f"{name}: expected {n} values (one per segment), got {arr.size}")
+                raise BeamInputError(
+                    f"{name}: expected {n} values (one per segment), got {arr.size}"
+                )
             if not np.all(np.isfinite(arr)):
                 raise BeamInputError(f"{name}: values must be finite numbers")
             if rule == "positive" and np.any(arr <= 0.0):
@@ -483,11 +486,7 @@ class BeamChassis:
                 if sin_psi != 0.0:  # roll moment about a yawed axis bends the chassis
                     items.append((0, s.x, kernel.COUPLE, idx[k][2], -sin_psi))
         self._support_items = items
-        rows = []
-        for k, s in enumerate(sup):
-            for d in range(3):
-                if idx[k][d] is not None:
-                    rows.append((k, d))
+        rows = [(k, d) for k in range(K) for d in range(3) if idx[k][d] is not None]
         self._rows = rows
         self._row_query = np.array([rank[k] for k, _ in rows], dtype=np.int64)
         self._row_kind = np.array([d for _, d in rows], dtype=np.int64)
@@ -617,7 +616,8 @@ class BeamChassis:
                                 tx / self.lengths)
                 if roll_feedback and g != 0.0 and np.any(h != 0.0):
                     for i in np.nonzero((h != 0.0) & (fz != 0.0))[0]:
-                        b.feedback_pieces(self.x_nodes[i:i + 2], float(-h[i] * fz[i] / self.lengths[i]))
+                        coef = float(-h[i] * fz[i] / self.lengths[i])
+                        b.feedback_pieces(self.x_nodes[i:i + 2], coef)
         return b.build().with_supports(self._support_items)
 
     # -- solving
@@ -770,7 +770,8 @@ class _Items:
             order = np.argsort(p, kind="stable")
             new_pos.append(p[order])
             new_kind.append(np.array(kind[plane], dtype=np.int64)[order])
-            amp = np.concatenate((self.amp[plane], np.zeros(len(pos[plane]) - len(self.amp[plane]))))
+            extra = len(pos[plane]) - len(self.amp[plane])
+            amp = np.concatenate((self.amp[plane], np.zeros(extra)))
             new_amp.append(amp[order])
             for new_i, old_i in enumerate(order):
                 where[(plane, *tags[plane][old_i])] = new_i
@@ -842,7 +843,7 @@ class _ItemBuilder:
 
     def feedback_pieces(self, edges: np.ndarray, coef: float) -> None:
         """Distributed torque ``coef · φ(mid)`` over each piece between ``edges``."""
-        for a, b in zip(edges[:-1], edges[1:], strict=True):
+        for a, b in itertools.pairwise(edges):
             mid = 0.5 * (a + b)
             self.fb.append((self._torsion_slot(float(a), kernel.STEP), coef, mid))
             self.fb.append((self._torsion_slot(float(b), kernel.STEP), -coef, mid))
@@ -895,18 +896,19 @@ class BeamLoadCase:
         self.max_newton = max_newton
         self.max_feedback = max_feedback
         self.u = np.zeros(chassis._n_unknowns)
+        # support compressions: Newton starts from the last solve's (warm start in time)
+        self.delta = np.zeros(len(chassis._rows))
         self.iterations = {"newton": 0, "roll_feedback": 0}
 
     def solve(self) -> None:
         """Solve for the support reactions and rigid-motion constants (``self.u``)."""
         c = self.chassis
         lay = self.layout
-        delta = np.zeros(len(c._rows))
         status, newton, feedback = kernel.solve_supports(
             c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
             c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
             *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
-            c._rigid, delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
+            c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
             int(c._i_const[4]), float(self.tol), int(self.max_newton),
             int(self.max_feedback), self.u,
         )

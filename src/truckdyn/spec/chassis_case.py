@@ -7,8 +7,8 @@ stiffness may be the word ``rigid`` or a ``[[compression, force], ...]`` table.
 
 from __future__ import annotations
 
-from pathlib import Path
 import math
+from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Field, model_validator
@@ -46,7 +46,9 @@ def _table(value: object, what: str) -> list[list[float]]:
 
 def _property(value: object) -> float | list[list[float]]:
     v = _number(value)
-    return v if v is not None else _table(value, "a finite number or a table [[x_from, value], ...]")
+    if v is not None:
+        return v
+    return _table(value, "a finite number or a table [[x_from, value], ...]")
 
 
 def _stiffness(value: object) -> float | str | list[list[float]]:
@@ -138,7 +140,7 @@ class ChassisCase(StrictModel):
     lateral_acceleration: Number = Field(0.0, description="m/s², inertia of the chassis mass")
     segment_load: Literal["uniform", "point"] = "uniform"
     roll_feedback: bool = True
-    loads: list[LoadSpec] = []
+    loads: list[LoadSpec] = Field(default_factory=list)
     supports: list[SupportSpec]
 
 
