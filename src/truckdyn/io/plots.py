@@ -7,11 +7,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from truckdyn.chassis.beam import Deformation  # noqa: E402
-from truckdyn.io.results import write_atomic  # noqa: E402
+from truckdyn.chassis.beam import Deformation
+from truckdyn.io.results import write_atomic
 
 
 def plot_chassis_deformation(d: Deformation, path: str | Path, title: str = "") -> Path:

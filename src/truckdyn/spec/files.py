@@ -69,7 +69,7 @@ def read_yaml(path: str | Path) -> Any:
     except OSError as err:
         raise SpecError(f"{path}: cannot read: {err.strerror or err}") from None
     try:
-        return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+        return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
