@@ -1,0 +1,263 @@
+"""Field-test files (``schema_version: 1``): a chassis bending or torsion test, and what
+it identifies (MODEL.md §4, :mod:`truckdyn.chassis.identify`).
+
+Stations ``x`` are in m from the chassis front end rearward, as in chassis case files.
+ISO 8855 signs (x forward, y left, z up): loads ``fz`` in N, negative downward;
+``deflection`` in m, the z displacement a gauge reads, negative where the chassis sags;
+roll angles positive left side up, in rad (``roll``) or degrees (``roll_deg``).
+
+A bending test::
+
+    schema_version: 1
+    test: bending
+    chassis_length: 13.6          # m
+    supports: [1.6, 9.23]         # m, the two suspension centres it rests on, front first
+    sections: [0.0, 2.0]          # m, x_from of each section of constant EI (default [0.0])
+    load_cases:
+      - name: mid-span            # optional
+        loads: [{x: 5.0, fz: -50000.0}]
+        gauges:                   # a gauge at a suspension centre sets the reference line;
+          - {x: 1.6, deflection: 0.0}         # a centre without one is taken as not moving
+          - {x: 5.0, deflection: -0.00489}
+
+A torsion test (shim under one wheel at one support, load cells under that wheel pair)::
+
+    schema_version: 1
+    test: torsion
+    chassis_length: 13.6          # m
+    supports: [1.6, 9.23]         # m, the two stations held in roll, front first
+    track: 2.065                  # m, lateral spacing of the wheels (load cells, shim)
+    shim_at: rear                 # front or rear: the support with the shimmed wheel
+    shim_side: left               # left or right
+    shim_height: 0.08             # m
+    load_cell_change: 3401.0      # N, rise of the force under the shimmed wheel
+    inclinometers:                # optional: roll angles along the chassis
+      - {x: 1.6, roll_deg: 0.0}
+    sections: [0.0, 3.5]          # m, x_from of each section of constant GJ (default [0.0])
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from truckdyn.chassis.identify import (
+    BendingLoad,
+    BendingLoadCase,
+    Gauge,
+    IdentificationError,
+    Inclinometer,
+    ei_sections_from_bending,
+    gj_from_torsion,
+    gj_sections_from_roll,
+    single_station_ei,
+    torque_from_load_cells,
+    twist_from_shim,
+)
+from truckdyn.spec.files import SpecError, StrictModel, read_yaml, validate
+
+Number = float | int
+Pair = list[Number]
+
+
+class BendingLoadSpec(StrictModel):
+    x: Number = Field(description="m from the front end")
+    fz: Number = Field(description="N, ISO z: negative downward")
+
+
+class GaugeSpec(StrictModel):
+    x: Number = Field(description="m from the front end")
+    deflection: Number = Field(description="m, ISO z displacement: negative when sagging")
+
+
+class LoadCaseSpec(StrictModel):
+    name: str = ""
+    loads: list[BendingLoadSpec] = Field(min_length=1)
+    gauges: list[GaugeSpec] = Field(min_length=1)
+
+
+class BendingTest(StrictModel):
+    schema_version: Literal[1]
+    test: Literal["bending"]
+    name: str = ""
+    description: str = ""
+    chassis_length: Number = Field(gt=0, description="m")
+    supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
+    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
+    load_cases: list[LoadCaseSpec] = Field(min_length=1)
+
+
+class InclinometerSpec(StrictModel):
+    x: Number = Field(description="m from the front end")
+    roll: Number | None = Field(None, description="rad, ISO: positive left side up")
+    roll_deg: Number | None = Field(None, description="degrees, the same angle")
+
+    @model_validator(mode="after")
+    def _one_angle(self) -> InclinometerSpec:
+        if (self.roll is None) == (self.roll_deg is None):
+            raise ValueError("give the angle once: roll (rad) or roll_deg (degrees)")
+        return self
+
+    @property
+    def radians(self) -> float:
+        return float(self.roll) if self.roll is not None else math.radians(self.roll_deg)
+
+
+class TorsionTest(StrictModel):
+    schema_version: Literal[1]
+    test: Literal["torsion"]
+    name: str = ""
+    description: str = ""
+    chassis_length: Number = Field(gt=0, description="m")
+    supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
+    track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
+    shim_at: Literal["front", "rear"]
+    shim_side: Literal["left", "right"]
+    shim_height: Number = Field(gt=0, description="m")
+    load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
+    inclinometers: list[InclinometerSpec] = Field(default_factory=list)
+    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
+
+
+_TESTS: dict[str, type[BendingTest | TorsionTest]] = {
+    "bending": BendingTest, "torsion": TorsionTest,
+}
+
+BENDING_FORMULA = (
+    "simply supported at the suspension centres, deflection relative to the line joining "
+    "them: delta_i = sum_s (1/EI_s) * integral_s M m_i dx (unit-load method), least squares "
+    "for 1/EI_s; one load and one station: EI = P b x (L^2 - b^2 - x^2) / (6 L delta)"
+)
+TORSION_FORMULA = (
+    "T = dF * track, theta = shim_height / track, GJ = T L / theta over the span L between "
+    "the supports; per section from the inclinometers, least squares for 1/GJ_s in "
+    "phi_i = phi_A + sum_s (T L_s,i / GJ_s) (GJ_s = T L_s / dtheta_s)"
+)
+
+
+def identify_file(path: str | Path) -> dict[str, Any]:
+    """Identify the stiffness a field-test file measures: a JSON-ready dict.
+
+    Bending: ``EI_vertical`` (N m², a case-file table ``[[x_from, value], ...]``),
+    ``sections``, ``fit``, ``single_station`` (the one-station formula per gauge inside the
+    span, for load cases of one load inside the span), ``formula``. Torsion: ``torque``
+    (N m), ``span`` (m), ``twist`` (rad), ``GJ`` (N m²/rad, whole span) and, with
+    inclinometers, ``GJ_sections`` (table), ``sections``, ``fit``; ``formula``. Errors are
+    :class:`SpecError` naming the file and the key path.
+    """
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise SpecError(f"{path}: expected a mapping of keys at the top level")
+    kind = data.get("test")
+    if kind not in _TESTS:
+        raise SpecError(
+            f"{path}: test: "
+            + ("required key is missing" if kind is None else f"unknown test {kind!r}")
+            + " (expected bending or torsion)"
+        )
+    spec = validate(_TESTS[kind], data, path)
+    head = {"file": str(path), "test": spec.test, "name": spec.name}
+    try:
+        if isinstance(spec, BendingTest):
+            return head | _bending(spec)
+        return head | _torsion(spec)
+    except IdentificationError as err:
+        raise SpecError(f"{path}: {_file_key(err, spec)}") from None
+
+
+def _bending(spec: BendingTest) -> dict[str, Any]:
+    cases = [
+        BendingLoadCase(
+            [BendingLoad(float(ld.x), float(ld.fz)) for ld in case.loads],
+            [Gauge(float(g.x), float(g.deflection)) for g in case.gauges],
+        )
+        for case in spec.load_cases
+    ]
+    fit = ei_sections_from_bending(cases, spec.supports, spec.chassis_length, spec.sections)
+    return {
+        "EI_vertical": fit.table(),
+        **fit.to_dict("EI"),
+        "single_station": [
+            {"load_case": i, "x": x, "EI": ei}
+            for i, case in enumerate(cases)
+            for x, ei in single_station_ei(case, spec.supports)
+        ],
+        "formula": BENDING_FORMULA,
+    }
+
+
+def _torsion(spec: TorsionTest) -> dict[str, Any]:
+    xa, xb = (float(x) for x in spec.supports)
+    torque = torque_from_load_cells(spec.load_cell_change, spec.track)
+    twist = twist_from_shim(spec.shim_height, spec.track)
+    out: dict[str, Any] = {
+        "torque": torque,
+        "span": xb - xa,
+        "twist": twist,
+        "GJ": gj_from_torsion(torque, xb - xa, twist),
+        "GJ_sections": None,
+        "sections": [],
+        "fit": None,
+    }
+    if spec.inclinometers:
+        # raising the left wheel rolls that end left side up (ISO +); dφ/dx = −T/GJ
+        rises_rearward = (spec.shim_side == "left") == (spec.shim_at == "rear")
+        beam_torque = -torque if rises_rearward else torque
+        fit = gj_sections_from_roll(
+            beam_torque,
+            spec.supports,
+            [Inclinometer(float(i.x), i.radians) for i in spec.inclinometers],
+            spec.chassis_length,
+            spec.sections,
+        )
+        out |= {"GJ_sections": fit.table(), **fit.to_dict("GJ")}
+    return out | {"formula": TORSION_FORMULA}
+
+
+def _file_key(err: IdentificationError, spec: BendingTest | TorsionTest) -> str:
+    """The error message with the key as the file spells it (``roll_deg`` for degrees)."""
+    text = str(err)
+    match = re.match(r"inclinometers\[(\d+)\]\.roll\b", text)
+    if match and isinstance(spec, TorsionTest):
+        if spec.inclinometers[int(match.group(1))].roll_deg is not None:
+            return text.replace(".roll", ".roll_deg", 1) + " (the value shown is in rad)"
+    return text
+
+
+def describe(result: dict[str, Any]) -> str:
+    """A short plain-text summary of an :func:`identify_file` result, for the terminal."""
+    lines = [f"{result['name'] or result['test']}: {result['test']} test, {result['file']}"]
+    if result["test"] == "torsion":
+        lines.append(
+            f"torque T = {result['torque']:.6g} N m, twist θ = {result['twist']:.6g} rad "
+            f"over the span L = {result['span']:.6g} m"
+        )
+        lines.append(f"GJ = T L / θ = {result['GJ']:.4g} N m²/rad (whole span)")
+    name, unit, key = (
+        ("GJ", "N m²/rad", "GJ_sections") if result["test"] == "torsion"
+        else ("EI", "N m²", "EI_vertical")
+    )
+    if result["sections"]:
+        lines.append(f"{name} per section ({unit}):")
+        for s in result["sections"]:
+            err = s["relative_std_error"]
+            lo, hi = s["identified_over"]
+            lines.append(
+                f"  [{s['x_from']:g}, {s['x_to']:g}] m: {s[name]:.4g}"
+                + ("" if err is None else f" ± {100 * err:.2g} %")
+                + f"  (seen over {lo:g}–{hi:g} m)"
+            )
+        fit = result["fit"]
+        resid_unit = "rad" if result["test"] == "torsion" else "m"
+        lines.append(
+            f"fit: {fit['readings']} readings, {fit['unknowns']} unknowns, rms residual "
+            f"{fit['rms_residual']:.3g} {resid_unit} (largest {fit['max_residual']:.3g} at "
+            f"{fit['max_residual_at']}), condition {fit['condition']:.3g}"
+        )
+        table = ", ".join(f"[{a:g}, {v:.4g}]" for a, v in result[key])
+        lines.append(f"case-file value: {'GJ' if name == 'GJ' else 'EI_vertical'}: [{table}]")
+    return "\n".join(lines)
