@@ -63,6 +63,19 @@ class PyniteChassis:
             "vertical_slope": np.array([n.RY[combo] for n in nodes]),
         }
 
+    def deflections_between_nodes(self, stations: np.ndarray) -> dict[str, np.ndarray]:
+        """Vertical and lateral deflection (m) anywhere, from PyNite's member deflection
+        (exact within an Euler–Bernoulli member); the member's local x is ``x_i − x``."""
+        k = np.clip(np.searchsorted(self.stations, stations) - 1, 0, self.stations.size - 2)
+        members = [self.model.members[_member_name(int(j))] for j in k]
+        local = self.stations[k + 1] - stations
+        return {
+            "vertical_deflection": np.array(
+                [m.deflection("dz", float(a)) for m, a in zip(members, local, strict=True)]),
+            "lateral_deflection": np.array(
+                [m.deflection("dy", float(a)) for m, a in zip(members, local, strict=True)]),
+        }
+
     def reactions(self) -> np.ndarray:
         """[fz, fy, mx] (N, N, N m) each support exerts on the chassis, in chassis order."""
         combo = "Combo 1"
@@ -74,6 +87,11 @@ class PyniteChassis:
 
 def _node_name(k: int) -> str:
     return f"N{k}"
+
+
+def _member_name(k: int) -> str:
+    """The member between nodes k (front) and k + 1 (rear)."""
+    return f"M{k}"
 
 
 def _stiffness(spring: Spring | None, name: str) -> float | None:
@@ -106,7 +124,7 @@ def build_pynite_chassis(
         front, rear = float(stations[k]), float(stations[k + 1])
         seg = min(int(np.searchsorted(chassis.x_nodes, 0.5 * (front + rear))) - 1,
                   chassis.lengths.size - 1)
-        name = f"M{k}"
+        name = _member_name(k)
         model.add_section(name, AREA, chassis.EI_vertical[seg] / E_STEEL,
                           chassis.EI_lateral[seg] / E_STEEL, chassis.GJ[seg] / G_STEEL)
         model.add_member(name, _node_name(k + 1), _node_name(k), "steel", name)

@@ -4,9 +4,10 @@ A 13.6 m chassis of 28 unequal segments in four sections (each with its own EI_v
 EI_lateral and GJ), carried by four elastic supports with different kz, ky and k_roll (two
 of them between nodes), loaded by its segment weights, point loads off the nodes with every
 component (one at a lateral offset, one above the neutral axis) and a uniform load over part
-of its length. PyNite's nodal answers are exact for Euler–Bernoulli members, so both models
-must agree to round-off; the tolerance is 1e-6 of each quantity's largest magnitude. The
-axis and sign mapping is in ``pynite_chassis.py``.
+of its length. PyNite's answers (at its nodes, and its member deflections between them) are
+exact for Euler–Bernoulli members, so both models must agree to round-off; the tolerance is
+1e-6 of each quantity's largest magnitude. The axis and sign mapping is in
+``pynite_chassis.py``.
 """
 
 from __future__ import annotations
@@ -63,23 +64,44 @@ def flatbed_like_chassis() -> BeamChassis:
                        mass=MASS_PER_LENGTH * lengths, neutral_axis_height=NEUTRAL_AXIS_HEIGHT)
 
 
-def test_chassis_on_four_elastic_supports_matches_pynite():
+@pytest.fixture(scope="module")
+def solved():
     chassis = flatbed_like_chassis()
     frame = build_pynite_chassis(chassis, LOADS, gravity=GRAVITY)
     frame.analyze()
-    reference = frame.deflections()
+    return chassis, frame
+
+
+def assert_close(name: str, got: np.ndarray, expected: np.ndarray, floor: float) -> None:
+    """``got`` within 1e-6 of the largest |expected|, which must exceed ``floor``."""
+    scale = np.max(np.abs(expected))
+    assert scale > floor, f"{name}: the case must load it noticeably, max = {scale:g}"
+    error = np.max(np.abs(got - expected)) / scale
+    assert error <= 1e-6, f"{name}: relative error {error:.2e} against PyNite"
+
+
+def test_nodes_match_pynite(solved):
+    chassis, frame = solved
     ours = chassis.solve(LOADS, gravity=GRAVITY, stations=frame.stations)
+    for name, expected in frame.deflections().items():
+        assert_close(name, getattr(ours, name), expected, 1e-4)
 
-    for name, expected in reference.items():
-        scale = np.max(np.abs(expected))
-        assert scale > 1e-4, f"{name}: the case must deform noticeably, max |{name}| = {scale}"
-        error = np.max(np.abs(getattr(ours, name) - expected)) / scale
-        assert error <= 1e-6, f"{name}: relative error {error:.2e} against PyNite"
 
-    expected = frame.reactions()
+def test_between_nodes_match_pynite(solved):
+    chassis, frame = solved
+    mids = 0.5 * (frame.stations[:-1] + frame.stations[1:])
+    load_ends = [x for load in LOADS for x in ((load.x,) if isinstance(load, PointLoad)
+                                               else (load.x_start, load.x_end))]
+    stations = np.concatenate((mids, load_ends))
+    ours = chassis.solve(LOADS, gravity=GRAVITY, stations=stations)
+    for name, expected in frame.deflections_between_nodes(stations).items():
+        assert_close(name, getattr(ours, name), expected, 1e-4)
+
+
+def test_support_reactions_match_pynite(solved):
+    chassis, frame = solved
+    ours = chassis.solve(LOADS, gravity=GRAVITY)
     got = np.array([[r.fz, r.fy, r.mx] for r in ours.support_reactions])
+    expected = frame.reactions()
     for column, name in enumerate(("fz", "fy", "mx")):
-        scale = np.max(np.abs(expected[:, column]))
-        assert scale > 100.0, f"reaction {name}: must be loaded, max = {scale}"
-        error = np.max(np.abs(got[:, column] - expected[:, column])) / scale
-        assert error <= 1e-6, f"reaction {name}: relative error {error:.2e} against PyNite"
+        assert_close(f"reaction {name}", got[:, column], expected[:, column], 100.0)
