@@ -16,8 +16,10 @@ import time
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 from truckdyn.chassis.beam import BeamChassis, BeamLoadCase, PointLoad, Support
+from truckdyn.core.beam import solve_supports
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "chassis"))
 from pynite_chassis import build_pynite_chassis
@@ -71,6 +73,26 @@ def median_call_us(call, batch_seconds: float = BATCH_SECONDS) -> float:
     return float(np.median(times)) * 1e6
 
 
+@njit(cache=True)
+def _solve_repeatedly(times: int, args) -> None:
+    for _ in range(times):
+        solve_supports(*args)
+
+
+def compiled_call_us(case: BeamLoadCase) -> float:
+    """µs per re-solve called from a compiled loop, as the simulation loop will call it
+    (no Python call or argument checking per solve): median of batches."""
+    args = case.kernel_args
+    _solve_repeatedly(1, args)
+    times = []
+    reps = max(10, int(2e5 / case.chassis.lengths.size))
+    for _ in range(BATCHES):
+        t0 = time.perf_counter()
+        _solve_repeatedly(reps, args)
+        times.append((time.perf_counter() - t0) / reps)
+    return float(np.median(times)) * 1e6
+
+
 def pynite_analyze_s(case: BeamLoadCase) -> float:
     """Seconds of PyNite's ``analyze()`` of the same structure and loads (the faster of two
     runs), after checking that its answer is ours."""
@@ -96,6 +118,7 @@ def run() -> dict[str, float]:
         case = chassis_of(n).load_case(LOADS, gravity=GRAVITY)
         cases[n] = case
         figures[f"beam_solve_us_n{n}"] = median_call_us(case.solve)
+        figures[f"beam_solve_compiled_us_n{n}"] = compiled_call_us(case)
     case = cases[1000]
     nodes = case.chassis.x_nodes
 
@@ -108,6 +131,6 @@ def run() -> dict[str, float]:
         pynite_analyze_s(case) * 1e6 / figures["beam_solve_us_n1000"]
     )
     figures["beam_solve_linearity_n10000_over_n1000"] = (
-        figures["beam_solve_us_n10000"] / figures["beam_solve_us_n1000"]
+        figures["beam_solve_compiled_us_n10000"] / figures["beam_solve_compiled_us_n1000"]
     )
     return figures

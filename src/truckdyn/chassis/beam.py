@@ -538,6 +538,13 @@ class BeamChassis:
         phi_eff = self._row_cos * out_t[rq, 1] + self._row_sin * out_v[rq, 2]
         return np.where(kind == 0, w, np.where(kind == 1, v, phi_eff))
 
+    def _resultant(self, totals: np.ndarray) -> tuple[float, float]:
+        """|ΣF| (N) and |ΣM| about the front end (N m) from the rear-end totals of a pass
+        (the shears are the force sums; M_front = V L − M(L) per bending plane)."""
+        Vv, Mv, Vl, Ml, T = totals
+        L = self.length
+        return math.hypot(Vv, Vl), math.sqrt(T**2 + (Mv - Vv * L) ** 2 + (Ml - Vl * L) ** 2)
+
     def _deform(self, layout: _Items, u: np.ndarray, queries: np.ndarray):
         nq = queries.size
         out_v = np.empty((nq, 4))
@@ -689,7 +696,7 @@ class BeamChassis:
             raise BeamInputError("deformation: was solved for another chassis")
         layout = self.items(loads, gravity, lateral_acceleration, segment_load, roll_feedback)
         problem = BeamLoadCase(self, layout, old.tol, old.max_newton, old.max_feedback)
-        problem.u = old.u.copy()
+        problem.u[:] = old.u
         problem.set_feedback_from(old)
         force, moment, mismatch = problem.residuals()
         return ResolveCheck(
@@ -899,19 +906,21 @@ class BeamLoadCase:
         # support compressions: Newton starts from the last solve's (warm start in time)
         self.delta = np.zeros(len(chassis._rows))
         self.iterations = {"newton": 0, "roll_feedback": 0}
-
-    def solve(self) -> None:
-        """Solve for the support reactions and rigid-motion constants (``self.u``)."""
-        c = self.chassis
-        lay = self.layout
-        status, newton, feedback = kernel.solve_supports(
+        c = chassis
+        lay = layout
+        #: the arguments of ``core.beam.solve_supports``, built once: a compiled loop (a
+        #: time simulation) calls the kernel with them directly
+        self.kernel_args = (
             c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
             c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
             *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
             c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
-            int(c._i_const[4]), float(self.tol), int(self.max_newton),
-            int(self.max_feedback), self.u,
+            int(c._i_const[4]), float(tol), int(max_newton), int(max_feedback), self.u,
         )
+
+    def solve(self) -> None:
+        """Solve for the support reactions and rigid-motion constants (``self.u``)."""
+        status, newton, feedback = kernel.solve_supports(*self.kernel_args)
         if status != kernel.OK:
             raise BeamSolveError(_STATUS_WORDS[status])
         self.iterations = {"newton": int(newton), "roll_feedback": int(feedback)}
@@ -927,12 +936,8 @@ class BeamLoadCase:
     def residuals(self) -> tuple[float, float, float]:
         """|ΣF| (N), |ΣM| about the front end (N m), worst support-law mismatch."""
         c = self.chassis
-        out_v, out_l, out_t, tot = c._deform(self.layout, self.u, c._sup_query)
-        Vv, Mv, Vl, Ml, T = tot
-        L = c.length
-        # rear-end moments to moments about the front end: M_front = M(L) − V L
-        force = math.hypot(Vv, Vl)
-        moment = math.sqrt(T**2 + (Mv - Vv * L) ** 2 + (Ml - Vl * L) ** 2)
+        out_v, out_l, out_t, totals = c._deform(self.layout, self.u, c._sup_query)
+        force, moment = c._resultant(totals)
         s = c._station_values(out_v, out_l, out_t)
         mismatch = 0.0
         for i, (k, d) in enumerate(c._rows):
@@ -954,12 +959,15 @@ class BeamLoadCase:
             raise BeamInputError("stations: expected finite numbers")
         if st.min() < 0.0 or st.max() > c.length:
             raise BeamInputError(f"stations: must lie on the chassis [0, {c.length:g}] m")
-        order = np.argsort(st, kind="stable")
-        out_v, out_l, out_t, _ = c._deform(self.layout, self.u, st[order])
-        inv = np.empty_like(order)
-        inv[order] = np.arange(order.size)
-        out_v, out_l, out_t = out_v[inv], out_l[inv], out_t[inv]
-        force, moment, _ = self.residuals()
+        if np.all(np.diff(st) >= 0.0):
+            out_v, out_l, out_t, totals = c._deform(self.layout, self.u, st)
+        else:
+            order = np.argsort(st, kind="stable")
+            out_v, out_l, out_t, totals = c._deform(self.layout, self.u, st[order])
+            inv = np.empty_like(order)
+            inv[order] = np.arange(order.size)
+            out_v, out_l, out_t = out_v[inv], out_l[inv], out_t[inv]
+        force, moment = c._resultant(totals)
         reactions = []
         for k, s in enumerate(c.supports):
             iz, iy, ir = c._u_index[k]
