@@ -5,13 +5,15 @@ piecewise EI/GJ, rigid supports at the suspension centres, loads and stations be
 nodes) and the identification must give the stiffness back. It never sees the solver: it
 works from the unit-load integrals, so agreement checks both.
 
-Noise bounds. The bending fit is linear, u = A⁺ y, in the compliances u = 1/EI_s, so a
-reading error ε (|ε_i| ≤ e) moves the compliances by A⁺ε, and |Δu_s| ≤ e Σ_i |A⁺_si| for any
-such noise — a worst case, not a statistic, so it holds for every seed and for the
-rounding of the shipped files alike. A is built here from the solver alone (by linearity,
-column s is the change of the readings per unit change of 1/EI_s), not from identify's
-integrals. Torsion is the same, with the torque's own rounding on top (a relative error η
-of T scales every compliance by 1/(1 + η)).
+Noise bounds. The fits are linear in the readings: the compliances u = 1/EI_s are u = G d
+for raw gauge readings d, so reading errors |ε_j| ≤ e move them by Gε, and
+|Δu_s| ≤ e Σ_j |G_sj| for any such noise — a worst case, not a statistic, so it holds for
+every seed and for the rounding of the shipped files alike. G is built here from the
+solver alone: A (readings relative to the support line per unit change of each 1/EI_s;
+exact by linearity) and the estimator identify states, generalised least squares with the
+support gauges' error shared by every relative reading. Torsion is the same with
+ordinary least squares, and the torque's rounding on top (a relative error η of T scales
+every compliance by 1/(1 + η)).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from scipy.linalg import block_diag
 
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support
 from truckdyn.chassis.identify import (
@@ -134,9 +137,25 @@ def table(sections, values):
     return [[float(a), float(v)] for a, v in zip(sections, values, strict=True)]
 
 
-def compliance_bound(A, error, n_free=0):
-    """Worst-case |Δ(1/stiffness)| per section for reading errors |ε_i| ≤ error."""
-    return error * np.abs(np.linalg.pinv(A)).sum(axis=1)[n_free:]
+def compliance_bound(G, error, n_free=0):
+    """Worst-case |Δ(1/stiffness)| per section for reading errors |ε_j| ≤ error, for the
+    linear estimator u = G d (offsets first)."""
+    return error * np.abs(G).sum(axis=1)[n_free:]
+
+
+def bending_estimator(A, stations, supports, n_cases):
+    """G: raw gauge readings (all stations, case after case) to compliances. Relative
+    readings are Q d; their covariance is ∝ Q Qᵀ = R Rᵀ; G = (R⁻¹A)⁺ R⁻¹ Q."""
+    x = np.asarray(stations, float)
+    off = ~np.isin(x, supports)
+    t = (x[off] - supports[0]) / (supports[1] - supports[0])
+    Q1 = np.zeros((off.sum(), x.size))
+    Q1[:, np.flatnonzero(off)] = np.eye(off.sum())
+    Q1[:, list(x).index(supports[0])] = -(1.0 - t)
+    Q1[:, list(x).index(supports[1])] = -t
+    Q = block_diag(*[Q1] * n_cases)
+    R = np.linalg.cholesky(Q @ Q.T)
+    return np.linalg.pinv(np.linalg.solve(R, A)) @ np.linalg.solve(R, Q)
 
 
 def rounded(values, step):
@@ -179,7 +198,7 @@ def test_bending_round_trip_noisy_within_the_worst_case_bound():
     e = 0.5 * GAUGE_STEP  # m: uniform noise of half a gauge digit
     readings = synthesise_bending(LENGTH, table(SECTIONS, EI_TRUE), SUPPORTS, LOADS, STATIONS)
     A = bending_sensitivity(LENGTH, EI_TRUE, SECTIONS, SUPPORTS, LOADS, STATIONS)
-    bound = compliance_bound(A, e)
+    bound = compliance_bound(bending_estimator(A, STATIONS, SUPPORTS, len(LOADS)), e)
     # the bound says something: below 5 % of each compliance
     assert np.all(bound * np.array(EI_TRUE) < 0.05)
     worst = 0.0
@@ -193,6 +212,25 @@ def test_bending_round_trip_noisy_within_the_worst_case_bound():
         assert np.all(np.isfinite(fit.relative_std_error))
     # the noise does move the answer (the check is not vacuous)
     assert worst > 0.05
+
+
+def test_bending_standard_error_matches_the_scatter():
+    """Gaussian noise of σ = 0.01 mm on every gauge, those over the suspension centres
+    too: over 400 seeded repeats the scatter of the identified EI matches the fit's own
+    standard error (its mean over the repeats) to ±20 %; the sampling error of a
+    400-sample standard deviation is ±3.5 % (1σ), so a right estimate passes with a wide
+    margin, while ignoring the shared support-gauge error was off by 48 % here."""
+    rng = np.random.default_rng(11)
+    readings = synthesise_bending(LENGTH, table(SECTIONS, EI_TRUE), SUPPORTS, LOADS, STATIONS)
+    rel, reported = [], []
+    for _ in range(400):
+        noisy = [r + rng.normal(0.0, GAUGE_STEP, r.size) for r in readings]
+        fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, noisy), SUPPORTS,
+                                       LENGTH, SECTIONS)
+        rel.append(fit.stiffness / EI_TRUE - 1.0)
+        reported.append(fit.relative_std_error)
+    ratio = np.std(rel, axis=0) / np.mean(reported, axis=0)
+    assert np.all((ratio > 0.8) & (ratio < 1.2)), ratio
 
 
 def test_sensitivity_from_solver_matches_identify_model():
@@ -269,6 +307,24 @@ def test_torsion_round_trip_exact(shim_at, shim_side):
     assert fit.identified_over == [(1.6, 3.0), (3.0, 6.5), (6.5, 9.23)]
 
 
+@pytest.mark.parametrize("shim_at", ["front", "rear"])
+@pytest.mark.parametrize("shim_side", ["left", "right"])
+def test_torsion_file_round_trip_every_shim_position(tmp_path, shim_at, shim_side):
+    dF, rolls, _ = synthesise_torsion(13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), shim_at,
+                                      shim_side, 0.08, 2.065, T_STATIONS)
+    data = {
+        "schema_version": 1, "test": "torsion", "chassis_length": 13.6,
+        "supports": [1.6, 9.23], "track": 2.065, "shim_at": shim_at, "shim_side": shim_side,
+        "shim_height": 0.08, "load_cell_change": float(dF),
+        "inclinometers": [{"x": x, "roll_deg": math.degrees(r)}
+                          for x, r in zip(T_STATIONS, rolls, strict=True)],
+        "sections": T_SECTIONS,
+    }
+    result = identify_file(write(tmp_path, data))
+    found = np.array([v for _, v in result["GJ_sections"]])
+    assert np.max(np.abs(found / GJ_TRUE - 1.0)) <= 1e-9
+
+
 def test_whole_chassis_gj_from_shim_and_load_cells():
     dF, _, _ = synthesise_torsion(13.6, 1.0e6, (1.6, 9.23), "rear", "left", 0.08, 2.065,
                                      [5.0])
@@ -287,7 +343,7 @@ def test_torsion_round_trip_noisy_within_the_worst_case_bound():
     _, rolls, T = synthesise_torsion(13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23),
                                         "rear", "left", 0.08, 2.065, T_STATIONS)
     A = torsion_sensitivity(13.6, GJ_TRUE, T_SECTIONS, (1.6, 9.23), T, T_STATIONS)
-    bound = compliance_bound(A, e, n_free=1)
+    bound = compliance_bound(np.linalg.pinv(A), e, n_free=1)
     assert np.all(bound * np.array(GJ_TRUE) < 0.06)
     worst = 0.0
     for _ in range(20):
@@ -333,7 +389,8 @@ def test_shipped_bending_test_identifies_flatbed_within_rounding():
     stations = [g.x for g in spec.load_cases[0].gauges]
     assert all([g.x for g in case.gauges] == stations for case in spec.load_cases)
     A = bending_sensitivity(length, true, sections, spec.supports, loads, stations)
-    bound = compliance_bound(A, 0.5 * GAUGE_STEP)
+    G = bending_estimator(A, stations, spec.supports, len(loads))
+    bound = compliance_bound(G, 0.5 * GAUGE_STEP)
     found = np.array([v for _, v in result["EI_vertical"]])
     assert np.all(np.abs(1 / found - 1 / true) <= bound * (1 + 1e-9))
     assert np.all(bound * true < 0.05)  # and that is close: within 5 %
@@ -365,7 +422,7 @@ def test_shipped_torsion_test_identifies_flatbed_within_rounding():
     _, _, T = synthesise_torsion(length, GJ, spec.supports, spec.shim_at, spec.shim_side,
                                     spec.shim_height, spec.track, stations)
     A = torsion_sensitivity(length, [GJ] * len(sections), sections, spec.supports, T, stations)
-    bound = compliance_bound(A, 0.5 * INCLINOMETER_STEP, n_free=1)
+    bound = compliance_bound(np.linalg.pinv(A), 0.5 * INCLINOMETER_STEP, n_free=1)
     found = np.array([v for _, v in result["GJ_sections"]])
     # found compliance · (1 + η) is the compliance from exact T: within the angle bound
     lo = (1 / GJ - bound) / (1 + eta)

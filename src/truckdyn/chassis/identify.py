@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.linalg import block_diag
 from scipy.optimize import lsq_linear
 
 SINGULAR_CONDITION = 1e10  # condition of the column-scaled fit beyond which it is singular
@@ -234,7 +235,7 @@ def single_station_ei(
     if len(load_case.loads) != 1 or not xa < load_case.loads[0].x < xb:
         return []
     (load,) = load_case.loads
-    stations, rel, _ = _relative_to_support_line(load_case, (xa, xb), "load_case")
+    stations, rel, _, _ = _relative_to_support_line(load_case, (xa, xb), "load_case")
     return [
         (float(x), ei_from_bending(load.fz, load.x, x, d, (xa, xb)))
         for x, d in zip(stations, rel, strict=True) if xa < x < xb
@@ -246,12 +247,16 @@ def single_station_ei(
 
 def _relative_to_support_line(
     case: BendingLoadCase, span: tuple[float, float], key: str
-) -> tuple[np.ndarray, np.ndarray, list[int]]:
+) -> tuple[np.ndarray, np.ndarray, list[int], np.ndarray]:
     """Stations, deflections relative to the line through the support readings (a support
-    without a gauge is taken as not moving) and the gauges' indices, supports excluded."""
+    without a gauge is taken as not moving), the gauges' indices (supports excluded) and
+    the covariance of the relative deflections over that of one gauge: every one of them
+    carries the error of the support gauges too, I + a aᵀ + b bᵀ with a, b the line's
+    weights of the front and rear support readings."""
     xa, xb = span
     tol = 1e-9 * max(abs(xa), abs(xb), xb - xa)
     base = [0.0, 0.0]
+    gauged = [False, False]
     seen: dict[float, int] = {}
     kept = []
     for j, g in enumerate(case.gauges):
@@ -264,27 +269,28 @@ def _relative_to_support_line(
         at = [k for k, xs in enumerate(span) if abs(x - xs) <= tol]
         if at:
             base[at[0]] = float(g.deflection)
+            gauged[at[0]] = True
         else:
             kept.append(j)
     x = np.array([case.gauges[j].x for j in kept], dtype=float)
     d = np.array([case.gauges[j].deflection for j in kept], dtype=float)
-    line = base[0] + (base[1] - base[0]) * (x - xa) / (xb - xa)
-    return x, d - line, kept
+    t = (x - xa) / (xb - xa)
+    line = base[0] * (1.0 - t) + base[1] * t
+    weights = np.stack((gauged[0] * (1.0 - t), gauged[1] * t))
+    return x, d - line, kept, np.eye(x.size) + weights.T @ weights
 
 
 def _sagging_moment(
     force_x: np.ndarray, force_z: np.ndarray, span: tuple[float, float], xi: np.ndarray
 ) -> np.ndarray:
     """Bending moment (N m, positive sagging: EI w'' = M) at ``xi`` of forces ``force_z``
-    (N, +z) at ``force_x`` on a beam simply supported at ``span``; exactly zero outside
-    the forces' and supports' extent."""
+    (N, +z) at ``force_x`` on a beam simply supported at ``span``."""
     xa, xb = span
     rb = -np.sum(force_z * (force_x - xa)) / (xb - xa)
     ra = -np.sum(force_z) - rb
     px = np.concatenate((force_x, [xa, xb]))
     pf = np.concatenate((force_z, [ra, rb]))
-    m = (np.maximum(xi[..., None] - px, 0.0) * pf).sum(axis=-1)
-    return np.where((xi >= px.min()) & (xi <= px.max()), m, 0.0)
+    return (np.maximum(xi[..., None] - px, 0.0) * pf).sum(axis=-1)
 
 
 def _fit_compliances(
@@ -295,10 +301,13 @@ def _fit_compliances(
     reading_keys: list[str],
     stiffness_name: str,
     readings_key: str,
+    covariance: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
     """Least squares ``A u ≈ y`` for u = (free offsets…, compliances…) with positive
-    compliances. Returns the compliances, their relative standard errors (NaN without
-    spare readings), the condition number of the column-scaled matrix, the residuals."""
+    compliances, generalised by the readings' relative ``covariance`` if given (else
+    independent readings of one accuracy). Returns the compliances, their relative
+    standard errors (NaN without spare readings), the condition number of the
+    column-scaled (whitened) matrix and the residuals y − A u."""
     n, p = A.shape
     S = p - n_free
     if n < p:
@@ -307,7 +316,12 @@ def _fit_compliances(
             + (f" and {n_free} offset(s)" if n_free else "")
             + f": need at least {p}; add readings or merge sections"
         )
-    scale = np.linalg.norm(A, axis=0)
+    if covariance is not None:
+        chol = np.linalg.cholesky(covariance)
+        A_w, y_w = np.linalg.solve(chol, A), np.linalg.solve(chol, y)
+    else:
+        chol, A_w, y_w = None, A, y
+    scale = np.linalg.norm(A_w, axis=0)
     for s in range(S):
         if scale[n_free + s] <= 1e-12 * scale.max():
             raise IdentificationError(
@@ -315,7 +329,7 @@ def _fit_compliances(
                 "(the test does not load it where the instruments see it): load it, add "
                 "instruments there or merge it with a neighbour"
             )
-    As = A / scale
+    As = A_w / scale
     sv = np.linalg.svd(As, compute_uv=False)
     condition = float(sv[0] / sv[-1]) if sv[-1] > 0.0 else math.inf
     if condition > SINGULAR_CONDITION:
@@ -324,7 +338,7 @@ def _fit_compliances(
             "cannot tell the sections apart; add instruments or load cases, or merge sections"
         )
     lower = np.concatenate((np.full(n_free, -np.inf), np.zeros(S)))
-    sol = lsq_linear(As, y, bounds=(lower, np.inf), method="bvls", tol=1e-14)
+    sol = lsq_linear(As, y_w, bounds=(lower, np.inf), method="bvls", tol=1e-14)
     u = sol.x / scale
     comp = u[n_free:]
     for s in range(S):
@@ -335,10 +349,11 @@ def _fit_compliances(
                 "(ISO z and roll, see the file's documentation) and stations"
             )
     residuals = y - A @ u
+    whitened = residuals if chol is None else np.linalg.solve(chol, residuals)
     dof = n - p
     rel_err = np.full(S, np.nan)
     if dof > 0:
-        sigma2 = float(residuals @ residuals) / dof
+        sigma2 = float(whitened @ whitened) / dof
         cov_scaled = np.linalg.inv(As.T @ As)
         std = np.sqrt(np.diag(cov_scaled) * sigma2) / scale
         rel_err = std[n_free:] / comp
@@ -372,7 +387,9 @@ def ei_sections_from_bending(
     δ_i = Σ_s (1/EI_s) ∫_s M(ξ) m_i(ξ) dξ, M the moment of the test loads and m_i that of a
     unit upward force at gauge i, each simply supported at the suspension centres. Both are
     piecewise linear between loads, supports, gauges and section ends, so Simpson's rule per
-    piece is exact. The compliances are fitted by bounded least squares (positive).
+    piece is exact. The compliances are fitted by bounded least squares (positive),
+    generalised for the error of the support gauges that all readings of a load case share
+    (every gauge taken as equally accurate).
     """
     length = _positive(chassis_length, "chassis_length", "m")
     span = _span(supports, length)
@@ -396,11 +413,10 @@ def ei_sections_from_bending(
         for j, g in enumerate(case.gauges):
             _on_chassis(g.x, f"{key}.gauges[{j}].x", length)
             _finite(g.deflection, f"{key}.gauges[{j}].deflection")
-        x, rel, kept = _relative_to_support_line(case, span, key)
-        cases.append((key, fx, fzs, x, rel, kept))
+        cases.append((key, fx, fzs, *_relative_to_support_line(case, span, key)))
 
     points = [0.0, length, *span, *starts]
-    for _, fx, _, x, _, _ in cases:
+    for _, fx, _, x, _, _, _ in cases:
         points.extend(fx)
         points.extend(x)
     pts = np.unique(points)
@@ -411,7 +427,7 @@ def ei_sections_from_bending(
     onehot = (section_of[:, None] == np.arange(S)).astype(float)  # (pieces, S)
 
     rows, y, keys, extents = [], [], [], []
-    for key, fx, fzs, x, rel, kept in cases:
+    for key, fx, fzs, x, rel, kept, _ in cases:
         M = _sagging_moment(fx, fzs, span, nodes)  # (3, pieces)
         lo_c, hi_c = min(fx.min(), span[0]), max(fx.max(), span[1])
         for xi, d, j in zip(x, rel, kept, strict=True):
@@ -433,8 +449,9 @@ def ei_sections_from_bending(
             extents.append((max(lo_c, min(xi, span[0])), min(hi_c, max(xi, span[1]))))
     A = np.array(rows).reshape(len(rows), S)
     names = [f"sections[{s}] ([{starts[s]:g}, {ends[s]:g}] m)" for s in range(S)]
+    covariance = block_diag(*(case[-1] for case in cases))
     comp, rel_err, condition, residuals = _fit_compliances(
-        A, np.array(y), 0, names, keys, "EI", "load_cases"
+        A, np.array(y), 0, names, keys, "EI", "load_cases", covariance
     )
     return SectionFit(
         starts, ends, 1.0 / comp, _identified_over(starts, ends, extents), rel_err,
