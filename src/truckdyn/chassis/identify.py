@@ -74,10 +74,12 @@ class SectionFit:
     Section s runs from ``x_from[s]`` to ``x_to[s]`` (m); ``stiffness[s]`` is its EI (N m²)
     or GJ (N m²/rad), identified from the part ``identified_over[s]`` (m) where the test
     loads it. ``relative_std_error[s]`` is the fit's standard error of the stiffness over
-    the stiffness (NaN when there are no more readings than unknowns). Residuals (reading
+    the stiffness, with the readings' accuracy estimated from the residuals (NaN when there
+    are no more readings than unknowns; rough with few spare ones). Residuals (reading
     minus model, m or rad) are per reading, named by ``reading_keys``; ``unknowns`` counts
     the fitted compliances and offsets; ``condition`` is the condition number of the
-    column-scaled least-squares matrix.
+    column-scaled (for bending, whitened) least-squares matrix: 1 for independent sections,
+    large when the readings can hardly tell them apart.
     """
 
     x_from: np.ndarray
@@ -438,11 +440,11 @@ def ei_sections_from_bending(
             if signs.size and np.all(signs == signs[0]) and d * signs[0] < 0.0:
                 up = signs[0] > 0
                 raise IdentificationError(
-                        f"{gkey}.deflection: {d:g} m relative to the support line, but these "
-                        f"loads move the chassis {'up' if up else 'down'} there for any "
-                        "positive EI (ISO: fz and deflection positive up, a sagging chassis "
-                        "reads negative); check the sign"
-                    )
+                    f"{gkey}.deflection: {d:g} m relative to the support line, but these "
+                    f"loads move the chassis {'up' if up else 'down'} there for any "
+                    "positive EI (ISO: fz and deflection positive up, a sagging chassis "
+                    "reads negative); check the sign"
+                )
             rows.append(row)
             y.append(d)
             keys.append(gkey)

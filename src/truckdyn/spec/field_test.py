@@ -258,6 +258,9 @@ def describe(result: dict[str, Any]) -> str:
             f"{fit['rms_residual']:.3g} {resid_unit} (largest {fit['max_residual']:.3g} at "
             f"{fit['max_residual_at']}), condition {fit['condition']:.3g}"
         )
+        if result.get("single_station"):
+            lines.append("one-station formula (one EI over the span): " + ", ".join(
+                f"{s['x']:g} m: {s['EI']:.4g}" for s in result["single_station"]))
         table = ", ".join(f"[{a:g}, {v:.4g}]" for a, v in result[key])
         lines.append(f"case-file value: {'GJ' if name == 'GJ' else 'EI_vertical'}: [{table}]")
     return "\n".join(lines)
