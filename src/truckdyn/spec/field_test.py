@@ -135,7 +135,7 @@ BENDING_FORMULA = (
 TORSION_FORMULA = (
     "T = dF * track, theta = shim_height / track, GJ = T L / theta over the span L between "
     "the supports; per section from the inclinometers, least squares for 1/GJ_s in "
-    "phi_i = phi_A + sum_s (T L_s,i / GJ_s) (GJ_s = T L_s / dtheta_s)"
+    "phi_i = phi_A +- sum_s T L_s,i / GJ_s (GJ_s = T L_s / dtheta_s)"
 )
 
 
