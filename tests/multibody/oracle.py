@@ -37,7 +37,7 @@ class PinTwin:
         q_map, v_map = [], []  # pin q/v index → ours (pin order)
 
         def placement(i: int) -> pin.SE3:
-            return pin.SE3(np.array(a.plac_R[i]), np.array(a.plac_t[i]))
+            return pin.SE3(np.array(a.plac_rot[i]), np.array(a.plac_t[i]))
 
         def visit(i: int) -> None:
             p = a.parent[i]
@@ -61,8 +61,10 @@ class PinTwin:
                         jm = pin.JointModelPrismaticUnaligned(np.array(a.axis[i]))
                     else:
                         jm = pin.JointModelComposite()
-                        first, second = {"bounce_roll": (pin.JointModelPZ, pin.JointModelRX),
-                                         "pitch_yaw": (pin.JointModelRY, pin.JointModelRZ)}[kind]
+                        first, second = {
+                            "bounce_roll": (pin.JointModelPZ, pin.JointModelRX),
+                            "pitch_yaw": (pin.JointModelRY, pin.JointModelRZ),
+                        }[kind]
                         jm.addJoint(first())
                         jm.addJoint(second())
                     q_map.extend(range(a.iq[i], a.iq[i + 1]))

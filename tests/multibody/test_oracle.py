@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from oracle import PinTwin
 
 from truckdyn.multibody import (
     aba,
@@ -15,7 +16,6 @@ from truckdyn.multibody import (
 )
 from truckdyn.multibody.examples import random_state, random_tree, tractor_semitrailer
 from truckdyn.multibody.joints import JOINT_KINDS
-from oracle import PinTwin
 
 pytestmark = pytest.mark.oracle
 RTOL = 1e-9
@@ -44,10 +44,19 @@ def compare(model, rng, n_states: int = 2) -> dict[str, float]:
         nle = pin.nonLinearEffects(tw.pm, tw.pd, qp, vp)
         note("bias", rel_err(bias_forces(model, q, v), tw.v_back(nle)))
         fe = tw.set_fext(q, fext)
-        note("rnea", rel_err(inverse_dynamics(model, q, v, a, fext),
-                             tw.v_back(pin.rnea(tw.pm, tw.pd, qp, vp, ap, fe))))
-        note("aba", rel_err(aba(model, q, v, tau, fext),
-                            tw.v_back(pin.aba(tw.pm, tw.pd, qp, vp, tw.v(tau), fe))))
+        note(
+            "rnea",
+            rel_err(
+                inverse_dynamics(model, q, v, a, fext),
+                tw.v_back(pin.rnea(tw.pm, tw.pd, qp, vp, ap, fe)),
+            ),
+        )
+        note(
+            "aba",
+            rel_err(
+                aba(model, q, v, tau, fext), tw.v_back(pin.aba(tw.pm, tw.pd, qp, vp, tw.v(tau), fe))
+            ),
+        )
         kin = forward_kinematics(model, q, v, a)
         pin.forwardKinematics(tw.pm, tw.pd, qp, vp, ap)
         for i in range(model.nb):
@@ -61,8 +70,7 @@ def compare(model, rng, n_states: int = 2) -> dict[str, float]:
             vj, aj = tw.pd.v[jid], tw.pd.a[jid]
             oMi = tw.pd.oMi[jid]
             v_loc = vj.linear + np.cross(vj.angular, local)
-            a_loc = (aj.linear + np.cross(aj.angular, local)
-                     + np.cross(vj.angular, v_loc))
+            a_loc = aj.linear + np.cross(aj.angular, local) + np.cross(vj.angular, v_loc)
             note("point position", rel_err(p, oMi.act(local)))
             note("point velocity", rel_err(vel, oMi.rotation @ v_loc))
             note("point acceleration", rel_err(acc, oMi.rotation @ a_loc))

@@ -35,9 +35,9 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         jt = m.jtype[i]
         ax, ay, az = m.axis[i, 0], m.axis[i, 1], m.axis[i, 2]
         RJ, tJ = joint_frame(jt, ax, ay, az, q, k)
-        Rpl = (m.plac_R[i, 0, 0], m.plac_R[i, 0, 1], m.plac_R[i, 0, 2],
-               m.plac_R[i, 1, 0], m.plac_R[i, 1, 1], m.plac_R[i, 1, 2],
-               m.plac_R[i, 2, 0], m.plac_R[i, 2, 1], m.plac_R[i, 2, 2])  # fmt: skip
+        Rpl = (m.plac_rot[i, 0, 0], m.plac_rot[i, 0, 1], m.plac_rot[i, 0, 2],
+               m.plac_rot[i, 1, 0], m.plac_rot[i, 1, 1], m.plac_rot[i, 1, 2],
+               m.plac_rot[i, 2, 0], m.plac_rot[i, 2, 1], m.plac_rot[i, 2, 2])  # fmt: skip
         if lam < 0:
             if i == 0:
                 t0 = mul33v(Rpl, tJ[0], tJ[1], tJ[2])
@@ -66,40 +66,89 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         d.r[i, 0], d.r[i, 1], d.r[i, 2] = rx, ry, rz
 
         # motion subspace (world axes, at the floating origin) and joint velocity vJ = S q̇
-        S = d.S[i]
+        S = d.S
         n = m.iv[i + 1] - j
         if jt == FREE:
             for c in range(3):
                 ex, ey, ez = R[c], R[3 + c], R[6 + c]
                 w = cross(rx, ry, rz, ex, ey, ez)
-                S[0, c], S[1, c], S[2, c], S[3, c], S[4, c], S[5, c] = ex, ey, ez, 0.0, 0.0, 0.0
-                S[0, 3 + c], S[1, 3 + c], S[2, 3 + c] = w[0], w[1], w[2]
-                S[3, 3 + c], S[4, 3 + c], S[5, 3 + c] = ex, ey, ez
+                S[i, 0, c], S[i, 1, c], S[i, 2, c], S[i, 3, c], S[i, 4, c], S[i, 5, c] = (
+                    ex,
+                    ey,
+                    ez,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+                S[i, 0, 3 + c], S[i, 1, 3 + c], S[i, 2, 3 + c] = w[0], w[1], w[2]
+                S[i, 3, 3 + c], S[i, 4, 3 + c], S[i, 5, 3 + c] = ex, ey, ez
         elif jt == REVOLUTE:
             e = mul33v(P, ax, ay, az)
             w = cross(rx, ry, rz, e[0], e[1], e[2])
-            S[0, 0], S[1, 0], S[2, 0], S[3, 0], S[4, 0], S[5, 0] = w[0], w[1], w[2], e[0], e[1], e[2]
+            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
+                w[0],
+                w[1],
+                w[2],
+                e[0],
+                e[1],
+                e[2],
+            )
         elif jt == PRISMATIC:
             e = mul33v(P, ax, ay, az)
-            S[0, 0], S[1, 0], S[2, 0], S[3, 0], S[4, 0], S[5, 0] = e[0], e[1], e[2], 0.0, 0.0, 0.0
+            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
+                e[0],
+                e[1],
+                e[2],
+                0.0,
+                0.0,
+                0.0,
+            )
         elif jt == BOUNCE_ROLL:
-            S[0, 0], S[1, 0], S[2, 0], S[3, 0], S[4, 0], S[5, 0] = P[2], P[5], P[8], 0.0, 0.0, 0.0
+            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
+                P[2],
+                P[5],
+                P[8],
+                0.0,
+                0.0,
+                0.0,
+            )
             w = cross(rx, ry, rz, P[0], P[3], P[6])
-            S[0, 1], S[1, 1], S[2, 1], S[3, 1], S[4, 1], S[5, 1] = w[0], w[1], w[2], P[0], P[3], P[6]
+            S[i, 0, 1], S[i, 1, 1], S[i, 2, 1], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1] = (
+                w[0],
+                w[1],
+                w[2],
+                P[0],
+                P[3],
+                P[6],
+            )
         elif jt == PITCH_YAW:
             w = cross(rx, ry, rz, P[1], P[4], P[7])
-            S[0, 0], S[1, 0], S[2, 0], S[3, 0], S[4, 0], S[5, 0] = w[0], w[1], w[2], P[1], P[4], P[7]
+            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
+                w[0],
+                w[1],
+                w[2],
+                P[1],
+                P[4],
+                P[7],
+            )
             w = cross(rx, ry, rz, R[2], R[5], R[8])
-            S[0, 1], S[1, 1], S[2, 1], S[3, 1], S[4, 1], S[5, 1] = w[0], w[1], w[2], R[2], R[5], R[8]
+            S[i, 0, 1], S[i, 1, 1], S[i, 2, 1], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1] = (
+                w[0],
+                w[1],
+                w[2],
+                R[2],
+                R[5],
+                R[8],
+            )
         vJ0 = vJ1 = vJ2 = vJ3 = vJ4 = vJ5 = 0.0
         for c in range(n):
             qd = v[j + c]
-            vJ0 += S[0, c] * qd
-            vJ1 += S[1, c] * qd
-            vJ2 += S[2, c] * qd
-            vJ3 += S[3, c] * qd
-            vJ4 += S[4, c] * qd
-            vJ5 += S[5, c] * qd
+            vJ0 += S[i, 0, c] * qd
+            vJ1 += S[i, 1, c] * qd
+            vJ2 += S[i, 2, c] * qd
+            vJ3 += S[i, 3, c] * qd
+            vJ4 += S[i, 4, c] * qd
+            vJ5 += S[i, 5, c] * qd
         v0, v1, v2 = vl0 + vJ0, vl1 + vJ1, vl2 + vJ2
         w0, w1, w2 = vl3 + vJ3, vl4 + vJ4, vl5 + vJ5
         d.vel[i, 0], d.vel[i, 1], d.vel[i, 2] = v0, v1, v2
@@ -112,9 +161,19 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         c3, c4, c5 = a3[0], a3[1], a3[2]
         if jt == BOUNCE_ROLL or jt == PITCH_YAW:
             q0, q1 = v[j], v[j + 1]
-            b1 = cross(S[3, 0], S[4, 0], S[5, 0], S[0, 1], S[1, 1], S[2, 1])
-            b2 = cross(S[0, 0], S[1, 0], S[2, 0], S[3, 1], S[4, 1], S[5, 1])
-            b3 = cross(S[3, 0], S[4, 0], S[5, 0], S[3, 1], S[4, 1], S[5, 1])
+            # bias of the intermediate frame (after the first axis): v_parent ×m s0 q̇0
+            f1 = cross(vl3, vl4, vl5, S[i, 0, 0], S[i, 1, 0], S[i, 2, 0])
+            f2 = cross(vl0, vl1, vl2, S[i, 3, 0], S[i, 4, 0], S[i, 5, 0])
+            f3 = cross(vl3, vl4, vl5, S[i, 3, 0], S[i, 4, 0], S[i, 5, 0])
+            d.cm[i, 0], d.cm[i, 1], d.cm[i, 2] = (
+                q0 * (f1[0] + f2[0]),
+                q0 * (f1[1] + f2[1]),
+                q0 * (f1[2] + f2[2]),
+            )
+            d.cm[i, 3], d.cm[i, 4], d.cm[i, 5] = q0 * f3[0], q0 * f3[1], q0 * f3[2]
+            b1 = cross(S[i, 3, 0], S[i, 4, 0], S[i, 5, 0], S[i, 0, 1], S[i, 1, 1], S[i, 2, 1])
+            b2 = cross(S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1])
+            b3 = cross(S[i, 3, 0], S[i, 4, 0], S[i, 5, 0], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1])
             qq = q0 * q1
             c0 += qq * (b1[0] + b2[0])
             c1 += qq * (b1[1] + b2[1])
@@ -135,25 +194,25 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         RI = mul33(R, Ib)
         Rt = (R[0], R[3], R[6], R[1], R[4], R[7], R[2], R[5], R[8])
         Ic = mul33(RI, Rt)
-        I = d.IA[i]
+        IA = d.IA
         c2sum = cx * cx + cy * cy + cz * cz
         mcx, mcy, mcz = M * cx, M * cy, M * cz
-        I[0, 0], I[0, 1], I[0, 2] = M, 0.0, 0.0
-        I[1, 0], I[1, 1], I[1, 2] = 0.0, M, 0.0
-        I[2, 0], I[2, 1], I[2, 2] = 0.0, 0.0, M
+        IA[i, 0, 0], IA[i, 0, 1], IA[i, 0, 2] = M, 0.0, 0.0
+        IA[i, 1, 0], IA[i, 1, 1], IA[i, 1, 2] = 0.0, M, 0.0
+        IA[i, 2, 0], IA[i, 2, 1], IA[i, 2, 2] = 0.0, 0.0, M
         # top right −m[c]×, bottom left m[c]×
-        I[0, 3], I[0, 4], I[0, 5] = 0.0, mcz, -mcy
-        I[1, 3], I[1, 4], I[1, 5] = -mcz, 0.0, mcx
-        I[2, 3], I[2, 4], I[2, 5] = mcy, -mcx, 0.0
-        I[3, 0], I[3, 1], I[3, 2] = 0.0, -mcz, mcy
-        I[4, 0], I[4, 1], I[4, 2] = mcz, 0.0, -mcx
-        I[5, 0], I[5, 1], I[5, 2] = -mcy, mcx, 0.0
-        I[3, 3] = Ic[0] + M * (c2sum - cx * cx)
-        I[3, 4] = I[4, 3] = Ic[1] - mcx * cy
-        I[3, 5] = I[5, 3] = Ic[2] - mcx * cz
-        I[4, 4] = Ic[4] + M * (c2sum - cy * cy)
-        I[4, 5] = I[5, 4] = Ic[5] - mcy * cz
-        I[5, 5] = Ic[8] + M * (c2sum - cz * cz)
+        IA[i, 0, 3], IA[i, 0, 4], IA[i, 0, 5] = 0.0, mcz, -mcy
+        IA[i, 1, 3], IA[i, 1, 4], IA[i, 1, 5] = -mcz, 0.0, mcx
+        IA[i, 2, 3], IA[i, 2, 4], IA[i, 2, 5] = mcy, -mcx, 0.0
+        IA[i, 3, 0], IA[i, 3, 1], IA[i, 3, 2] = 0.0, -mcz, mcy
+        IA[i, 4, 0], IA[i, 4, 1], IA[i, 4, 2] = mcz, 0.0, -mcx
+        IA[i, 5, 0], IA[i, 5, 1], IA[i, 5, 2] = -mcy, mcx, 0.0
+        IA[i, 3, 3] = Ic[0] + M * (c2sum - cx * cx)
+        IA[i, 3, 4] = IA[i, 4, 3] = Ic[1] - mcx * cy
+        IA[i, 3, 5] = IA[i, 5, 3] = Ic[2] - mcx * cz
+        IA[i, 4, 4] = Ic[4] + M * (c2sum - cy * cy)
+        IA[i, 4, 5] = IA[i, 5, 4] = Ic[5] - mcy * cz
+        IA[i, 5, 5] = Ic[8] + M * (c2sum - cz * cz)
         # momentum h = I v, bias pA = v ×* h
         wc = cross(w0, w1, w2, cx, cy, cz)
         h0, h1, h2 = M * (v0 + wc[0]), M * (v1 + wc[1]), M * (v2 + wc[2])
@@ -163,8 +222,8 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         f = cross(w0, w1, w2, h0, h1, h2)
         g = cross(w0, w1, w2, h3, h4, h5)
         e = cross(v0, v1, v2, h0, h1, h2)
-        d.pA[i, 0], d.pA[i, 1], d.pA[i, 2] = f[0], f[1], f[2]
-        d.pA[i, 3], d.pA[i, 4], d.pA[i, 5] = g[0] + e[0], g[1] + e[1], g[2] + e[2]
+        d.pa[i, 0], d.pa[i, 1], d.pa[i, 2] = f[0], f[1], f[2]
+        d.pa[i, 3], d.pa[i, 4], d.pa[i, 5] = g[0] + e[0], g[1] + e[1], g[2] + e[2]
 
 
 @njit(cache=True, inline="always")
@@ -176,130 +235,272 @@ def _wrench_at_origin(d: Data, fext: np.ndarray, i: int) -> tuple:
     return fx, fy, fz, fext[i, 3] + n[0], fext[i, 4] + n[1], fext[i, 5] + n[2]
 
 
-@njit(cache=True)
-def _spd_inverse(A: np.ndarray, n: int, out: np.ndarray) -> None:
-    """Inverse of the symmetric positive-definite leading n×n block of A (Cholesky); A is
-    overwritten by its factor."""
+@njit(cache=True, error_model="numpy")
+def _cholesky(A: np.ndarray, n: int) -> None:
+    """In place: the leading n×n block of the symmetric positive-definite A becomes its lower
+    Cholesky factor L (A = L Lᵀ)."""
     for c in range(n):
         s = A[c, c]
         for k in range(c):
             s -= A[c, k] * A[c, k]
         A[c, c] = np.sqrt(s)
+        inv = 1.0 / A[c, c]
         for r in range(c + 1, n):
             s = A[r, c]
             for k in range(c):
                 s -= A[r, k] * A[c, k]
-            A[r, c] = s / A[c, c]
-    for c in range(n):
-        for r in range(n):  # forward: L y = e_c
-            s = 1.0 if r == c else 0.0
-            for k in range(r):
-                s -= A[r, k] * out[k, c]
-            out[r, c] = s / A[r, r]
-        for r in range(n - 1, -1, -1):  # backward: Lᵀ x = y
-            s = out[r, c]
-            for k in range(r + 1, n):
-                s -= A[k, r] * out[k, c]
-            out[r, c] = s / A[r, r]
+            A[r, c] = s * inv
+
+
+@njit(cache=True, error_model="numpy")
+def _cholesky_solve(L: np.ndarray, n: int, x: np.ndarray) -> None:
+    """In place: x ← (L Lᵀ)⁻¹ x for a factor from :func:`_cholesky`."""
+    for r in range(n):
+        s = x[r]
+        for k in range(r):
+            s -= L[r, k] * x[k]
+        x[r] = s / L[r, r]
+    for r in range(n - 1, -1, -1):
+        s = x[r]
+        for k in range(r + 1, n):
+            s -= L[k, r] * x[k]
+        x[r] = s / L[r, r]
+
+
+@njit(cache=True, inline="always")
+def _axis_acc(
+    d: Data,
+    i: int,
+    k: int,
+    jq: int,
+    qdd: np.ndarray,
+    a0: float,
+    a1: float,
+    a2: float,
+    a3: float,
+    a4: float,
+    a5: float,
+) -> tuple:
+    """Pass 3 across axis k of body i: q̈ = u/D − (U/D)ᵀ a (into ``qdd[jq]``); returns a + s q̈."""
+    UD, S = d.UD, d.S
+    s = d.ud[i, k] - (UD[i, 0, k] * a0 + UD[i, 1, k] * a1 + UD[i, 2, k] * a2 + UD[i, 3, k] * a3
+                      + UD[i, 4, k] * a4 + UD[i, 5, k] * a5)  # fmt: skip
+    qdd[jq] = s
+    return (a0 + S[i, 0, k] * s, a1 + S[i, 1, k] * s, a2 + S[i, 2, k] * s, a3 + S[i, 3, k] * s,
+            a4 + S[i, 4, k] * s, a5 + S[i, 5, k] * s)  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _aba_step(
+    d: Data,
+    i: int,
+    k: int,
+    src: int,
+    dst: int,
+    tau_k: float,
+    c0: float,
+    c1: float,
+    c2: float,
+    c3: float,
+    c4: float,
+    c5: float,
+) -> None:
+    """One 1-DOF step of pass 2 (hand-fused; reads the upper triangle of ``IA[src]``): with
+    s = S[i][:, k], U = I s, D = sᵀ U, u = τ − sᵀ p (I, p of slot ``src``), stores U/D in
+    ``UD[i][:, k]`` and u/D in ``ud[i][k]``, and adds I − U Uᵀ/D (upper triangle) and
+    p + I c + U (u − Uᵀ c)/D to slot ``dst``."""
+    IA, pA, S = d.IA, d.pa, d.S
+    I00, I01, I02, I03, I04, I05 = (
+        IA[src, 0, 0],
+        IA[src, 0, 1],
+        IA[src, 0, 2],
+        IA[src, 0, 3],
+        IA[src, 0, 4],
+        IA[src, 0, 5],
+    )
+    I11, I12, I13, I14, I15, I22 = (
+        IA[src, 1, 1],
+        IA[src, 1, 2],
+        IA[src, 1, 3],
+        IA[src, 1, 4],
+        IA[src, 1, 5],
+        IA[src, 2, 2],
+    )
+    I23, I24, I25, I33, I34, I35 = (
+        IA[src, 2, 3],
+        IA[src, 2, 4],
+        IA[src, 2, 5],
+        IA[src, 3, 3],
+        IA[src, 3, 4],
+        IA[src, 3, 5],
+    )
+    I44, I45, I55 = IA[src, 4, 4], IA[src, 4, 5], IA[src, 5, 5]
+    s0, s1, s2 = S[i, 0, k], S[i, 1, k], S[i, 2, k]
+    s3, s4, s5 = S[i, 3, k], S[i, 4, k], S[i, 5, k]
+    p0, p1, p2 = pA[src, 0], pA[src, 1], pA[src, 2]
+    p3, p4, p5 = pA[src, 3], pA[src, 4], pA[src, 5]
+    U0 = I00 * s0 + I01 * s1 + I02 * s2 + I03 * s3 + I04 * s4 + I05 * s5
+    U1 = I01 * s0 + I11 * s1 + I12 * s2 + I13 * s3 + I14 * s4 + I15 * s5
+    U2 = I02 * s0 + I12 * s1 + I22 * s2 + I23 * s3 + I24 * s4 + I25 * s5
+    U3 = I03 * s0 + I13 * s1 + I23 * s2 + I33 * s3 + I34 * s4 + I35 * s5
+    U4 = I04 * s0 + I14 * s1 + I24 * s2 + I34 * s3 + I44 * s4 + I45 * s5
+    U5 = I05 * s0 + I15 * s1 + I25 * s2 + I35 * s3 + I45 * s4 + I55 * s5
+    Dinv = 1.0 / (U0 * s0 + U1 * s1 + U2 * s2 + U3 * s3 + U4 * s4 + U5 * s5)
+    u = tau_k - (s0 * p0 + s1 * p1 + s2 * p2 + s3 * p3 + s4 * p4 + s5 * p5)
+    d.ud[i, k] = Dinv * u
+    d.UD[i, 0, k], d.UD[i, 1, k], d.UD[i, 2, k] = U0 * Dinv, U1 * Dinv, U2 * Dinv
+    d.UD[i, 3, k], d.UD[i, 4, k], d.UD[i, 5, k] = U3 * Dinv, U4 * Dinv, U5 * Dinv
+    g = Dinv * (u - (U0 * c0 + U1 * c1 + U2 * c2 + U3 * c3 + U4 * c4 + U5 * c5))
+    pA[dst, 0] += p0 + U0 * g + I00 * c0 + I01 * c1 + I02 * c2 + I03 * c3 + I04 * c4 + I05 * c5
+    pA[dst, 1] += p1 + U1 * g + I01 * c0 + I11 * c1 + I12 * c2 + I13 * c3 + I14 * c4 + I15 * c5
+    pA[dst, 2] += p2 + U2 * g + I02 * c0 + I12 * c1 + I22 * c2 + I23 * c3 + I24 * c4 + I25 * c5
+    pA[dst, 3] += p3 + U3 * g + I03 * c0 + I13 * c1 + I23 * c2 + I33 * c3 + I34 * c4 + I35 * c5
+    pA[dst, 4] += p4 + U4 * g + I04 * c0 + I14 * c1 + I24 * c2 + I34 * c3 + I44 * c4 + I45 * c5
+    pA[dst, 5] += p5 + U5 * g + I05 * c0 + I15 * c1 + I25 * c2 + I35 * c3 + I45 * c4 + I55 * c5
+    V = U0 * Dinv
+    IA[dst, 0, 0] += I00 - V * U0
+    IA[dst, 0, 1] += I01 - V * U1
+    IA[dst, 0, 2] += I02 - V * U2
+    IA[dst, 0, 3] += I03 - V * U3
+    IA[dst, 0, 4] += I04 - V * U4
+    IA[dst, 0, 5] += I05 - V * U5
+    V = U1 * Dinv
+    IA[dst, 1, 1] += I11 - V * U1
+    IA[dst, 1, 2] += I12 - V * U2
+    IA[dst, 1, 3] += I13 - V * U3
+    IA[dst, 1, 4] += I14 - V * U4
+    IA[dst, 1, 5] += I15 - V * U5
+    V = U2 * Dinv
+    IA[dst, 2, 2] += I22 - V * U2
+    IA[dst, 2, 3] += I23 - V * U3
+    IA[dst, 2, 4] += I24 - V * U4
+    IA[dst, 2, 5] += I25 - V * U5
+    V = U3 * Dinv
+    IA[dst, 3, 3] += I33 - V * U3
+    IA[dst, 3, 4] += I34 - V * U4
+    IA[dst, 3, 5] += I35 - V * U5
+    V = U4 * Dinv
+    IA[dst, 4, 4] += I44 - V * U4
+    IA[dst, 4, 5] += I45 - V * U5
+    V = U5 * Dinv
+    IA[dst, 5, 5] += I55 - V * U5
 
 
 @njit(cache=True, error_model="numpy")
 def aba_passes(m: ModelArrays, d: Data, tau: np.ndarray, fext: np.ndarray, qdd: np.ndarray) -> None:
     """Passes 2 and 3 of the articulated-body algorithm after :func:`kinematics`: joint
-    accelerations ``qdd`` for generalised forces ``tau`` and external wrenches ``fext``."""
+    accelerations ``qdd`` for generalised forces ``tau`` and external wrenches ``fext``.
+
+    Articulated inertias are kept in their upper triangle; slot nb of ``IA``/``pA`` holds the
+    massless intermediate frame of a two-axis joint (two 1-DOF steps, bias ``cm`` before the
+    second axis), slot nb + 1 receives what roots pass to the world. A free joint (S invertible)
+    passes on Ia = 0 and pa = S⁻ᵀ τ; its body's acceleration is I⁻¹ (pa − p). Written without
+    array views: each view costs reference counting.
+    """
     nb = m.parent.shape[0]
-    W, Dm, Di, u6 = d.W, d.Dm, d.Di, d.u6
+    IA, pA, R, ud = d.IA, d.pa, d.R, d.ud
     for i in range(nb - 1, -1, -1):
         lam = m.parent[i]
+        dst = lam if lam >= 0 else nb + 1
         j = m.iv[i]
         n = m.iv[i + 1] - j
-        I = d.IA[i]
-        p = d.pA[i]
         fw = _wrench_at_origin(d, fext, i)
         for a in range(6):
-            p[a] -= fw[a]
-        if n > 0:
-            S, UD, ud, cb = d.S[i], d.UD[i], d.ud[i], d.cb[i]
-            for c in range(n):  # U = I S
-                for a in range(6):
-                    s = 0.0
-                    for b in range(6):
-                        s += I[a, b] * S[b, c]
-                    W[a, c] = s
-            for r in range(n):  # D = Sᵀ U, u = τ − Sᵀ p
-                s = tau[j + r]
-                for a in range(6):
-                    s -= S[a, r] * p[a]
-                ud[r] = s
-                for c in range(r, n):
-                    s = 0.0
-                    for a in range(6):
-                        s += S[a, r] * W[a, c]
-                    Dm[r, c] = Dm[c, r] = s
-            if n == 1:
-                Di[0, 0] = 1.0 / Dm[0, 0]
-            else:
-                _spd_inverse(Dm, n, Di)
-            for a in range(6):  # UD = U D⁻¹
-                for c in range(n):
-                    s = 0.0
-                    for r in range(n):
-                        s += W[a, r] * Di[r, c]
-                    UD[a, c] = s
-            for r in range(n):  # u → D⁻¹ u
-                u6[r] = ud[r]
-            for r in range(n):
-                s = 0.0
-                for c in range(n):
-                    s += Di[r, c] * u6[c]
-                ud[r] = s
-            # Ia = I − U D⁻¹ Uᵀ; pa = p + Ia c + U D⁻¹ u
+            pA[i, a] -= fw[a]
+        if m.jtype[i] == FREE:
+            # joint wrench in world axes at the floating origin: S⁻ᵀ τ
+            F0 = R[i, 0, 0] * tau[j] + R[i, 0, 1] * tau[j + 1] + R[i, 0, 2] * tau[j + 2]
+            F1 = R[i, 1, 0] * tau[j] + R[i, 1, 1] * tau[j + 1] + R[i, 1, 2] * tau[j + 2]
+            F2 = R[i, 2, 0] * tau[j] + R[i, 2, 1] * tau[j + 1] + R[i, 2, 2] * tau[j + 2]
+            n0 = R[i, 0, 0] * tau[j + 3] + R[i, 0, 1] * tau[j + 4] + R[i, 0, 2] * tau[j + 5]
+            n1 = R[i, 1, 0] * tau[j + 3] + R[i, 1, 1] * tau[j + 4] + R[i, 1, 2] * tau[j + 5]
+            n2 = R[i, 2, 0] * tau[j + 3] + R[i, 2, 1] * tau[j + 4] + R[i, 2, 2] * tau[j + 5]
+            rf = cross(d.r[i, 0], d.r[i, 1], d.r[i, 2], F0, F1, F2)
+            n0, n1, n2 = n0 + rf[0], n1 + rf[1], n2 + rf[2]
+            pA[dst, 0] += F0
+            pA[dst, 1] += F1
+            pA[dst, 2] += F2
+            pA[dst, 3] += n0
+            pA[dst, 4] += n1
+            pA[dst, 5] += n2
+            ud[i, 0], ud[i, 1], ud[i, 2] = F0 - pA[i, 0], F1 - pA[i, 1], F2 - pA[i, 2]
+            ud[i, 3], ud[i, 4], ud[i, 5] = n0 - pA[i, 3], n1 - pA[i, 4], n2 - pA[i, 5]
+            L, x = d.W, d.u6  # body acceleration I⁻¹ (S⁻ᵀ τ − p), used in pass 3
             for a in range(6):
+                x[a] = ud[i, a]
                 for b in range(a, 6):
-                    s = I[a, b]
-                    for c in range(n):
-                        s -= UD[a, c] * W[b, c]
-                    I[a, b] = I[b, a] = s
+                    L[b, a] = IA[i, a, b]
+            _cholesky(L, 6)
+            _cholesky_solve(L, 6, x)
             for a in range(6):
-                s = p[a]
-                for b in range(6):
-                    s += I[a, b] * cb[b]
-                for c in range(n):
-                    s += W[a, c] * ud[c]
-                p[a] = s
-        if lam >= 0:
+                ud[i, a] = x[a]
+        elif n == 1:
+            _aba_step(d, i, 0, i, dst, tau[j], d.cb[i, 0], d.cb[i, 1], d.cb[i, 2], d.cb[i, 3],
+                      d.cb[i, 4], d.cb[i, 5])  # fmt: skip
+        elif n == 2:  # second axis into the massless intermediate frame (slot nb), then the first
             for a in range(6):
+                pA[nb, a] = 0.0
                 for b in range(6):
-                    d.IA[lam, a, b] += I[a, b]
-                d.pA[lam, a] += p[a]
+                    IA[nb, a, b] = 0.0
+            cm, cb = d.cm, d.cb
+            _aba_step(d, i, 1, i, nb, tau[j + 1], cb[i, 0] - cm[i, 0], cb[i, 1] - cm[i, 1],
+                      cb[i, 2] - cm[i, 2], cb[i, 3] - cm[i, 3], cb[i, 4] - cm[i, 4],
+                      cb[i, 5] - cm[i, 5])  # fmt: skip
+            _aba_step(d, i, 0, nb, dst, tau[j], cm[i, 0], cm[i, 1], cm[i, 2], cm[i, 3], cm[i, 4],
+                      cm[i, 5])  # fmt: skip
+        else:  # fixed
+            for a in range(6):
+                pA[dst, a] += pA[i, a]
+                for b in range(a, 6):
+                    IA[dst, a, b] += IA[i, a, b]
     g0, g1, g2 = m.gravity[0], m.gravity[1], m.gravity[2]
+    acc, cb, cm = d.acc, d.cb, d.cm
     for i in range(nb):
         lam = m.parent[i]
         j = m.iv[i]
         n = m.iv[i + 1] - j
-        A = d.acc[i]
         if lam < 0:
-            for a in range(6):
-                A[a] = d.cb[i, a]
-            A[0] -= g0
-            A[1] -= g1
-            A[2] -= g2
+            a0, a1, a2, a3, a4, a5 = -g0, -g1, -g2, 0.0, 0.0, 0.0
         else:
+            a0, a1, a2 = acc[lam, 0], acc[lam, 1], acc[lam, 2]
+            a3, a4, a5 = acc[lam, 3], acc[lam, 4], acc[lam, 5]
+        if m.jtype[i] == FREE:  # q̈ = S⁻¹ (a_i − a_parent − c), a_i from pass 2
+            e0, e1, e2 = (
+                ud[i, 0] - a0 - cb[i, 0],
+                ud[i, 1] - a1 - cb[i, 1],
+                ud[i, 2] - a2 - cb[i, 2],
+            )
+            e3, e4, e5 = (
+                ud[i, 3] - a3 - cb[i, 3],
+                ud[i, 4] - a4 - cb[i, 4],
+                ud[i, 5] - a5 - cb[i, 5],
+            )
+            wr = cross(e3, e4, e5, d.r[i, 0], d.r[i, 1], d.r[i, 2])
+            e0, e1, e2 = e0 + wr[0], e1 + wr[1], e2 + wr[2]
+            for c in range(3):
+                qdd[j + c] = R[i, 0, c] * e0 + R[i, 1, c] * e1 + R[i, 2, c] * e2
+                qdd[j + 3 + c] = R[i, 0, c] * e3 + R[i, 1, c] * e4 + R[i, 2, c] * e5
             for a in range(6):
-                A[a] = d.acc[lam, a] + d.cb[i, a]
-        S, UD = d.S[i], d.UD[i]
-        for c in range(n):
-            s = d.ud[i, c]
-            for a in range(6):
-                s -= UD[a, c] * A[a]
-            qdd[j + c] = s
-        for c in range(n):
-            for a in range(6):
-                A[a] += S[a, c] * qdd[j + c]
+                acc[i, a] = ud[i, a]
+            continue
+        if n == 2:
+            a0, a1, a2 = a0 + cm[i, 0], a1 + cm[i, 1], a2 + cm[i, 2]
+            a3, a4, a5 = a3 + cm[i, 3], a4 + cm[i, 4], a5 + cm[i, 5]
+            a0, a1, a2, a3, a4, a5 = _axis_acc(d, i, 0, j, qdd, a0, a1, a2, a3, a4, a5)
+            a0, a1, a2 = a0 - cm[i, 0], a1 - cm[i, 1], a2 - cm[i, 2]
+            a3, a4, a5 = a3 - cm[i, 3], a4 - cm[i, 4], a5 - cm[i, 5]
+        a0, a1, a2 = a0 + cb[i, 0], a1 + cb[i, 1], a2 + cb[i, 2]
+        a3, a4, a5 = a3 + cb[i, 3], a4 + cb[i, 4], a5 + cb[i, 5]
+        if n >= 1:
+            a0, a1, a2, a3, a4, a5 = _axis_acc(d, i, n - 1, j + n - 1, qdd, a0, a1, a2, a3, a4, a5)
+        acc[i, 0], acc[i, 1], acc[i, 2] = a0, a1, a2
+        acc[i, 3], acc[i, 4], acc[i, 5] = a3, a4, a5
 
 
 @njit(cache=True, error_model="numpy")
-def rnea_passes(m: ModelArrays, d: Data, qdd: np.ndarray, fext: np.ndarray, tau: np.ndarray) -> None:
+def rnea_passes(
+    m: ModelArrays, d: Data, qdd: np.ndarray, fext: np.ndarray, tau: np.ndarray
+) -> None:
     """Recursive Newton–Euler after :func:`kinematics`: the generalised forces ``tau`` that give
     accelerations ``qdd`` under gravity and external wrenches ``fext``. Leaves the spatial
     accelerations (gravity included as a fictitious upward acceleration) in ``acc``."""
@@ -321,23 +522,23 @@ def rnea_passes(m: ModelArrays, d: Data, qdd: np.ndarray, fext: np.ndarray, tau:
             for a in range(6):
                 A[a] += d.S[i, a, c] * qdd[j + c]
         fw = _wrench_at_origin(d, fext, i)
-        I = d.IA[i]
+        Ii = d.IA[i]
         for a in range(6):
-            s = d.pA[i, a] - fw[a]
+            s = d.pa[i, a] - fw[a]
             for b in range(6):
-                s += I[a, b] * A[b]
-            d.pA[i, a] = s
+                s += Ii[a, b] * A[b]
+            d.pa[i, a] = s
     for i in range(nb - 1, -1, -1):
         lam = m.parent[i]
         j = m.iv[i]
         for c in range(m.iv[i + 1] - j):
             s = 0.0
             for a in range(6):
-                s += d.S[i, a, c] * d.pA[i, a]
+                s += d.S[i, a, c] * d.pa[i, a]
             tau[j + c] = s
         if lam >= 0:
             for a in range(6):
-                d.pA[lam, a] += d.pA[i, a]
+                d.pa[lam, a] += d.pa[i, a]
 
 
 @njit(cache=True, error_model="numpy")
@@ -448,8 +649,10 @@ def element_forces(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: n
 
 
 @njit(cache=True, error_model="numpy")
-def forward_dynamics_kernel(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray,
-                            tau: np.ndarray, fext: np.ndarray, qdd: np.ndarray) -> None:  # fmt: skip
+def forward_dynamics_kernel(
+    m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: np.ndarray, fext: np.ndarray,
+    qdd: np.ndarray
+) -> None:  # fmt: skip
     """Joint accelerations ``qdd`` under gravity, the model's force elements, generalised forces
     ``tau`` and external wrenches ``fext`` (no allocation)."""
     kinematics(m, d, q, v)
@@ -590,8 +793,10 @@ def aba(model: Model, q: object, v: object, tau: object | None = None,
     return qdd
 
 
-def forward_dynamics(model: Model, q: object, v: object, tau: object | None = None,
-                     fext: object | None = None, data: Data | None = None) -> np.ndarray:  # fmt: skip
+def forward_dynamics(
+    model: Model, q: object, v: object, tau: object | None = None, fext: object | None = None,
+    data: Data | None = None,
+) -> np.ndarray:
     """Joint accelerations under gravity, the model's force elements (joint springs/dampers,
     bushings), generalised forces ``tau`` and external wrenches ``fext``."""
     qa, va = model.check_q(q), model.check_v(v)

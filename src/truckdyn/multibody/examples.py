@@ -41,49 +41,150 @@ def tractor_semitrailer(springs: bool = True) -> Model:
         return {"stiffness": k, "damping": c} if springs else {}
 
     root6 = {"stiffness": [4e6, 4e6, 4e6, 6e6, 6e7, 6e7], "damping": [4e4] * 3 + [6e4] * 3}
-    b.add_body("tractor_front", "world", "free", mass=3500.0, com=(0.0, 0.0, 0.05),
-               inertia=_box(3500.0, 3.0, 1.0, 0.4), translation=(0.0, 0.0, 1.0),
-               q_rest=(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0), **(root6 if springs else {}))
-    b.add_body("tractor_rear", "tractor_front", "revolute", axis=(1.0, 0.0, 0.0), mass=2500.0,
-               com=(-1.5, 0.0, 0.05), inertia=_box(2500.0, 3.0, 1.0, 0.4),
-               translation=(-1.5, 0.0, 0.0), **sd(2.0e6, 2.0e4))
+    b.add_body(
+        "tractor_front",
+        "world",
+        "free",
+        mass=3500.0,
+        com=(0.0, 0.0, 0.05),
+        inertia=_box(3500.0, 3.0, 1.0, 0.4),
+        translation=(0.0, 0.0, 1.0),
+        q_rest=(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0),
+        **(root6 if springs else {}),
+    )
+    b.add_body(
+        "tractor_rear",
+        "tractor_front",
+        "revolute",
+        axis=(1.0, 0.0, 0.0),
+        mass=2500.0,
+        com=(-1.5, 0.0, 0.05),
+        inertia=_box(2500.0, 3.0, 1.0, 0.4),
+        translation=(-1.5, 0.0, 0.0),
+        **sd(2.0e6, 2.0e4),
+    )
     mount6 = {"stiffness": [2e5, 2e5, 4e5, 3e5, 3e5, 2e5], "damping": [4e3] * 3 + [3e3] * 3}
-    b.add_body("cabin", "tractor_front", "free", mass=1400.0, com=(0.0, 0.0, 0.8),
-               inertia=_box(1400.0, 2.0, 2.4, 2.2), translation=(0.9, 0.0, 0.5),
-               q_rest=(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0), **(mount6 if springs else {}))
-    b.add_body("engine", "tractor_front", "free", mass=1200.0, com=(0.0, 0.0, 0.0),
-               inertia=_box(1200.0, 1.6, 0.9, 1.0), translation=(0.3, 0.0, -0.1),
-               **(mount6 if springs else {}))
+    b.add_body(
+        "cabin",
+        "tractor_front",
+        "free",
+        mass=1400.0,
+        com=(0.0, 0.0, 0.8),
+        inertia=_box(1400.0, 2.0, 2.4, 2.2),
+        translation=(0.9, 0.0, 0.5),
+        q_rest=(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0),
+        **(mount6 if springs else {}),
+    )
+    b.add_body(
+        "engine",
+        "tractor_front",
+        "free",
+        mass=1200.0,
+        com=(0.0, 0.0, 0.0),
+        inertia=_box(1200.0, 1.6, 0.9, 1.0),
+        translation=(0.3, 0.0, -0.1),
+        **(mount6 if springs else {}),
+    )
     axle = {"mass": 900.0, "inertia": _box(900.0, 0.3, 2.0, 0.3)}
-    b.add_body("steer_axle", "tractor_front", "bounce_roll", translation=(1.0, 0.0, -0.5),
-               **axle, **sd(6e5, 2e4))
-    b.add_body("drive_axle", "tractor_rear", "bounce_roll", translation=(-1.5, 0.0, -0.5),
-               **axle, **sd(8e5, 3e4))
-    b.add_body("coupler", "tractor_rear", "pitch_yaw", mass=150.0, inertia=_box(150.0, 1.2, 1.2, 0.2),
-               translation=(-1.0, 0.0, 0.3), **sd(5e4, 2e3))
-    b.add_body("trailer_front", "coupler", "revolute", axis=(1.0, 0.0, 0.0), mass=4000.0,
-               com=(-2.5, 0.0, 0.3), inertia=_box(4000.0, 5.0, 2.5, 0.6), translation=(0.0, 0.0, 0.1),
-               **sd(3e6, 3e4))
-    b.add_body("trailer_mid", "trailer_front", "revolute", axis=(1.0, 0.0, 0.0), mass=3500.0,
-               com=(-2.0, 0.0, 0.3), inertia=_box(3500.0, 4.0, 2.5, 0.6), translation=(-5.0, 0.0, 0.0),
-               **sd(2.5e6, 2.5e4))
-    b.add_body("trailer_rear", "trailer_mid", "revolute", axis=(1.0, 0.0, 0.0), mass=3000.0,
-               com=(-2.0, 0.0, 0.3), inertia=_box(3000.0, 4.0, 2.5, 0.6), translation=(-4.0, 0.0, 0.0),
-               **sd(2.5e6, 2.5e4))
-    b.add_body("payload_front", "trailer_front", "fixed", mass=6000.0,
-               inertia=_box(6000.0, 2.0, 2.4, 1.5), translation=(-3.0, 0.0, 1.2))
-    b.add_body("payload_rear", "trailer_rear", "fixed", mass=5000.0,
-               inertia=_box(5000.0, 2.0, 2.4, 1.5), translation=(-2.0, 0.0, 1.2))
+    b.add_body(
+        "steer_axle",
+        "tractor_front",
+        "bounce_roll",
+        translation=(1.0, 0.0, -0.5),
+        **axle,
+        **sd(6e5, 2e4),
+    )
+    b.add_body(
+        "drive_axle",
+        "tractor_rear",
+        "bounce_roll",
+        translation=(-1.5, 0.0, -0.5),
+        **axle,
+        **sd(8e5, 3e4),
+    )
+    b.add_body(
+        "coupler",
+        "tractor_rear",
+        "pitch_yaw",
+        mass=150.0,
+        inertia=_box(150.0, 1.2, 1.2, 0.2),
+        translation=(-1.0, 0.0, 0.3),
+        **sd(5e4, 2e3),
+    )
+    b.add_body(
+        "trailer_front",
+        "coupler",
+        "revolute",
+        axis=(1.0, 0.0, 0.0),
+        mass=4000.0,
+        com=(-2.5, 0.0, 0.3),
+        inertia=_box(4000.0, 5.0, 2.5, 0.6),
+        translation=(0.0, 0.0, 0.1),
+        **sd(3e6, 3e4),
+    )
+    b.add_body(
+        "trailer_mid",
+        "trailer_front",
+        "revolute",
+        axis=(1.0, 0.0, 0.0),
+        mass=3500.0,
+        com=(-2.0, 0.0, 0.3),
+        inertia=_box(3500.0, 4.0, 2.5, 0.6),
+        translation=(-5.0, 0.0, 0.0),
+        **sd(2.5e6, 2.5e4),
+    )
+    b.add_body(
+        "trailer_rear",
+        "trailer_mid",
+        "revolute",
+        axis=(1.0, 0.0, 0.0),
+        mass=3000.0,
+        com=(-2.0, 0.0, 0.3),
+        inertia=_box(3000.0, 4.0, 2.5, 0.6),
+        translation=(-4.0, 0.0, 0.0),
+        **sd(2.5e6, 2.5e4),
+    )
+    b.add_body(
+        "payload_front",
+        "trailer_front",
+        "fixed",
+        mass=6000.0,
+        inertia=_box(6000.0, 2.0, 2.4, 1.5),
+        translation=(-3.0, 0.0, 1.2),
+    )
+    b.add_body(
+        "payload_rear",
+        "trailer_rear",
+        "fixed",
+        mass=5000.0,
+        inertia=_box(5000.0, 2.0, 2.4, 1.5),
+        translation=(-2.0, 0.0, 1.2),
+    )
     for n, x in (("trailer_axle_1", -0.2), ("trailer_axle_2", -1.5), ("trailer_axle_3", -2.8)):
-        b.add_body(n, "trailer_rear", "bounce_roll", translation=(x, 0.0, -0.6),
-                   mass=700.0, inertia=_box(700.0, 0.3, 2.0, 0.3), **sd(5e5, 2e4))
+        b.add_body(
+            n,
+            "trailer_rear",
+            "bounce_roll",
+            translation=(x, 0.0, -0.6),
+            mass=700.0,
+            inertia=_box(700.0, 0.3, 2.0, 0.3),
+            **sd(5e5, 2e4),
+        )
     wheels = [("steer_axle", "steer", 60.0), ("drive_axle", "drive", 120.0)] + [
         (f"trailer_axle_{k}", f"trailer_{k}", 60.0) for k in (1, 2, 3)
     ]
     for parent, tag, mass in wheels:
         for side, y in (("left", 0.95), ("right", -0.95)):
-            b.add_body(f"wheel_{tag}_{side}", parent, "revolute", axis=(0.0, 1.0, 0.0), mass=mass,
-                       inertia=_wheel(mass, 0.5, 0.3), translation=(0.0, y, 0.0), **sd(0.0, 5.0))
+            b.add_body(
+                f"wheel_{tag}_{side}",
+                parent,
+                "revolute",
+                axis=(0.0, 1.0, 0.0),
+                mass=mass,
+                inertia=_wheel(mass, 0.5, 0.3),
+                translation=(0.0, y, 0.0),
+                **sd(0.0, 5.0),
+            )
     return b.build()
 
 

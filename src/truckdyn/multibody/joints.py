@@ -4,21 +4,21 @@ A joint connects a body to its parent. Its frame starts at the *placement* (a fi
 parent body's frame) and moves by the joint's own motion; the child body's frame is the joint's
 moving frame. Coordinates (q) and velocities (v) per type:
 
-==============  ===  ===  ===========================================================================
-type            nq   nv   meaning
-==============  ===  ===  ===========================================================================
-``free``        7    6    q = position of the child origin in the placement frame [m], then the unit
-                          quaternion (w, x, y, z) child → placement; v = linear velocity of the child
-                          origin relative to the parent [m/s], then angular velocity [rad/s], both in
-                          child axes (the convention of vehicle dynamics: u, v, w, p, q, r)
-``revolute``    1    1    rotation [rad] about a unit ``axis`` of the placement frame
-``prismatic``   1    1    translation [m] along a unit ``axis`` of the placement frame
-``fixed``       0    0    rigid attachment
-``bounce_roll`` 2    2    translation z [m] along placement z, then rotation φ [rad] about the
-                          translated x axis (a beam axle: bounce and roll)
-``pitch_yaw``   2    2    rotation θ [rad] about placement y, then ψ [rad] about the rotated z axis
-                          (a fifth wheel: pitch of the plate, articulation about the kingpin)
-==============  ===  ===  ===========================================================================
+=============  ==  ==  ==========================================================================
+type           nq  nv  meaning
+=============  ==  ==  ==========================================================================
+``free``       7   6   q = position of the child origin in the placement frame [m], then the
+                       unit quaternion (w, x, y, z) child → placement; v = linear velocity of
+                       the child origin relative to the parent [m/s], then angular velocity
+                       [rad/s], both in child axes (vehicle dynamics' u, v, w, p, q, r)
+``revolute``   1   1   rotation [rad] about a unit ``axis`` of the placement frame
+``prismatic``  1   1   translation [m] along a unit ``axis`` of the placement frame
+``fixed``      0   0   rigid attachment
+``bounce_roll`` 2  2   translation z [m] along placement z, then rotation φ [rad] about the
+                       translated x axis (a beam axle: bounce and roll)
+``pitch_yaw``  2   2   rotation θ [rad] about placement y, then ψ [rad] about the rotated z
+                       axis (a fifth wheel: pitch of the plate, articulation about the kingpin)
+=============  ==  ==  ==========================================================================
 
 Adding a joint type: a registry entry here, a branch in :func:`joint_frame` and
 :func:`qdot`/:func:`integrate_q`/:func:`spring` below (multi-coordinate types only; 1-DOF types
@@ -59,7 +59,8 @@ JOINT_KINDS: dict[str, JointKind] = {
         JointKind("prismatic", PRISMATIC, 1, 1, ("position",), ("speed",), True),
         JointKind("fixed", FIXED, 0, 0, (), (), False),
         JointKind("bounce_roll", BOUNCE_ROLL, 2, 2, ("z", "roll"), ("vz", "roll_rate"), False),
-        JointKind("pitch_yaw", PITCH_YAW, 2, 2, ("pitch", "yaw"), ("pitch_rate", "yaw_rate"), False),
+        JointKind("pitch_yaw", PITCH_YAW, 2, 2, ("pitch", "yaw"), ("pitch_rate", "yaw_rate"),
+                  False),
     )
 }  # fmt: skip
 
@@ -162,7 +163,11 @@ def spring(jtype, iq, iv, q_rest, stiffness, damping, q, v, tau) -> float:
             r = quat_mul(q_rest[k + 3], -q_rest[k + 4], -q_rest[k + 5], -q_rest[k + 6],
                          q[k + 3], q[k + 4], q[k + 5], q[k + 6])  # fmt: skip
             th = quat_log(r[0], r[1], r[2], r[3])
-            g0, g1, g2 = stiffness[j + 3] * th[0], stiffness[j + 4] * th[1], stiffness[j + 5] * th[2]
+            g0, g1, g2 = (
+                stiffness[j + 3] * th[0],
+                stiffness[j + 4] * th[1],
+                stiffness[j + 5] * th[2],
+            )
             energy += 0.5 * (g0 * th[0] + g1 * th[1] + g2 * th[2])
             m = jr_inv_t(th[0], th[1], th[2], g0, g1, g2)
             for a in range(3):

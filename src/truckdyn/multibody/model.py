@@ -27,7 +27,7 @@ class ModelArrays(NamedTuple):
     parent: np.ndarray  # int64[nb], -1 for the world; parent[i] < i
     jtype: np.ndarray  # int64[nb], codes of joints.JOINT_KINDS
     axis: np.ndarray  # float64[nb, 3], unit axis (revolute, prismatic) in the placement frame
-    plac_R: np.ndarray  # float64[nb, 3, 3], joint placement rotation, parent ← placement
+    plac_rot: np.ndarray  # float64[nb, 3, 3], joint placement rotation, parent ← placement
     plac_t: np.ndarray  # float64[nb, 3], joint placement origin in the parent frame [m]
     mass: np.ndarray  # float64[nb] [kg]
     com: np.ndarray  # float64[nb, 3], centre of mass in the body frame [m]
@@ -57,8 +57,9 @@ class Data(NamedTuple):
     S: np.ndarray  # float64[nb, 6, 6], motion subspace columns (first nv_j used)
     vel: np.ndarray  # float64[nb, 6], spatial velocities
     cb: np.ndarray  # float64[nb, 6], velocity-product accelerations Ṡ q̇
-    IA: np.ndarray  # float64[nb, 6, 6], body / articulated / composite inertias
-    pA: np.ndarray  # float64[nb, 6], bias forces
+    cm: np.ndarray  # float64[nb, 6], two-axis joints: the part of cb before the second axis
+    IA: np.ndarray  # float64[nb + 2, 6, 6], body / articulated / composite inertias (+ 2 slots)
+    pa: np.ndarray  # float64[nb + 2, 6], bias forces (+ 2 scratch slots)
     UD: np.ndarray  # float64[nb, 6, 6], U D⁻¹ of the articulated-body algorithm
     ud: np.ndarray  # float64[nb, 6], D⁻¹ u
     acc: np.ndarray  # float64[nb, 6], spatial accelerations
@@ -66,8 +67,6 @@ class Data(NamedTuple):
     fext: np.ndarray  # float64[nb, 6], wrench buffer
     qdd: np.ndarray  # float64[nv], acceleration buffer
     W: np.ndarray  # float64[6, 6], scratch
-    Dm: np.ndarray  # float64[6, 6], scratch
-    Di: np.ndarray  # float64[6, 6], scratch
     u6: np.ndarray  # float64[6], scratch
 
 
@@ -186,10 +185,11 @@ class Model:
         return Data(
             origin=np.zeros(3), R=np.zeros((nb, 3, 3)), r=np.zeros((nb, 3)),
             S=np.zeros((nb, 6, 6)), vel=np.zeros((nb, 6)), cb=np.zeros((nb, 6)),
-            IA=np.zeros((nb, 6, 6)), pA=np.zeros((nb, 6)), UD=np.zeros((nb, 6, 6)),
+            cm=np.zeros((nb, 6)),
+            IA=np.zeros((nb + 2, 6, 6)), pa=np.zeros((nb + 2, 6)), UD=np.zeros((nb, 6, 6)),
             ud=np.zeros((nb, 6)), acc=np.zeros((nb, 6)), tau=np.zeros(nv),
-            fext=np.zeros((nb, 6)), qdd=np.zeros(nv), W=np.zeros((6, 6)), Dm=np.zeros((6, 6)),
-            Di=np.zeros((6, 6)), u6=np.zeros(6),
+            fext=np.zeros((nb, 6)), qdd=np.zeros(nv), W=np.zeros((6, 6)),
+            u6=np.zeros(6),
         )  # fmt: skip
 
     def state(self, q: object | None = None, v: object | None = None) -> State:
@@ -272,7 +272,7 @@ class _Body:
     kind: str
     joint_name: str
     axis: np.ndarray
-    plac_R: np.ndarray
+    plac_rot: np.ndarray
     plac_t: np.ndarray
     mass: float
     com: np.ndarray
@@ -335,7 +335,9 @@ class TreeBuilder:
         coordinate (a number or nv values), relaxed at ``q_rest`` (default: zero, identity
         quaternion). Returns the body's name."""
         if not isinstance(name, str) or not name or name == WORLD:
-            raise ValueError(f"body name must be a non-empty string other than 'world', got {name!r}")
+            raise ValueError(
+                f"body name must be a non-empty string other than 'world', got {name!r}"
+            )
         if name in self._index:
             raise ValueError(f"body {name!r} already exists")
         jname = name if joint_name is None else joint_name
@@ -372,7 +374,7 @@ class TreeBuilder:
         self._bodies.append(
             _Body(
                 name=name, parent=p, kind=joint, joint_name=jname, axis=ax,
-                plac_R=_rotation(rotation, f"rotation of joint {jname!r}"),
+                plac_rot=_rotation(rotation, f"rotation of joint {jname!r}"),
                 plac_t=_vec3(translation, f"translation of joint {jname!r}"),
                 mass=float(mass), com=_vec3(com, f"com of body {name!r}"),
                 inertia=_inertia_tensor(inertia, name), q_rest=qr,
@@ -429,7 +431,7 @@ class TreeBuilder:
             parent=stack([b.parent for b in bodies], (-1,), np.int64),
             jtype=stack([k.code for k in kinds], (-1,), np.int64),
             axis=stack([b.axis for b in bodies], (-1, 3)),
-            plac_R=stack([b.plac_R for b in bodies], (-1, 3, 3)),
+            plac_rot=stack([b.plac_rot for b in bodies], (-1, 3, 3)),
             plac_t=stack([b.plac_t for b in bodies], (-1, 3)),
             mass=stack([b.mass for b in bodies], (-1,)),
             com=stack([b.com for b in bodies], (-1, 3)),
