@@ -129,14 +129,14 @@ def chassis_identify(
 ) -> None:
     """Identify EI (bending test) or GJ (torsion test) from a field test."""
     from truckdyn.io.results import write_json
-    from truckdyn.spec.field_test import format_result, identify_file
+    from truckdyn.spec.field_test import describe, identify_file
     from truckdyn.spec.files import SpecError
 
     try:
         result = identify_file(test)
     except (SpecError, ValueError) as err:
         _fail(str(err), 2)
-    typer.echo(format_result(result))
+    typer.echo(describe(result))
     if json_out is not None:
         typer.echo(f"wrote {write_json(json_out, result)}")
 

@@ -99,7 +99,7 @@ def test_cli_solve_writes_exactly_the_documented_keys(tmp_path):
     assert data["stations"] == [0.5, 5.0, 12.0]
     assert [set(r) for r in data["support_reactions"]] == [{"x", "fz", "fy", "mx"}] * 2
     assert set(data["residuals"]) == {"force", "moment"}
-    assert data["vertical_deflection"][0] == 0.0  # rigid support at 0.5 m
+    assert abs(data["vertical_deflection"][0]) < 1e-15  # rigid support at 0.5 m
     assert png.stat().st_size > 10_000
     assert not [p for p in out.parent.iterdir() if p.name.startswith(".")]  # no temp files
 

@@ -470,7 +470,7 @@ class BeamChassis:
         )
         order = np.argsort([s.x for s in sup], kind="stable")
         self._sup_order = order
-        self._sup_query = np.array([sup[k].x for k in order])
+        self._sup_query = locate(self.x_nodes, np.array([sup[k].x for k in order]))
         rank = np.empty(K, dtype=np.int64)
         rank[order] = np.arange(K)
         # support items: (plane, station, kind, u index, coefficient)
@@ -516,8 +516,7 @@ class BeamChassis:
         self._rigid = rigid
         self._base = base
         # B (station values at supports) and E (rear-end totals), column by column
-        empty = _Items.empty()
-        layout = empty.with_supports(items)
+        layout = _Items.empty().with_supports(items, self.x_nodes)
         n_c = len(rows)
         B = np.zeros((n_c, n))
         E = np.zeros((5, n))
@@ -545,13 +544,16 @@ class BeamChassis:
         L = self.length
         return math.hypot(Vv, Vl), math.sqrt(T**2 + (Mv - Vv * L) ** 2 + (Ml - Vl * L) ** 2)
 
-    def _deform(self, layout: _Items, u: np.ndarray, queries: np.ndarray):
-        nq = queries.size
+    def _deform(self, layout: _Items, u: np.ndarray, queries):
+        """States at sorted stations (or at (segment, offset) pairs) for the solution u."""
+        if not isinstance(queries, tuple):
+            queries = locate(self.x_nodes, queries)
+        nq = queries[0].size
         out_v = np.empty((nq, 4))
         out_l = np.empty((nq, 4))
         out_t = np.empty((nq, 2))
         totals = kernel.deform(
-            self.x_nodes, *self._inv, *layout.arrays(), *layout.support_arrays(),
+            self.lengths, *self._inv, *layout.arrays(), *layout.support_arrays(),
             u, self._i_const, queries, out_v, out_l, out_t,
         )
         return out_v, out_l, out_t, np.array(totals)
@@ -625,7 +627,7 @@ class BeamChassis:
                     for i in np.nonzero((h != 0.0) & (fz != 0.0))[0]:
                         coef = float(-h[i] * fz[i] / self.lengths[i])
                         b.feedback_pieces(self.x_nodes[i:i + 2], coef)
-        return b.build().with_supports(self._support_items)
+        return b.build().with_supports(self._support_items, self.x_nodes)
 
     # -- solving
 
@@ -747,6 +749,9 @@ class _Items:
     fb_coef: np.ndarray
     fb_query_pos: np.ndarray  # sorted stations where the feedback reads φ
     fb_query_idx: np.ndarray
+    # per plane (segment pointer, offset in segment), set once the supports are merged in
+    buckets: tuple = ()
+    fb_query: tuple = ()
 
     @classmethod
     def empty(cls) -> _Items:
@@ -755,14 +760,15 @@ class _Items:
         return cls((e, e, e), (ei, ei, ei), (e, e, e), ei, ei, ei, e, ei, e, e, ei)
 
     def arrays(self):
-        return (self.pos[0], self.kind[0], self.amp[0], self.pos[1], self.kind[1], self.amp[1],
-                self.pos[2], self.kind[2], self.amp[2])
+        """The kernels' item tuples (ptr, off, kind, amp) of the three planes."""
+        return tuple((*self.buckets[p], self.kind[p], self.amp[p]) for p in range(3))
 
     def support_arrays(self):
         return self.sup_plane, self.sup_item, self.sup_u, self.sup_coef
 
-    def with_supports(self, support_items) -> _Items:
-        """A copy with the support items merged in (amplitudes set from the unknowns)."""
+    def with_supports(self, support_items, x_nodes: np.ndarray) -> _Items:
+        """A copy with the support items merged in (amplitudes set from the unknowns) and
+        every item bucketed into the segments between ``x_nodes``."""
         pos = [list(p) for p in self.pos]
         kind = [list(k) for k in self.kind]
         tags = [[("load", i) for i in range(len(p))] for p in self.pos]
@@ -793,7 +799,22 @@ class _Items:
             np.array([it[3] for it in support_items], dtype=np.int64),
             np.array([it[4] for it in support_items], dtype=float),
             fb_item, self.fb_coef, self.fb_query_pos, self.fb_query_idx,
+            tuple(_bucket(x_nodes, p) for p in new_pos), locate(x_nodes, self.fb_query_pos),
         )
+
+
+def locate(x_nodes: np.ndarray, stations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(segment, offset from its front node) of each station; a station on a node belongs
+    to the segment behind it, the rear end to the last segment."""
+    seg = np.clip(np.searchsorted(x_nodes, stations, side="right") - 1, 0, x_nodes.size - 2)
+    return seg.astype(np.int64), np.asarray(stations, dtype=float) - x_nodes[seg]
+
+
+def _bucket(x_nodes: np.ndarray, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Segment pointer (items of segment j: ptr[j]:ptr[j+1]) and offsets of sorted items."""
+    seg, off = locate(x_nodes, pos)
+    ptr = np.searchsorted(seg, np.arange(x_nodes.size), side="left").astype(np.int64)
+    return ptr, off
 
 
 class _ItemBuilder:
@@ -911,10 +932,10 @@ class BeamLoadCase:
         #: the arguments of ``core.beam.solve_supports``, built once: a compiled loop (a
         #: time simulation) calls the kernel with them directly
         self.kernel_args = (
-            c.x_nodes, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
+            c.lengths, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
             c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
             *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
-            c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query_pos, lay.fb_query_idx,
+            c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query, lay.fb_query_idx,
             int(c._i_const[4]), float(tol), int(max_newton), int(max_feedback), self.u,
         )
 

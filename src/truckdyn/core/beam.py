@@ -9,17 +9,17 @@ transfer over each interval of constant EI and constant distributed load q:
     θ' = θ + (M d + V d²/2 + q d³/6) / EI
     w' = w + θ d + (M d²/2 + V d³/6 + q d⁴/24) / EI
 
-Loads are *items* sorted by station: a couple (jump of M), a force (jump of V) or a step of
-the distributed load (jump of q; a uniform load over [a, b] is +q at a and −q at b). Nodes
-only change EI. Marching through the merged list of nodes, items and query stations is one
-O(N + items + queries) pass and exact wherever the items and queries fall. A query records
-the state just ahead of any item at the same station (left limit).
+Loads are *items* bucketed by segment, each at an offset from the segment's front node: a
+couple (jump of M), a force (jump of V) or a step of the distributed load (jump of q; a
+uniform load over [a, b] is +q at a and −q at b). Each segment's far-end state is the
+transfer of its near-end state plus each item's closed-form contribution over the rest of
+the segment: one O(N + items + queries) pass, exact wherever the items and queries fall.
+A query records the state just ahead of any item at the same station (left limit).
 
 Torsion is marched the same way with (t, T, φ): T is the sum of torsional moments ahead of
 the station (about forward x, right-hand) and ``φ' = φ − (T d + t d²/2) / GJ`` with φ the
 twist about forward x (positive right side down). (MODEL.md writes φ' = φ + T l / GJ for a
 twist measured about the marching direction, rearward; about forward x the sign flips.)
-A run of segments of equal stiffness with no event inside is marched in one step.
 """
 
 from __future__ import annotations
@@ -31,6 +31,10 @@ COUPLE = 0
 FORCE = 1
 STEP = 2
 
+HALF = 0.5
+SIXTH = 1.0 / 6.0  # multiplications: a division costs several times more in the pass
+TWENTYFOURTH = 1.0 / 24.0
+
 OK = 0
 NEWTON_NOT_CONVERGED = 1
 ROLL_FEEDBACK_DIVERGED = 2
@@ -38,112 +42,130 @@ SINGULAR = 3
 
 
 @njit(cache=True)
-def sweep_bending(x_nodes, inv_EI, item_pos, item_kind, item_amp, queries, w0, theta0, out):
-    """March one bending plane; write (V, M, θ, w) at each sorted query into ``out``.
+def sweep_bending(lengths, inv_EI, items, queries, w0, theta0, out):
+    """March one bending plane; write (V, M, θ, w) at each query into ``out``.
 
-    Returns the state (V, M) at the rear end with every item applied (both vanish at
-    equilibrium of a free rear end).
+    ``items`` = (ptr, off, kind, amp): the items of segment j are ``ptr[j]:ptr[j+1]``, at
+    ``off`` from the segment's front node (an item at a node belongs to the segment behind
+    it, one at the rear end to the last segment). ``queries`` = (seg, off), sorted.
+    Returns (V, M) at the rear end with every item applied.
     """
-    n_seg = inv_EI.shape[0]
-    n_items = item_pos.shape[0]
+    ptr, ioff, kind, amp = items
+    qseg, qoff = queries
+    nq = qseg.shape[0]
     q = 0.0
     V = 0.0
     M = 0.0
     th = theta0
     w = w0
-    pos = 0.0
-    seg = 0
-    ii = 0
-    nq = queries.shape[0]
-    for k in range(nq + 1):
-        last = k == nq
-        s = x_nodes[n_seg] if last else queries[k]
-        while True:
-            # next event: an item strictly ahead of s (all items at the end), else s itself
-            take_item = ii < n_items and (item_pos[ii] < s or (last and item_pos[ii] <= s))
-            target = item_pos[ii] if take_item else s
-            while True:
-                node = x_nodes[seg + 1]
-                if node < target and seg < n_seg - 1 and inv_EI[seg + 1] == inv_EI[seg]:
-                    seg += 1  # same stiffness on: march over this node in one go
+    kq = 0
+    for seg in range(lengths.shape[0]):
+        c = inv_EI[seg]
+        while kq < nq and qseg[kq] == seg:
+            r = qoff[kq]
+            r2 = r * r
+            qV = V + q * r
+            qM = M + V * r + q * r2 * HALF
+            qth = th + (M * r + V * r2 * HALF + q * r2 * r * SIXTH) * c
+            qw = w + th * r + (M * r2 * HALF + V * r2 * r * SIXTH + q * r2 * r2 * TWENTYFOURTH) * c
+            for i in range(ptr[seg], ptr[seg + 1]):
+                e = r - ioff[i]
+                if e <= 0.0:
                     continue
-                stop = target if (node >= target or seg == n_seg - 1) else node
-                d = stop - pos
-                if d > 0.0:
-                    c = inv_EI[seg]
-                    d2 = d * d
-                    w += th * d + (M * d2 / 2.0 + V * d2 * d / 6.0 + q * d2 * d2 / 24.0) * c
-                    th += (M * d + V * d2 / 2.0 + q * d2 * d / 6.0) * c
-                    M += V * d + q * d2 / 2.0
-                    V += q * d
-                    pos = stop
-                if stop == target:
-                    break
-                seg += 1
-            if not take_item:
-                break
-            kind = item_kind[ii]
-            a = item_amp[ii]
-            if kind == FORCE:
+                a = amp[i]
+                if kind[i] == FORCE:
+                    qV += a
+                    qM += a * e
+                    qth += a * e * e * HALF * c
+                    qw += a * e * e * e * SIXTH * c
+                elif kind[i] == COUPLE:
+                    qM += a
+                    qth += a * e * c
+                    qw += a * e * e * HALF * c
+                else:
+                    qV += a * e
+                    qM += a * e * e * HALF
+                    qth += a * e * e * e * SIXTH * c
+                    qw += a * e * e * e * e * TWENTYFOURTH * c
+            out[kq, 0] = qV
+            out[kq, 1] = qM
+            out[kq, 2] = qth
+            out[kq, 3] = qw
+            kq += 1
+        d = lengths[seg]
+        d2 = d * d
+        w += th * d + (M * d2 * HALF + V * d2 * d * SIXTH + q * d2 * d2 * TWENTYFOURTH) * c
+        th += (M * d + V * d2 * HALF + q * d2 * d * SIXTH) * c
+        M += V * d + q * d2 * HALF
+        V += q * d
+        for i in range(ptr[seg], ptr[seg + 1]):
+            e = d - ioff[i]
+            a = amp[i]
+            if kind[i] == FORCE:
                 V += a
-            elif kind == COUPLE:
+                M += a * e
+                th += a * e * e * HALF * c
+                w += a * e * e * e * SIXTH * c
+            elif kind[i] == COUPLE:
                 M += a
+                th += a * e * c
+                w += a * e * e * HALF * c
             else:
                 q += a
-            ii += 1
-        if not last:
-            out[k, 0] = V
-            out[k, 1] = M
-            out[k, 2] = th
-            out[k, 3] = w
+                V += a * e
+                M += a * e * e * HALF
+                th += a * e * e * e * SIXTH * c
+                w += a * e * e * e * e * TWENTYFOURTH * c
     return V, M
 
 
 @njit(cache=True)
-def sweep_torsion(x_nodes, inv_GJ, item_pos, item_kind, item_amp, queries, phi0, out):
-    """March torsion; write (T, φ) at each sorted query into ``out``; return T at the rear end.
+def sweep_torsion(lengths, inv_GJ, items, queries, phi0, out):
+    """March torsion; write (T, φ) at each query into ``out``; return T at the rear end.
 
-    Item kinds: COUPLE is a point torque (jump of T), STEP a jump of distributed torque t.
+    Items as in :func:`sweep_bending`: COUPLE a point torque, STEP a jump of distributed
+    torque t.
     """
-    n_seg = inv_GJ.shape[0]
-    n_items = item_pos.shape[0]
+    ptr, ioff, kind, amp = items
+    qseg, qoff = queries
+    nq = qseg.shape[0]
     t = 0.0
     T = 0.0
     phi = phi0
-    pos = 0.0
-    seg = 0
-    ii = 0
-    nq = queries.shape[0]
-    for k in range(nq + 1):
-        last = k == nq
-        s = x_nodes[n_seg] if last else queries[k]
-        while True:
-            take_item = ii < n_items and (item_pos[ii] < s or (last and item_pos[ii] <= s))
-            target = item_pos[ii] if take_item else s
-            while True:
-                node = x_nodes[seg + 1]
-                if node < target and seg < n_seg - 1 and inv_GJ[seg + 1] == inv_GJ[seg]:
-                    seg += 1  # same stiffness on: march over this node in one go
+    kq = 0
+    for seg in range(lengths.shape[0]):
+        c = inv_GJ[seg]
+        while kq < nq and qseg[kq] == seg:
+            r = qoff[kq]
+            qT = T + t * r
+            qphi = phi - (T * r + t * r * r * HALF) * c
+            for i in range(ptr[seg], ptr[seg + 1]):
+                e = r - ioff[i]
+                if e <= 0.0:
                     continue
-                stop = target if (node >= target or seg == n_seg - 1) else node
-                d = stop - pos
-                if d > 0.0:
-                    phi -= (T * d + t * d * d / 2.0) * inv_GJ[seg]
-                    T += t * d
-                    pos = stop
-                if stop == target:
-                    break
-                seg += 1
-            if not take_item:
-                break
-            if item_kind[ii] == COUPLE:
-                T += item_amp[ii]
+                a = amp[i]
+                if kind[i] == COUPLE:
+                    qT += a
+                    qphi -= a * e * c
+                else:
+                    qT += a * e
+                    qphi -= a * e * e * HALF * c
+            out[kq, 0] = qT
+            out[kq, 1] = qphi
+            kq += 1
+        d = lengths[seg]
+        phi -= (T * d + t * d * d * HALF) * c
+        T += t * d
+        for i in range(ptr[seg], ptr[seg + 1]):
+            e = d - ioff[i]
+            a = amp[i]
+            if kind[i] == COUPLE:
+                T += a
+                phi -= a * e * c
             else:
-                t += item_amp[ii]
-            ii += 1
-        if not last:
-            out[k, 0] = T
-            out[k, 1] = phi
+                t += a
+                T += a * e
+                phi -= a * e * e * HALF * c
     return T
 
 
@@ -236,13 +258,12 @@ def set_support_amplitudes(u, plane_of, item_of, u_of, coef_of, v_amp, l_amp, t_
 
 @njit(cache=True)
 def solve_supports(
-    x_nodes, inv_EIv, inv_EIl, inv_GJ,
-    v_pos, v_kind, v_amp, l_pos, l_kind, l_amp, t_pos, t_kind, t_amp,
+    lengths, inv_EIv, inv_EIl, inv_GJ, v_items, l_items, t_items,
     sup_query, B, E,
     row_query, row_kind, row_cos, row_sin, row_dir, row_u,
     sup_plane, sup_item, sup_u, sup_coef,
     tab_ptr, tab_comp, tab_force, base, rigid, delta,
-    fb_item, fb_coef, fb_query_pos, fb_query_idx, i_phi0,
+    fb_item, fb_coef, fb_query, fb_query_idx, i_phi0,
     tol, max_newton, max_feedback, u,
 ):
     """Solve for the unknowns ``u``: support reactions and the rigid-motion constants.
@@ -259,7 +280,10 @@ def solve_supports(
     """
     n = u.shape[0]
     n_c = B.shape[0]
-    ns = sup_query.shape[0]
+    ns = sup_query[0].shape[0]
+    v_amp = v_items[3]
+    l_amp = l_items[3]
+    t_amp = t_items[3]
     out_v = np.empty((ns, 4))
     out_l = np.empty((ns, 4))
     out_t = np.empty((ns, 2))
@@ -267,17 +291,18 @@ def solve_supports(
     n_fb = fb_item.shape[0]
     for k in range(n_fb):
         t_amp[fb_item[k]] = 0.0
-    Vv, Mv = sweep_bending(x_nodes, inv_EIv, v_pos, v_kind, v_amp, sup_query, 0.0, 0.0, out_v)
-    Vl, Ml = sweep_bending(x_nodes, inv_EIl, l_pos, l_kind, l_amp, sup_query, 0.0, 0.0, out_l)
-    fb_out = np.empty((fb_query_pos.shape[0], 2))
-    phi_fb = np.zeros(fb_query_pos.shape[0])
+    Vv, Mv = sweep_bending(lengths, inv_EIv, v_items, sup_query, 0.0, 0.0, out_v)
+    Vl, Ml = sweep_bending(lengths, inv_EIl, l_items, sup_query, 0.0, 0.0, out_l)
+    n_fq = fb_query[0].shape[0]
+    fb_out = np.empty((n_fq, 2))
+    phi_fb = np.zeros(n_fq)
     p = np.empty(n_c)
     A = np.empty((n, n))
     rhs = np.empty(n)
     newton = 0
     previous_change = np.inf
     for fb_iter in range(max_feedback + 1):
-        Tt = sweep_torsion(x_nodes, inv_GJ, t_pos, t_kind, t_amp, sup_query, 0.0, out_t)
+        Tt = sweep_torsion(lengths, inv_GJ, t_items, sup_query, 0.0, out_t)
         for i in range(n_c):
             sq = row_query[i]
             if row_kind[i] == 0:
@@ -343,11 +368,11 @@ def solve_supports(
             return OK, newton, 0
         # roll feedback: the twist at the loaded stations under the current solution
         set_support_amplitudes(u, sup_plane, sup_item, sup_u, sup_coef, v_amp, l_amp, t_amp, 1.0)
-        sweep_torsion(x_nodes, inv_GJ, t_pos, t_kind, t_amp, fb_query_pos, u[i_phi0], fb_out)
+        sweep_torsion(lengths, inv_GJ, t_items, fb_query, u[i_phi0], fb_out)
         set_support_amplitudes(u, sup_plane, sup_item, sup_u, sup_coef, v_amp, l_amp, t_amp, 0.0)
         change = 0.0
         scale = 0.0
-        for k in range(fb_query_pos.shape[0]):
+        for k in range(n_fq):
             change = max(change, abs(fb_out[k, 1] - phi_fb[k]))
             scale = max(scale, abs(fb_out[k, 1]))
             phi_fb[k] = fb_out[k, 1]
@@ -363,21 +388,21 @@ def solve_supports(
 
 @njit(cache=True)
 def deform(
-    x_nodes, inv_EIv, inv_EIl, inv_GJ,
-    v_pos, v_kind, v_amp, l_pos, l_kind, l_amp, t_pos, t_kind, t_amp,
+    lengths, inv_EIv, inv_EIl, inv_GJ, v_items, l_items, t_items,
     sup_plane, sup_item, sup_u, sup_coef, u, i_const, queries, out_v, out_l, out_t,
 ):
-    """Full state at sorted ``queries`` for the solution ``u`` (support items set from it).
-
-    ``i_const`` = indices of (w0, θ0, v0, λ0, φ0) in ``u``. Returns the rear-end totals
+    """Full state at the sorted ``queries`` for the solution ``u`` (support items set from
+    it). ``i_const`` = indices of (w0, θ0, v0, λ0, φ0) in ``u``. Returns the rear-end totals
     (Vv, Mv, Vl, Ml, T), which are the equilibrium residuals of the solution.
     """
-    set_support_amplitudes(u, sup_plane, sup_item, sup_u, sup_coef, v_amp, l_amp, t_amp, 1.0)
+    set_support_amplitudes(
+        u, sup_plane, sup_item, sup_u, sup_coef, v_items[3], l_items[3], t_items[3], 1.0
+    )
     Vv, Mv = sweep_bending(
-        x_nodes, inv_EIv, v_pos, v_kind, v_amp, queries, u[i_const[0]], u[i_const[1]], out_v
+        lengths, inv_EIv, v_items, queries, u[i_const[0]], u[i_const[1]], out_v
     )
     Vl, Ml = sweep_bending(
-        x_nodes, inv_EIl, l_pos, l_kind, l_amp, queries, u[i_const[2]], u[i_const[3]], out_l
+        lengths, inv_EIl, l_items, queries, u[i_const[2]], u[i_const[3]], out_l
     )
-    T = sweep_torsion(x_nodes, inv_GJ, t_pos, t_kind, t_amp, queries, u[i_const[4]], out_t)
+    T = sweep_torsion(lengths, inv_GJ, t_items, queries, u[i_const[4]], out_t)
     return Vv, Mv, Vl, Ml, T
