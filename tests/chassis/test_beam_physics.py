@@ -209,3 +209,27 @@ def test_deformation_at_other_stations_is_the_same_solution():
     full = chassis.solve([PointLoad(5.55, fz=-1e4, fy=2e3, mx=5e2)], stations=[5.55, 0.3])
     assert again.vertical_deflection == pytest.approx(full.vertical_deflection, rel=1e-15)
     assert math.isclose(again.twist[1], full.twist[1], rel_tol=1e-15)
+
+
+def test_influence_rows_equal_the_march():
+    """The precomputed influence of each item at the supports (closed-form integrals) and
+    the O(N) march of the same items agree: two computations of one response."""
+    from truckdyn.chassis.beam import influence
+
+    rng = np.random.default_rng(3)
+    supports = [Support.of(0.93, kz=3e6, ky="rigid", k_roll=2e6),
+                Support.of(4.0, kz="rigid", k_roll=1e6, psi=0.4),
+                Support.of(8.31, kz=5e5, ky=1e6, k_roll=8e5, psi=-0.2)]
+    EI = rng.uniform(1e7, 5e7, 37)
+    chassis = BeamChassis(rng.uniform(0.1, 0.5, 37), EI, 2 * EI, EI / 50, supports,
+                          mass=rng.uniform(10, 50, 37))
+    layout = chassis.items(loads_of(rng), gravity=9.81, lateral_acceleration=1.0,
+                           roll_feedback=False)
+    Gv, Gl, Gt = influence(chassis, layout)
+    n_c = len(chassis._rows)
+    predicted = Gv.T @ layout.amp[0] + Gl.T @ layout.amp[1] + Gt.T @ layout.amp[2]
+    out_v, out_l, out_t, totals = chassis._deform(layout, np.zeros(chassis._n_unknowns),
+                                                  chassis._sup_query)
+    marched = chassis._station_values(out_v, out_l, out_t)
+    assert predicted[:n_c] == pytest.approx(marched, rel=1e-10, abs=1e-12 * np.abs(marched).max())
+    assert predicted[n_c:] == pytest.approx(totals, rel=1e-10, abs=1e-9)

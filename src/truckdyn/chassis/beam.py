@@ -803,6 +803,75 @@ class _Items:
         )
 
 
+def influence(chassis: BeamChassis, layout: _Items) -> tuple[np.ndarray, ...]:
+    """Influence of a unit amplitude of each item on the support station values and the
+    five rear-end totals: (Gv, Gl, Gt), one row per item of each plane.
+
+    Marching from the free front end is the response of a beam clamped there, so a unit
+    item at a acts at a station s > a through integrals I_n = ∫_a^s ξ^n c dξ of the
+    compliance c = 1/EI (or 1/GJ): for a force w = ∫(ξ−a)(s−ξ)c, θ = ∫(ξ−a)c; for a couple
+    w = ∫(s−ξ)c, θ = ∫c; for a load step w = ∫(ξ−a)²(s−ξ)c/2, θ = ∫(ξ−a)²c/2; in torsion
+    φ = −∫c for a torque and −∫(ξ−a)c for a torque step. Each I_n comes from cumulative
+    integrals over the nodes, exact for piecewise-constant c (origin at mid-length).
+    """
+    c = chassis
+    n_c = len(c._rows)
+    x0 = 0.5 * c.length
+    xn = c.x_nodes - x0
+    s = np.array([c.supports[k].x for k, _ in c._rows]) - x0
+    kind = c._row_kind
+    cos_r, sin_r = c._row_cos, c._row_sin
+
+    def integrals(comp: np.ndarray, a: np.ndarray) -> list[np.ndarray]:
+        out = []
+        for n in range(4):
+            piece = comp * (xn[1:] ** (n + 1) - xn[:-1] ** (n + 1)) / (n + 1)
+            nodes = np.concatenate(([0.0], np.cumsum(piece)))
+
+            def at(x, nodes=nodes, n=n):
+                seg, _ = locate(c.x_nodes, x + x0)
+                return nodes[seg] + comp[seg] * (x ** (n + 1) - xn[seg] ** (n + 1)) / (n + 1)
+
+            out.append(np.where(a[:, None] < s[None, :], at(s)[None, :] - at(a)[:, None], 0.0))
+        return out
+
+    def bending(plane: int, comp: np.ndarray, w_kind: int, total: int) -> np.ndarray:
+        pos = layout.pos[plane]
+        a = pos - x0
+        k = layout.kind[plane][:, None]
+        A = a[:, None]
+        I0, I1, I2, I3 = integrals(comp, a)
+        w = np.where(k == kernel.FORCE, -I2 + (A + s) * I1 - A * s * I0,
+                     np.where(k == kernel.COUPLE, s * I0 - I1,
+                              0.5 * (-I3 + (s + 2 * A) * I2 - (2 * A * s + A * A) * I1
+                                     + A * A * s * I0)))
+        theta = np.where(k == kernel.FORCE, I1 - A * I0,
+                         np.where(k == kernel.COUPLE, I0, 0.5 * (I2 - 2 * A * I1 + A * A * I0)))
+        G = np.zeros((pos.size, n_c + 5))
+        G[:, :n_c] = np.where(kind == w_kind, w, 0.0)
+        if plane == 0:
+            G[:, :n_c] += np.where(kind == 2, sin_r * theta, 0.0)
+        rest = c.length - pos
+        kk = layout.kind[plane]
+        G[:, n_c + total] = np.where(kk == kernel.FORCE, 1.0,
+                                     np.where(kk == kernel.COUPLE, 0.0, rest))
+        G[:, n_c + total + 1] = np.where(kk == kernel.FORCE, rest,
+                                         np.where(kk == kernel.COUPLE, 1.0, 0.5 * rest**2))
+        return G
+
+    Gv = bending(0, c._inv[0], 0, 0)
+    Gl = bending(1, c._inv[1], 1, 2)
+    pos = layout.pos[2]
+    a = pos - x0
+    J0, J1, _, _ = integrals(c._inv[2], a)
+    k = layout.kind[2][:, None]
+    phi = np.where(k == kernel.COUPLE, -J0, -(J1 - a[:, None] * J0))
+    Gt = np.zeros((pos.size, n_c + 5))
+    Gt[:, :n_c] = np.where(kind == 2, cos_r * phi, 0.0)
+    Gt[:, n_c + 4] = np.where(layout.kind[2] == kernel.COUPLE, 1.0, c.length - pos)
+    return Gv, Gl, Gt
+
+
 def locate(x_nodes: np.ndarray, stations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(segment, offset from its front node) of each station; a station on a node belongs
     to the segment behind it, the rear end to the last segment."""
@@ -932,11 +1001,11 @@ class BeamLoadCase:
         #: the arguments of ``core.beam.solve_supports``, built once: a compiled loop (a
         #: time simulation) calls the kernel with them directly
         self.kernel_args = (
-            c.lengths, *c._inv, *lay.arrays(), c._sup_query, c._B, c._E,
-            c._row_query, c._row_kind, c._row_cos, c._row_sin, c._row_dir, c._row_u,
-            *lay.support_arrays(), c._tab_ptr, c._tab_comp, c._tab_force, c._base,
-            c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query, lay.fb_query_idx,
-            int(c._i_const[4]), float(tol), int(max_newton), int(max_feedback), self.u,
+            c.lengths, c._inv[2], *lay.arrays(), *influence(c, lay), c._B, c._E,
+            c._row_dir, c._row_u, *lay.support_arrays(), c._tab_ptr, c._tab_comp,
+            c._tab_force, c._base, c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query,
+            lay.fb_query_idx, int(c._i_const[4]), float(tol), int(max_newton),
+            int(max_feedback), self.u,
         )
 
     def solve(self) -> None:

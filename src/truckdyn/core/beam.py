@@ -257,10 +257,19 @@ def set_support_amplitudes(u, plane_of, item_of, u_of, coef_of, v_amp, l_amp, t_
 
 
 @njit(cache=True)
+def _accumulate(G, amp, acc):
+    """acc += Σ_i amp[i] G[i] (the response of a plane's items)."""
+    m = acc.shape[0]
+    for i in range(amp.shape[0]):
+        a = amp[i]
+        if a != 0.0:
+            for r in range(m):
+                acc[r] += a * G[i, r]
+
+
+@njit(cache=True)
 def solve_supports(
-    lengths, inv_EIv, inv_EIl, inv_GJ, v_items, l_items, t_items,
-    sup_query, B, E,
-    row_query, row_kind, row_cos, row_sin, row_dir, row_u,
+    lengths, inv_GJ, v_items, l_items, t_items, Gv, Gl, Gt, B, E, row_dir, row_u,
     sup_plane, sup_item, sup_u, sup_coef,
     tab_ptr, tab_comp, tab_force, base, rigid, delta,
     fb_item, fb_coef, fb_query, fb_query_idx, i_phi0,
@@ -270,8 +279,10 @@ def solve_supports(
 
     Layout of ``u``: [Rz..., w0, θ0, Ry..., v0, λ0, M_roll..., φ0]. Support items (their
     amplitudes set from ``u`` by ``sup_*``) sit among the applied items with amplitude 0 here.
-    Station values at the supports are ``B @ u + p`` with ``p`` the response to the applied
-    items at query ``row_query`` (kind 0: w, 1: v, 2: φ_eff = cos ψ φ + sin ψ θ). The system
+    Station values at the supports are ``B @ u + p``; ``p`` and the rear-end totals
+    (Vv, Mv, Vl, Ml, T) of the applied items are ``Σ amp_i G[i]`` over the items of each plane
+    (``Gv``, ``Gl``, ``Gt``: the influence of a unit item on the n_c station values and the
+    five totals, precomputed per load layout). The system
     has five equilibrium rows ``E @ u = −(Vv, Mv, Vl, Ml, T)(L)`` and one row per support
     direction: rigid ``s = base``, else the spring law ``R = F(δ)`` linearised about the last
     compression ``delta`` (δ = base − s; updated in place, so a caller can warm-start).
@@ -280,37 +291,29 @@ def solve_supports(
     """
     n = u.shape[0]
     n_c = B.shape[0]
-    ns = sup_query[0].shape[0]
     v_amp = v_items[3]
     l_amp = l_items[3]
     t_amp = t_items[3]
-    out_v = np.empty((ns, 4))
-    out_l = np.empty((ns, 4))
-    out_t = np.empty((ns, 2))
     set_support_amplitudes(u, sup_plane, sup_item, sup_u, sup_coef, v_amp, l_amp, t_amp, 0.0)
     n_fb = fb_item.shape[0]
     for k in range(n_fb):
         t_amp[fb_item[k]] = 0.0
-    Vv, Mv = sweep_bending(lengths, inv_EIv, v_items, sup_query, 0.0, 0.0, out_v)
-    Vl, Ml = sweep_bending(lengths, inv_EIl, l_items, sup_query, 0.0, 0.0, out_l)
+    bending = np.zeros(n_c + 5)
+    _accumulate(Gv, v_amp, bending)
+    _accumulate(Gl, l_amp, bending)
+    acc = np.empty(n_c + 5)
     n_fq = fb_query[0].shape[0]
     fb_out = np.empty((n_fq, 2))
     phi_fb = np.zeros(n_fq)
-    p = np.empty(n_c)
     A = np.empty((n, n))
     rhs = np.empty(n)
     newton = 0
     previous_change = np.inf
     for fb_iter in range(max_feedback + 1):
-        Tt = sweep_torsion(lengths, inv_GJ, t_items, sup_query, 0.0, out_t)
-        for i in range(n_c):
-            sq = row_query[i]
-            if row_kind[i] == 0:
-                p[i] = out_v[sq, 3]
-            elif row_kind[i] == 1:
-                p[i] = out_l[sq, 3]
-            else:
-                p[i] = row_cos[i] * out_t[sq, 1] + row_sin[i] * out_v[sq, 2]
+        acc[:] = bending
+        _accumulate(Gt, t_amp, acc)
+        p = acc[:n_c]
+        Vv, Mv, Vl, Ml, Tt = acc[n_c], acc[n_c + 1], acc[n_c + 2], acc[n_c + 3], acc[n_c + 4]
         converged = False
         for _ in range(max_newton):
             newton += 1
