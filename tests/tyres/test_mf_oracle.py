@@ -1,0 +1,101 @@
+"""Magic Formula steady state against MFeval (TYRES.md, ../shared/data/tyres/README.md).
+
+Every row of every oracle CSV is evaluated in one compiled call per file, with MFeval's
+settings (useMode 111: combined slip by Pacejka's weighting functions, no turn slip,
+limit checks on, the file's TYRESIDE as measured, pressure as in the CSV's P column).
+Channels and tolerances:
+
+* Fx, Fy, Mz, Mx, My, Kxk, Kyα, μx, |μy|, Mzr: ≤ 1e-9 relative, with an absolute floor of
+  1e-12 of the channel's largest magnitude in that file (near-zero values), on all 484 rows,
+  including the 7 ``ex_gt_1`` rows of the MF 5.2 example: like the MFeval 4.3.x copy that made
+  the oracle, truckdyn does not clamp Ex and Exα at 1.
+* The README: MF 6.1 files agree with MFeval 4.0 in every column; the 6.2 and 5.2 files in
+  forces and moments. My and Mx are therefore checked on every file. The FEDA files give no
+  QSY3/QSY4, for which MFeval substitutes 4e-4 and 4e-5 (found from its My column); truckdyn's
+  default is 0, so the test sets MFeval's values to compare like with like.
+* ``t`` is not compared: MFeval reports the pure-slip trail there, truckdyn the combined one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+
+import numpy as np
+import pytest
+
+from truckdyn.tyres import load_tir, shipped_tyre_path, steady_state
+from truckdyn.tyres.params import P
+
+pytestmark = pytest.mark.oracle
+
+CHANNELS = {"Fx": "fx", "Fy": "fy", "Mz": "mz", "Mx": "mx", "My": "my", "Kxk": "kxk",
+            "Kya": "kya", "mux": "mux", "muy": "muy", "Mzr": "mzr"}
+RTOL = 1e-9
+FLOOR = 1e-12
+
+
+def _files(shared):
+    return json.loads((shared / "oracle" / "manifest.json").read_text())["files"]
+
+
+def _tyre(shared, tir: str):
+    """The tyre of an oracle file: truck tyres from the package, car tyres from shared/."""
+    if tir.startswith("chrono/"):
+        return load_tir(shipped_tyre_path(tir.removeprefix("chrono/")))
+    return load_tir(shared / tir)
+
+
+def test_every_oracle_file_is_covered(shared_tyres):
+    csvs = sorted(p.name for p in (shared_tyres / "oracle").glob("*.mfeval.csv"))
+    assert csvs == sorted(_files(shared_tyres))
+    assert len(csvs) == 8
+
+
+@pytest.mark.parametrize("name", ["335_65R22_5_G275MSA_40psi", "335_65R22_5_G275MSA_60psi",
+                                  "335_65R22_5_G275MSA_70psi", "335_65R22_5_G275MSA_95psi",
+                                  "CityBus_Pac02Tire"])
+def test_shipped_tyres_are_byte_identical(shared_tyres, name):
+    shipped = shipped_tyre_path(name).read_bytes()
+    assert shipped == (shared_tyres / "chrono" / f"{name}.tir").read_bytes()
+    readme = (shipped_tyre_path(name).parent / "README.md").read_text()
+    assert hashlib.sha256(shipped).hexdigest() in readme
+    assert (shipped_tyre_path(name).parent / "LICENSE-chrono.txt").is_file()
+
+
+def test_against_mfeval(shared_tyres):
+    failures = []
+    checked = 0
+    for csv, info in sorted(_files(shared_tyres).items()):
+        d = np.genfromtxt(shared_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
+                          encoding="utf-8")
+        assert len(d) == info["rows"] == 484
+        tyre = _tyre(shared_tyres, info["tir"])
+        if "QSY3" not in tyre.given:
+            tyre.params[P.QSY3], tyre.params[P.QSY4] = 4e-4, 4e-5  # MFeval's substitutes
+        got = steady_state(tyre, d["in_Fz"], d["in_kappa"], d["in_alpha"], d["in_gamma"],
+                           d["in_Vx"], d["P"], combined="pacejka")
+        for ref_name, name in CHANNELS.items():
+            ref = d[ref_name].astype(float)
+            val = np.abs(got[name]) if name == "muy" else got[name]
+            scale = np.maximum(np.abs(ref), FLOOR * np.abs(ref).max())
+            err = np.abs(val - ref) / np.where(scale > 0, scale, 1.0)
+            bad = np.flatnonzero(~(err <= RTOL))
+            checked += len(ref)
+            if bad.size:
+                i = bad[np.argmax(err[bad])]
+                failures.append(f"{csv} {ref_name}: {bad.size} rows fail, worst row {i} "
+                                f"({d['case'][i]}): {val[i]!r} vs {ref[i]!r}")
+    assert not failures, "\n".join(failures)
+    assert checked == 8 * 484 * len(CHANNELS)
+
+
+def test_limit_checks_can_be_switched_off(shared_tyres):
+    """Outside the FEDA ranges (κ ≤ 0, |α| ≲ 0.2) the clipped and unclipped forces differ,
+    and MFeval's clipped values are only reproduced with the checks on."""
+    tyre = load_tir(shipped_tyre_path("335_65R22_5_G275MSA_40psi"))
+    on = steady_state(tyre, 16929.0, [0.3, 0.0], [0.0, 0.3], combined="pacejka")
+    off = steady_state(tyre, 16929.0, [0.3, 0.0], [0.0, 0.3], combined="pacejka", limits=False)
+    assert on["fx"][0] == steady_state(tyre, 16929.0, 0.0, 0.0, combined="pacejka")["fx"][0]
+    assert off["fx"][0] > 0.5 * 16929.0
+    assert abs(off["fy"][1]) != pytest.approx(abs(on["fy"][1]), rel=1e-3)
