@@ -51,8 +51,8 @@ def _aba_us(model, rng) -> tuple[float, tuple]:
 
 
 def run() -> dict[str, float]:
-    from oracle import PinTwin  # noqa: PLC0415 (test-only dependency)
-    import pinocchio as pin  # noqa: PLC0415
+    import pinocchio as pin
+    from oracle import PinTwin
 
     rng = np.random.default_rng(2026)
     truck = tractor_semitrailer()

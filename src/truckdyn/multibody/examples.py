@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .dynamics import forward_kinematics
 from .joints import JOINT_KINDS
 from .model import Model, TreeBuilder
 
@@ -32,159 +33,64 @@ def tractor_semitrailer(springs: bool = True) -> Model:
     six wheel spins, and two payload blocks fixed to the frame. 25 bodies, nq = 47, nv = 44.
 
     With ``springs``, every joint carries a spring/damper (stand-ins for the suspension, mount and
-    coupling force elements; the root's spring holds the vehicle as tyres would), wheel spins only
-    a bearing damper. The rest pose is the design pose at ride height (root origin 1 m high).
+    coupling force elements; wheel spins only a bearing damper) and every wheel centre is held to
+    the world by a bushing, relaxed at the design pose (a stand-in for the tyre's vertical,
+    longitudinal and lateral rates). The design pose has the tractor frame's origin 1 m high.
     """
     b = TreeBuilder()
 
     def sd(k: float, c: float) -> dict:
         return {"stiffness": k, "damping": c} if springs else {}
 
-    root6 = {"stiffness": [4e6, 4e6, 4e6, 6e6, 6e7, 6e7], "damping": [4e4] * 3 + [6e4] * 3}
-    b.add_body(
-        "tractor_front",
-        "world",
-        "free",
-        mass=3500.0,
-        com=(0.0, 0.0, 0.05),
-        inertia=_box(3500.0, 3.0, 1.0, 0.4),
-        translation=(0.0, 0.0, 1.0),
-        q_rest=(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0),
-        **(root6 if springs else {}),
-    )
-    b.add_body(
-        "tractor_rear",
-        "tractor_front",
-        "revolute",
-        axis=(1.0, 0.0, 0.0),
-        mass=2500.0,
-        com=(-1.5, 0.0, 0.05),
-        inertia=_box(2500.0, 3.0, 1.0, 0.4),
-        translation=(-1.5, 0.0, 0.0),
-        **sd(2.0e6, 2.0e4),
-    )
-    mount6 = {"stiffness": [2e5, 2e5, 4e5, 3e5, 3e5, 2e5], "damping": [4e3] * 3 + [3e3] * 3}
-    b.add_body(
-        "cabin",
-        "tractor_front",
-        "free",
-        mass=1400.0,
-        com=(0.0, 0.0, 0.8),
-        inertia=_box(1400.0, 2.0, 2.4, 2.2),
-        translation=(0.9, 0.0, 0.5),
-        q_rest=(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0),
-        **(mount6 if springs else {}),
-    )
-    b.add_body(
-        "engine",
-        "tractor_front",
-        "free",
-        mass=1200.0,
-        com=(0.0, 0.0, 0.0),
-        inertia=_box(1200.0, 1.6, 0.9, 1.0),
-        translation=(0.3, 0.0, -0.1),
-        **(mount6 if springs else {}),
-    )
-    axle = {"mass": 900.0, "inertia": _box(900.0, 0.3, 2.0, 0.3)}
-    b.add_body(
-        "steer_axle",
-        "tractor_front",
-        "bounce_roll",
-        translation=(1.0, 0.0, -0.5),
-        **axle,
-        **sd(6e5, 2e4),
-    )
-    b.add_body(
-        "drive_axle",
-        "tractor_rear",
-        "bounce_roll",
-        translation=(-1.5, 0.0, -0.5),
-        **axle,
-        **sd(8e5, 3e4),
-    )
-    b.add_body(
-        "coupler",
-        "tractor_rear",
-        "pitch_yaw",
-        mass=150.0,
-        inertia=_box(150.0, 1.2, 1.2, 0.2),
-        translation=(-1.0, 0.0, 0.3),
-        **sd(5e4, 2e3),
-    )
-    b.add_body(
-        "trailer_front",
-        "coupler",
-        "revolute",
-        axis=(1.0, 0.0, 0.0),
-        mass=4000.0,
-        com=(-2.5, 0.0, 0.3),
-        inertia=_box(4000.0, 5.0, 2.5, 0.6),
-        translation=(0.0, 0.0, 0.1),
-        **sd(3e6, 3e4),
-    )
-    b.add_body(
-        "trailer_mid",
-        "trailer_front",
-        "revolute",
-        axis=(1.0, 0.0, 0.0),
-        mass=3500.0,
-        com=(-2.0, 0.0, 0.3),
-        inertia=_box(3500.0, 4.0, 2.5, 0.6),
-        translation=(-5.0, 0.0, 0.0),
-        **sd(2.5e6, 2.5e4),
-    )
-    b.add_body(
-        "trailer_rear",
-        "trailer_mid",
-        "revolute",
-        axis=(1.0, 0.0, 0.0),
-        mass=3000.0,
-        com=(-2.0, 0.0, 0.3),
-        inertia=_box(3000.0, 4.0, 2.5, 0.6),
-        translation=(-4.0, 0.0, 0.0),
-        **sd(2.5e6, 2.5e4),
-    )
-    b.add_body(
-        "payload_front",
-        "trailer_front",
-        "fixed",
-        mass=6000.0,
-        inertia=_box(6000.0, 2.0, 2.4, 1.5),
-        translation=(-3.0, 0.0, 1.2),
-    )
-    b.add_body(
-        "payload_rear",
-        "trailer_rear",
-        "fixed",
-        mass=5000.0,
-        inertia=_box(5000.0, 2.0, 2.4, 1.5),
-        translation=(-2.0, 0.0, 1.2),
-    )
-    for n, x in (("trailer_axle_1", -0.2), ("trailer_axle_2", -1.5), ("trailer_axle_3", -2.8)):
-        b.add_body(
-            n,
-            "trailer_rear",
-            "bounce_roll",
-            translation=(x, 0.0, -0.6),
-            mass=700.0,
-            inertia=_box(700.0, 0.3, 2.0, 0.3),
-            **sd(5e5, 2e4),
-        )
-    wheels = [("steer_axle", "steer", 60.0), ("drive_axle", "drive", 120.0)] + [
+    def box(mass: float, lx: float, ly: float, lz: float) -> dict:
+        return {"mass": mass, "inertia": _box(mass, lx, ly, lz)}
+
+    mount6 = sd(np.array([2e5, 2e5, 4e5, 3e5, 3e5, 2e5]), np.array([4e3] * 3 + [3e3] * 3))
+    roll = (1.0, 0.0, 0.0)
+    b.add_body("tractor_front", "world", "free", **box(3500.0, 3.0, 1.0, 0.4),
+               com=(0.0, 0.0, 0.05), translation=(0.0, 0.0, 1.0))
+    b.add_body("tractor_rear", "tractor_front", "revolute", axis=roll,
+               **box(2500.0, 3.0, 1.0, 0.4), com=(-1.5, 0.0, 0.05),
+               translation=(-1.5, 0.0, 0.0), **sd(2.0e6, 2.0e4))
+    b.add_body("cabin", "tractor_front", "free", **box(1400.0, 2.0, 2.4, 2.2),
+               com=(0.0, 0.0, 0.8), translation=(0.9, 0.0, 0.5), **mount6)
+    b.add_body("engine", "tractor_front", "free", **box(1200.0, 1.6, 0.9, 1.0),
+               translation=(0.3, 0.0, -0.1), **mount6)
+    b.add_body("steer_axle", "tractor_front", "bounce_roll", **box(900.0, 0.3, 2.0, 0.3),
+               translation=(1.0, 0.0, -0.5), **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])))
+    b.add_body("drive_axle", "tractor_rear", "bounce_roll", **box(1100.0, 0.3, 2.0, 0.3),
+               translation=(-1.5, 0.0, -0.5), **sd(np.array([9e5, 6e5]), np.array([3e4, 1.5e4])))
+    b.add_body("coupler", "tractor_rear", "pitch_yaw", **box(150.0, 1.2, 1.2, 0.2),
+               translation=(-1.0, 0.0, 0.3), **sd(np.array([2e4, 5e3]), np.array([2e3, 5e2])))
+    b.add_body("trailer_front", "coupler", "revolute", axis=roll, **box(4000.0, 5.0, 2.5, 0.6),
+               com=(-2.5, 0.0, 0.3), translation=(0.0, 0.0, 0.1), **sd(3e6, 3e4))
+    b.add_body("trailer_mid", "trailer_front", "revolute", axis=roll, **box(3500.0, 4.0, 2.5, 0.6),
+               com=(-2.0, 0.0, 0.3), translation=(-5.0, 0.0, 0.0), **sd(2.5e6, 2.5e4))
+    b.add_body("trailer_rear", "trailer_mid", "revolute", axis=roll, **box(3000.0, 4.0, 2.5, 0.6),
+               com=(-2.0, 0.0, 0.3), translation=(-4.0, 0.0, 0.0), **sd(2.5e6, 2.5e4))
+    b.add_body("payload_front", "trailer_front", "fixed", **box(6000.0, 2.0, 2.4, 1.5),
+               translation=(-3.0, 0.0, 1.2))
+    b.add_body("payload_rear", "trailer_rear", "fixed", **box(5000.0, 2.0, 2.4, 1.5),
+               translation=(-2.0, 0.0, 1.2))
+    for k, x in ((1, -0.2), (2, -1.5), (3, -2.8)):
+        b.add_body(f"trailer_axle_{k}", "trailer_rear", "bounce_roll", **box(700.0, 0.3, 2.0, 0.3),
+                   translation=(x, 0.0, -0.6), **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])))
+    wheels = []
+    for axle, tag, mass in [("steer_axle", "steer", 60.0), ("drive_axle", "drive", 120.0)] + [
         (f"trailer_axle_{k}", f"trailer_{k}", 60.0) for k in (1, 2, 3)
-    ]
-    for parent, tag, mass in wheels:
+    ]:
         for side, y in (("left", 0.95), ("right", -0.95)):
-            b.add_body(
-                f"wheel_{tag}_{side}",
-                parent,
-                "revolute",
-                axis=(0.0, 1.0, 0.0),
-                mass=mass,
-                inertia=_wheel(mass, 0.5, 0.3),
-                translation=(0.0, y, 0.0),
-                **sd(0.0, 5.0),
-            )
+            wheels.append((b.add_body(f"wheel_{tag}_{side}", axle, "revolute", axis=(0.0, 1.0, 0.0),
+                                      mass=mass, inertia=_wheel(mass, 0.5, 0.3),
+                                      translation=(0.0, y, 0.0), **sd(0.0, 5.0)), mass / 60.0))
+    if not springs:
+        return b.build()
+    design = b.build()
+    centres = forward_kinematics(design, design.rest_q()).position
+    for name, twin in wheels:  # a twin pair (the drive wheels) counts as two tyres
+        b.add_bushing(f"tyre_{name.removeprefix('wheel_')}", "world",
+                      centres[design.body_index(name)], name, (0.0, 0.0, 0.0),
+                      twin * np.array([3e5, 2e5, 9e5]), twin * np.array([3e3, 2e3, 2e3]))
     return b.build()
 
 
