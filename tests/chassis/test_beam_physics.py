@@ -233,3 +233,20 @@ def test_influence_rows_equal_the_march():
     marched = chassis._station_values(out_v, out_l, out_t)
     assert predicted[:n_c] == pytest.approx(marched, rel=1e-10, abs=1e-12 * np.abs(marched).max())
     assert predicted[n_c:] == pytest.approx(totals, rel=1e-10, abs=1e-9)
+
+
+def test_supports_that_start_slack_still_carry_the_chassis():
+    """Every support a push-only table (zero force at zero compression): the first Newton
+    step must not find a chassis held by nothing; the answer is the linear one."""
+    push = Spring.table([[-1.0, 0.0], [0.0, 0.0], [1.0, 8e5]])
+    xs = (1.0, 6.0, 11.0)
+    loads = [PointLoad(4.0, fz=-3e4), PointLoad(9.0, fz=-1e4)]
+
+    def chassis(spring):
+        supports = [Support.of(x, kz=spring, ky="rigid", k_roll=1e6) for x in xs]
+        return BeamChassis.from_properties(L, 24, 3e7, 9e7, 4e5, supports)
+
+    d = chassis(push).solve(loads)
+    ref = chassis(8e5).solve(loads)
+    assert [r.fz for r in d.support_reactions] == pytest.approx(
+        [r.fz for r in ref.support_reactions], rel=1e-12)

@@ -181,6 +181,19 @@ def spring_branch(comp, delta):
 
 
 @njit(cache=True)
+def _nearest_rising_piece(force, j):
+    """The table piece nearest to j on which the force rises (compression side first): the
+    first Newton step linearises there, so that springs starting on a flat piece (a lift-off
+    table at zero compression) still hold the chassis."""
+    n = force.shape[0] - 1
+    for step in range(1, n):
+        for k in (j + step, j - step):
+            if 0 <= k < n and force[k + 1] > force[k]:
+                return k
+    return j
+
+
+@njit(cache=True)
 def spring_force(comp, force, delta):
     """Piecewise-linear force at compression ``delta`` and its slope (linear extrapolation)."""
     j = spring_branch(comp, delta)
@@ -307,6 +320,7 @@ def solve_supports(
     phi_fb = np.zeros(n_fq)
     A = np.empty((n, n))
     rhs = np.empty(n)
+    piece = np.zeros(n_c, dtype=np.int64)
     newton = 0
     previous_change = np.inf
     for fb_iter in range(max_feedback + 1):
@@ -315,7 +329,7 @@ def solve_supports(
         p = acc[:n_c]
         Vv, Mv, Vl, Ml, Tt = acc[n_c], acc[n_c + 1], acc[n_c + 2], acc[n_c + 3], acc[n_c + 4]
         converged = False
-        for _ in range(max_newton):
+        for it in range(max_newton):
             newton += 1
             A[:5, :] = E
             rhs[0] = -Vv
@@ -331,18 +345,23 @@ def solve_supports(
                     rhs[r] = base[d_i] - p[i]
                     continue
                 lo = tab_ptr[d_i]
-                hi = tab_ptr[d_i + 1]
-                f, k_t = spring_force(tab_comp[lo:hi], tab_force[lo:hi], delta[i])
-                if k_t > 0.0:  # s + R / k_t = base − δ* + F(δ*) / k_t
+                comp = tab_comp[lo:tab_ptr[d_i + 1]]
+                force = tab_force[lo:tab_ptr[d_i + 1]]
+                j = spring_branch(comp, delta[i])
+                if it == 0 and force[j + 1] == force[j]:
+                    j = _nearest_rising_piece(force, j)
+                piece[i] = j
+                k_t = (force[j + 1] - force[j]) / (comp[j + 1] - comp[j])
+                if k_t > 0.0:  # R = F_j + k_t (base − s − δ_j): s + R / k_t = …
                     A[r, row_u[i]] += 1.0 / k_t
-                    rhs[r] = base[d_i] - delta[i] + f / k_t - p[i]
-                else:  # a flat branch: the force is known
+                    rhs[r] = base[d_i] - comp[j] + force[j] / k_t - p[i]
+                else:  # a flat piece: the force is known
                     A[r, :] = 0.0
                     A[r, row_u[i]] = 1.0
-                    rhs[r] = f
+                    rhs[r] = force[j]
             if not _solve_small(A, rhs, u):
                 return SINGULAR, newton, fb_iter
-            # piecewise-linear laws: converged once every compression stays on the piece
+            # piecewise-linear laws: converged once every compression lies on the piece
             # it was linearised on (a small overlap at the kinks stops flip-flopping)
             converged = True
             for i in range(n_c):
@@ -352,7 +371,7 @@ def solve_supports(
                 lo = tab_ptr[d_i]
                 hi = tab_ptr[d_i + 1]
                 comp = tab_comp[lo:hi]
-                j = spring_branch(comp, delta[i])
+                j = piece[i]
                 s_i = p[i]
                 for jj in range(n):
                     s_i += B[i, jj] * u[jj]
