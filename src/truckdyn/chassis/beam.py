@@ -23,8 +23,6 @@ import numpy as np
 
 from truckdyn.core import beam as kernel
 
-G_STANDARD = 9.81  # m/s², MODEL.md §2.1
-
 
 class BeamInputError(ValueError):
     """Invalid chassis, support or load data; the message names the field."""
