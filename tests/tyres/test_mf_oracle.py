@@ -99,3 +99,39 @@ def test_limit_checks_can_be_switched_off(shared_tyres):
     assert on["fx"][0] == steady_state(tyre, 16929.0, 0.0, 0.0, combined="pacejka")["fx"][0]
     assert off["fx"][0] > 0.5 * 16929.0
     assert abs(off["fy"][1]) != pytest.approx(abs(on["fy"][1]), rel=1e-3)
+
+
+def test_numpy_reference_matches_kernel_on_random_points():
+    """The readable NumPy copy (the benchmark's reference) and the kernel agree everywhere,
+    also off the oracle's grid: loads below FZMIN and above FZMAX, κ beyond the ranges,
+    low and negative speeds."""
+    from truckdyn.tyres.reference import mf_reference
+
+    rng = np.random.default_rng(7)
+    n = 3000
+    for name in ("CityBus_Pac02Tire", "335_65R22_5_G275MSA_70psi"):
+        tyre = load_tir(shipped_tyre_path(name))
+        _compare_reference(tyre, rng, n, mf_reference)
+
+
+def _compare_reference(tyre, rng, n, mf_reference):
+    fz = rng.uniform(0.05, 3.0, n) * tyre["FNOMIN"]
+    kappa = rng.uniform(-1.2, 1.2, n)
+    alpha = rng.uniform(-0.6, 0.6, n)
+    gamma = rng.uniform(-0.15, 0.15, n)
+    vx = rng.uniform(-5.0, 40.0, n)
+    pressure = np.full(n, tyre["INFLPRES"] if tyre.version != 52 else 0.0)
+    got = steady_state(tyre, fz, kappa, alpha, gamma, vx, pressure, combined="pacejka")
+    ref = mf_reference(tyre.params, tyre.version, fz, kappa, alpha, gamma, vx, pressure)
+    for key, r in ref.items():
+        np.testing.assert_allclose(got[key], r, rtol=1e-9, atol=1e-9 * np.abs(r).max(),
+                                   err_msg=f"{tyre.name} {key}")
+
+
+def test_numpy_reference_matches_kernel_mf6(shared_tyres):
+    from truckdyn.tyres.reference import mf_reference
+
+    rng = np.random.default_rng(8)
+    for name in ("MagicFormula61_Parameters", "MagicFormula62_Parameters"):
+        _compare_reference(load_tir(shared_tyres / "mfeval" / f"{name}.tir"), rng, 3000,
+                           mf_reference)

@@ -56,6 +56,19 @@ def _mf(B: float, C: float, E: float, x: float) -> float:
 
 
 @njit(cache=True, inline="always")
+def _cos_atan(x: float) -> float:
+    """cos(atan(x)) without trigonometry."""
+    return 1.0 / math.sqrt(1.0 + x * x)
+
+
+@njit(cache=True, inline="always")
+def _weight(B: float, C: float, E: float, x: float, shift: float) -> float:
+    """Combined-slip weighting G(x)/G(shift) with G = cos(Magic Formula core) (4.E51, 4.E59)."""
+    g = math.cos(_mf(B, C, E, x))
+    return g if shift == 0.0 else g / math.cos(_mf(B, C, E, shift))
+
+
+@njit(cache=True, inline="always")
 def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
     """Pure lateral slip (4.E19–4.E30): Fy0, μy, Kyα, SHy, SVy, By, Cy."""
     fz0p = q[P.LFZO] * q[P.FNOMIN]
@@ -91,7 +104,7 @@ def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
     return fy0, muy, kya, shy, svy, by, cy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, out):
     """Steady-state MF forces and moments of one point into ``out`` (length :data:`N_OUT`)."""
     for j in range(N_OUT):
@@ -171,31 +184,25 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
             fy = fy0 * my_ / muy_act
         gyk = fy / fy0 if fy0 != 0.0 else 1.0
     else:
-        bxa = (q[P.RBX1] + q[P.RBX3] * g2) * math.cos(math.atan(q[P.RBX2] * kappa)) * q[P.LXAL]
-        cxa = q[P.RCX1]
+        bxa = (q[P.RBX1] + q[P.RBX3] * g2) * _cos_atan(q[P.RBX2] * kappa) * q[P.LXAL]
         exa = q[P.REX1] + q[P.REX2] * dfz
         shxa = q[P.RHX1]
-        gxa = math.cos(_mf(bxa, cxa, exa, alpha + shxa)) / math.cos(_mf(bxa, cxa, exa, shxa))
-        fx = gxa * fx0
-        byk = (
-            (q[P.RBY1] + q[P.RBY4] * g2) * math.cos(math.atan(q[P.RBY2] * (alpha - q[P.RBY3])))
-            * q[P.LYKA]
-        )
-        cyk = q[P.RCY1]
+        fx = _weight(bxa, q[P.RCX1], exa, alpha + shxa, shxa) * fx0
+        byk = (q[P.RBY1] + q[P.RBY4] * g2) * _cos_atan(q[P.RBY2] * (alpha - q[P.RBY3])) * q[P.LYKA]
         eyk = min(q[P.REY1] + q[P.REY2] * dfz, 1.0)
         shyk = q[P.RHY1] + q[P.RHY2] * dfz
-        gyk = math.cos(_mf(byk, cyk, eyk, kappa + shyk)) / math.cos(_mf(byk, cyk, eyk, shyk))
-        dvyk = (
-            muy * fz * (q[P.RVY1] + q[P.RVY2] * dfz + q[P.RVY3] * gamma)
-            * math.cos(math.atan(q[P.RVY4] * alpha))
-        )
-        svyk = dvyk * math.sin(q[P.RVY5] * math.atan(q[P.RVY6] * kappa)) * q[P.LVYKA]
+        gyk = _weight(byk, q[P.RCY1], eyk, kappa + shyk, shyk)
+        dvyk = muy * fz * (q[P.RVY1] + q[P.RVY2] * dfz + q[P.RVY3] * gamma)
+        if dvyk != 0.0:
+            svyk = (
+                dvyk * _cos_atan(q[P.RVY4] * alpha)
+                * math.sin(q[P.RVY5] * math.atan(q[P.RVY6] * kappa)) * q[P.LVYKA]
+            )
         fy = gyk * fy0 + svyk
 
     # aligning moment (TYRES.md §3.4)
-    vsy = math.tan(alpha) * abs(vx)
-    vc = math.sqrt(vx * vx + vsy * vsy)
-    cos_ap = vx / (vc + EPS_V)
+    cos_a = math.cos(alpha)
+    cos_ap = vx / (abs(vx) / abs(cos_a) + EPS_V)  # Vc = |Vcx|·sqrt(1 + tan²α)
     sgn_vx = _sgn(vx)
     ag = abs(gamma)
     sht = q[P.QHZ1] + q[P.QHZ2] * dfz + (q[P.QHZ3] + q[P.QHZ4] * dfz) * gamma
@@ -221,7 +228,7 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
             (q[P.QDZ6] + q[P.QDZ7] * dfz) * q[P.LRES]
             + ((q[P.QDZ8] + q[P.QDZ9] * dfz) * (1.0 + q[P.PPZ2] * dpi)
                + (q[P.QDZ10] + q[P.QDZ11] * dfz) * ag) * gamma * q[P.LKZC]
-        ) * lmuy * sgn_vx * math.cos(alpha)
+        ) * lmuy * sgn_vx * cos_a
     )
     kr = (kxk / kyap) * kappa
     kr2 = kr * kr
@@ -230,27 +237,32 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     at_eq = math.atan(math.sqrt(tat * tat + kr2)) * _sgn(at)
     ar_eq = math.atan(math.sqrt(tar * tar + kr2)) * _sgn(ar)
     t = dt * math.cos(_mf(bt, ct, et, at_eq)) * cos_ap * q[P.LFZO]
-    mzr = dr * math.cos(math.atan(br * ar_eq))
+    mzr = dr * _cos_atan(br * ar_eq)
     s = r0 * (q[P.SSZ1] + q[P.SSZ2] * fy / fz0 + (q[P.SSZ3] + q[P.SSZ4] * dfz) * gamma) * q[P.LS]
     if v6:
-        fy0_g0 = _lateral(q, v6, fz, dfz, dpi, alpha, 0.0, lmuy)[0]
+        fy0_g0 = fy0 if gamma == 0.0 else _lateral(q, v6, fz, dfz, dpi, alpha, 0.0, lmuy)[0]
         mz = -t * gyk * fy0_g0 + mzr + s * fx
     else:
         mz = -t * (fy - svyk) + mzr + s * fx
 
     # overturning couple (MF 6.2 manual form; QSX12–14 the alternative set)
     fyr = fy / fz0
-    mx = r0 * fz * q[P.LMX] * (
-        q[P.QSX1] * q[P.LVMX] - q[P.QSX2] * gamma * (1.0 + q[P.PPMX1] * dpi)
-        + q[P.QSX3] * fyr
-        + q[P.QSX4] * math.cos(q[P.QSX5] * math.atan((q[P.QSX6] * fz / fz0) ** 2))
-        * math.sin(q[P.QSX7] * gamma + q[P.QSX8] * math.atan(q[P.QSX9] * fyr))
-        + q[P.QSX10] * math.atan(q[P.QSX11] * fz / fz0) * gamma
-    ) + r0 * q[P.LMX] * (fy * (q[P.QSX13] + q[P.QSX14] * ag) - fz * q[P.QSX12] * gamma * ag)
+    mxs = q[P.QSX1] * q[P.LVMX] - q[P.QSX2] * gamma * (1.0 + q[P.PPMX1] * dpi) + q[P.QSX3] * fyr
+    if q[P.QSX4] != 0.0:
+        z6 = q[P.QSX6] * fz / fz0
+        mxs += (
+            q[P.QSX4] * math.cos(q[P.QSX5] * math.atan(z6 * z6))
+            * math.sin(q[P.QSX7] * gamma + q[P.QSX8] * math.atan(q[P.QSX9] * fyr))
+        )
+    if q[P.QSX10] != 0.0:
+        mxs += q[P.QSX10] * math.atan(q[P.QSX11] * fz / fz0) * gamma
+    mx = r0 * fz * q[P.LMX] * mxs + r0 * q[P.LMX] * (
+        fy * (q[P.QSX13] + q[P.QSX14] * ag) - fz * q[P.QSX12] * gamma * ag
+    )
 
     # rolling resistance moment
     vr = vx / q[P.LONGVL]
-    base = q[P.QSY1] + q[P.QSY2] * fx / fz0 + q[P.QSY3] * abs(vr) + q[P.QSY4] * vr**4
+    base = q[P.QSY1] + q[P.QSY2] * fx / fz0 + q[P.QSY3] * abs(vr) + q[P.QSY4] * (vr * vr) ** 2
     fzm = fz * fz / q[P.FZMIN] if (flags & LIMITS) and fz < q[P.FZMIN] else fz
     if v6:
         my = -r0 * fz0 * q[P.LMY] * (base + (q[P.QSY5] + q[P.QSY6] * fzm / fz0) * g2) * (
