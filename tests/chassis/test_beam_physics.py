@@ -250,3 +250,22 @@ def test_supports_that_start_slack_still_carry_the_chassis():
     ref = chassis(8e5).solve(loads)
     assert [r.fz for r in d.support_reactions] == pytest.approx(
         [r.fz for r in ref.support_reactions], rel=1e-12)
+
+
+def test_repeated_solves_refactor_when_a_spring_changes_piece():
+    """A load case re-solved in place (as in time) keeps its factorised system only while
+    every spring stays on its table piece: here the bump stop engages, then lets go."""
+    stop = Spring.with_bump_stops(4e5, jounce_clearance=0.02, stop_stiffness=3e6)
+    supports = [Support.of(1.0, kz=4e5, ky="rigid", k_roll="rigid"),
+                Support.of(9.0, kz=stop, ky="rigid")]
+    chassis = BeamChassis.from_properties(L, 24, 3e7, 9e7, 4e5, supports)
+    case = chassis.load_case([PointLoad(10.0, fz=-100.0)])
+    amp0 = case.layout.amp[0].copy()
+    for scale in (1.0, 200.0, 1.0, 200.0):
+        case.layout.amp[0][:] = scale * amp0
+        case.solve()
+        got = case.deformation([9.0])
+        fresh = chassis.solve([PointLoad(10.0, fz=-100.0 * scale)], stations=[9.0])
+        assert got.vertical_deflection == pytest.approx(fresh.vertical_deflection, rel=1e-12)
+        assert got.support_reactions[1].fz == pytest.approx(fresh.support_reactions[1].fz,
+                                                            rel=1e-12)

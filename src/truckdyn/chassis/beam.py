@@ -993,6 +993,10 @@ class BeamLoadCase:
         self.u = np.zeros(chassis._n_unknowns)
         # support compressions: Newton starts from the last solve's (warm start in time)
         self.delta = np.zeros(len(chassis._rows))
+        n = chassis._n_unknowns
+        # the factorised support system, kept while no spring changes table piece
+        self._factors = (np.zeros((n, n)), np.zeros(n), np.zeros(n),
+                         np.zeros(n, dtype=np.int64), np.full(len(chassis._rows) + 1, -2))
         self.iterations = {"newton": 0, "roll_feedback": 0}
         c = chassis
         lay = layout
@@ -1002,8 +1006,8 @@ class BeamLoadCase:
             c.lengths, c._inv[2], *lay.arrays(), *influence(c, lay), c._B, c._E,
             c._row_dir, c._row_u, *lay.support_arrays(), c._tab_ptr, c._tab_comp,
             c._tab_force, c._base, c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query,
-            lay.fb_query_idx, int(c._i_const[4]), float(tol), int(max_newton),
-            int(max_feedback), self.u,
+            lay.fb_query_idx, int(c._i_const[4]), *self._factors, float(tol),
+            int(max_newton), int(max_feedback), self.u,
         )
 
     def solve(self) -> None:

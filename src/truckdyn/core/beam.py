@@ -202,58 +202,73 @@ def spring_force(comp, force, delta):
 
 
 @njit(cache=True)
-def _solve_small(A, b, x):
-    """Solve A x = b in place (A, b overwritten) for the small support system.
+def _factor(A, rsc, csc, piv):
+    """LU-factor the small support system in place; returns False if it is singular.
 
-    Rows, then columns, are scaled to unit max-norm (the unknowns mix N, N m, m and rad),
-    then Gaussian elimination with partial pivoting. Returns False if A is singular.
-    A hand-written solver: LAPACK through NumPy costs more here than the whole O(N) pass.
+    Rows, then columns, are scaled to unit max-norm first (the unknowns mix N, N m, m and
+    rad; ``rsc``, ``csc`` keep the scales), then Gaussian elimination with partial pivoting
+    (row ``k`` swapped with ``piv[k]``). Hand-written: LAPACK through NumPy costs more here
+    than the whole O(N) pass.
     """
     n = A.shape[0]
-    col = np.empty(n)
     for i in range(n):
         m = 0.0
         for j in range(n):
             m = max(m, abs(A[i, j]))
         if m == 0.0:
             return False
+        rsc[i] = 1.0 / m
         for j in range(n):
-            A[i, j] /= m
-        b[i] /= m
+            A[i, j] *= rsc[i]
     for j in range(n):
         m = 0.0
         for i in range(n):
             m = max(m, abs(A[i, j]))
         if m == 0.0:
             return False
-        col[j] = 1.0 / m
+        csc[j] = 1.0 / m
         for i in range(n):
-            A[i, j] *= col[j]
+            A[i, j] *= csc[j]
     for k in range(n):
-        piv = k
+        p = k
         for i in range(k + 1, n):
-            if abs(A[i, k]) > abs(A[piv, k]):
-                piv = i
-        if abs(A[piv, k]) < 1e-300:
+            if abs(A[i, k]) > abs(A[p, k]):
+                p = i
+        if abs(A[p, k]) < 1e-300:
             return False
-        if piv != k:
+        piv[k] = p
+        if p != k:
             for j in range(n):
-                A[k, j], A[piv, j] = A[piv, j], A[k, j]
-            b[k], b[piv] = b[piv], b[k]
+                A[k, j], A[p, j] = A[p, j], A[k, j]
         for i in range(k + 1, n):
             f = A[i, k] / A[k, k]
+            A[i, k] = f
             if f != 0.0:
                 for j in range(k + 1, n):
                     A[i, j] -= f * A[k, j]
-                b[i] -= f * b[k]
+    return True
+
+
+@njit(cache=True)
+def _lu_solve(LU, rsc, csc, piv, b, x):
+    """x from the factors of :func:`_factor` and the right-hand side b (overwritten)."""
+    n = LU.shape[0]
+    for i in range(n):
+        b[i] *= rsc[i]
+    for k in range(n):  # the row swaps, in order (whole rows were swapped), then L
+        p = piv[k]
+        if p != k:
+            b[k], b[p] = b[p], b[k]
+    for k in range(n):
+        for i in range(k + 1, n):
+            b[i] -= LU[i, k] * b[k]
     for k in range(n - 1, -1, -1):
         acc = b[k]
         for j in range(k + 1, n):
-            acc -= A[k, j] * x[j]
-        x[k] = acc / A[k, k]
+            acc -= LU[k, j] * x[j]
+        x[k] = acc / LU[k, k]
     for j in range(n):
-        x[j] *= col[j]
-    return True
+        x[j] *= csc[j]
 
 
 @njit(cache=True)
@@ -286,6 +301,7 @@ def solve_supports(
     sup_plane, sup_item, sup_u, sup_coef,
     tab_ptr, tab_comp, tab_force, base, rigid, delta,
     fb_item, fb_coef, fb_query, fb_query_idx, i_phi0,
+    lu, lu_rsc, lu_csc, lu_piv, lu_pieces,
     tol, max_newton, max_feedback, u,
 ):
     """Solve for the unknowns ``u``: support reactions and the rigid-motion constants.
@@ -301,6 +317,8 @@ def solve_supports(
     compression ``delta`` (δ = base − s; updated in place, so a caller can warm-start).
     Roll feedback sets torsion items ``fb_item`` to ``fb_coef · φ`` at their stations and
     repeats until φ stops changing. Returns (status, Newton iterations, feedback iterations).
+    The factorised system (``lu`` …) is kept between calls and refactored only when a
+    spring changes table piece: ``lu_pieces`` = [-1 if valid else -2, piece per row].
     """
     n = u.shape[0]
     n_c = B.shape[0]
@@ -318,7 +336,6 @@ def solve_supports(
     n_fq = fb_query[0].shape[0]
     fb_out = np.empty((n_fq, 2))
     phi_fb = np.zeros(n_fq)
-    A = np.empty((n, n))
     rhs = np.empty(n)
     piece = np.zeros(n_c, dtype=np.int64)
     newton = 0
@@ -331,16 +348,15 @@ def solve_supports(
         converged = False
         for it in range(max_newton):
             newton += 1
-            A[:5, :] = E
             rhs[0] = -Vv
             rhs[1] = -Mv
             rhs[2] = -Vl
             rhs[3] = -Ml
             rhs[4] = -Tt
+            same = lu_pieces[0] >= -1  # a factorisation exists
             for i in range(n_c):
                 d_i = row_dir[i]
                 r = 5 + i
-                A[r, :] = B[i, :]
                 if rigid[d_i]:
                     rhs[r] = base[d_i] - p[i]
                     continue
@@ -351,16 +367,36 @@ def solve_supports(
                 if it == 0 and force[j + 1] == force[j]:
                     j = _nearest_rising_piece(force, j)
                 piece[i] = j
+                same = same and lu_pieces[1 + i] == j
                 k_t = (force[j + 1] - force[j]) / (comp[j + 1] - comp[j])
                 if k_t > 0.0:  # R = F_j + k_t (base − s − δ_j): s + R / k_t = …
-                    A[r, row_u[i]] += 1.0 / k_t
                     rhs[r] = base[d_i] - comp[j] + force[j] / k_t - p[i]
                 else:  # a flat piece: the force is known
-                    A[r, :] = 0.0
-                    A[r, row_u[i]] = 1.0
                     rhs[r] = force[j]
-            if not _solve_small(A, rhs, u):
-                return SINGULAR, newton, fb_iter
+            if not same:  # (re)factor for these pieces: the matrix depends on nothing else
+                lu[:5, :] = E
+                for i in range(n_c):
+                    r = 5 + i
+                    lu[r, :] = B[i, :]
+                    d_i = row_dir[i]
+                    if rigid[d_i]:
+                        continue
+                    lo = tab_ptr[d_i]
+                    comp = tab_comp[lo:tab_ptr[d_i + 1]]
+                    force = tab_force[lo:tab_ptr[d_i + 1]]
+                    j = piece[i]
+                    k_t = (force[j + 1] - force[j]) / (comp[j + 1] - comp[j])
+                    if k_t > 0.0:
+                        lu[r, row_u[i]] += 1.0 / k_t
+                    else:
+                        lu[r, :] = 0.0
+                        lu[r, row_u[i]] = 1.0
+                if not _factor(lu, lu_rsc, lu_csc, lu_piv):
+                    lu_pieces[0] = -2
+                    return SINGULAR, newton, fb_iter
+                lu_pieces[0] = -1
+                lu_pieces[1:] = piece
+            _lu_solve(lu, lu_rsc, lu_csc, lu_piv, rhs, u)
             # piecewise-linear laws: converged once every compression lies on the piece
             # it was linearised on (a small overlap at the kinks stops flip-flopping)
             converged = True
