@@ -41,6 +41,40 @@ ROLL_FEEDBACK_DIVERGED = 2
 SINGULAR = 3
 
 
+@njit(cache=True, inline="always")
+def _bending_transfer(r, c, q, V, M, th, w, lo, hi, ioff, kind, amp, ahead_only):
+    """State (q, V, M, θ, w) at ``r`` into a segment of compliance ``c`` = 1/EI from its
+    front-node state: the exact transfer plus the closed-form effect of its items
+    ``lo:hi`` (all of them, or with ``ahead_only`` those strictly ahead of r)."""
+    r2 = r * r
+    nw = w + th * r + (M * r2 * HALF + V * r2 * r * SIXTH + q * r2 * r2 * TWENTYFOURTH) * c
+    nth = th + (M * r + V * r2 * HALF + q * r2 * r * SIXTH) * c
+    nM = M + V * r + q * r2 * HALF
+    nV = V + q * r
+    nq = q
+    for i in range(lo, hi):
+        e = r - ioff[i]
+        if ahead_only and e <= 0.0:
+            continue
+        a = amp[i]
+        if kind[i] == FORCE:
+            nV += a
+            nM += a * e
+            nth += a * e * e * HALF * c
+            nw += a * e * e * e * SIXTH * c
+        elif kind[i] == COUPLE:
+            nM += a
+            nth += a * e * c
+            nw += a * e * e * HALF * c
+        else:
+            nq += a
+            nV += a * e
+            nM += a * e * e * HALF
+            nth += a * e * e * e * SIXTH * c
+            nw += a * e * e * e * e * TWENTYFOURTH * c
+    return nq, nV, nM, nth, nw
+
+
 @njit(cache=True)
 def sweep_bending(lengths, inv_EI, items, queries, w0, theta0, out):
     """March one bending plane; write (V, M, θ, w) at each query into ``out``.
@@ -61,62 +95,39 @@ def sweep_bending(lengths, inv_EI, items, queries, w0, theta0, out):
     kq = 0
     for seg in range(lengths.shape[0]):
         c = inv_EI[seg]
+        lo = ptr[seg]
+        hi = ptr[seg + 1]
         while kq < nq and qseg[kq] == seg:
-            r = qoff[kq]
-            r2 = r * r
-            qV = V + q * r
-            qM = M + V * r + q * r2 * HALF
-            qth = th + (M * r + V * r2 * HALF + q * r2 * r * SIXTH) * c
-            qw = w + th * r + (M * r2 * HALF + V * r2 * r * SIXTH + q * r2 * r2 * TWENTYFOURTH) * c
-            for i in range(ptr[seg], ptr[seg + 1]):
-                e = r - ioff[i]
-                if e <= 0.0:
-                    continue
-                a = amp[i]
-                if kind[i] == FORCE:
-                    qV += a
-                    qM += a * e
-                    qth += a * e * e * HALF * c
-                    qw += a * e * e * e * SIXTH * c
-                elif kind[i] == COUPLE:
-                    qM += a
-                    qth += a * e * c
-                    qw += a * e * e * HALF * c
-                else:
-                    qV += a * e
-                    qM += a * e * e * HALF
-                    qth += a * e * e * e * SIXTH * c
-                    qw += a * e * e * e * e * TWENTYFOURTH * c
-            out[kq, 0] = qV
-            out[kq, 1] = qM
-            out[kq, 2] = qth
-            out[kq, 3] = qw
+            _, out[kq, 0], out[kq, 1], out[kq, 2], out[kq, 3] = _bending_transfer(
+                qoff[kq], c, q, V, M, th, w, lo, hi, ioff, kind, amp, True
+            )
             kq += 1
-        d = lengths[seg]
-        d2 = d * d
-        w += th * d + (M * d2 * HALF + V * d2 * d * SIXTH + q * d2 * d2 * TWENTYFOURTH) * c
-        th += (M * d + V * d2 * HALF + q * d2 * d * SIXTH) * c
-        M += V * d + q * d2 * HALF
-        V += q * d
-        for i in range(ptr[seg], ptr[seg + 1]):
-            e = d - ioff[i]
-            a = amp[i]
-            if kind[i] == FORCE:
-                V += a
-                M += a * e
-                th += a * e * e * HALF * c
-                w += a * e * e * e * SIXTH * c
-            elif kind[i] == COUPLE:
-                M += a
-                th += a * e * c
-                w += a * e * e * HALF * c
-            else:
-                q += a
-                V += a * e
-                M += a * e * e * HALF
-                th += a * e * e * e * SIXTH * c
-                w += a * e * e * e * e * TWENTYFOURTH * c
+        q, V, M, th, w = _bending_transfer(
+            lengths[seg], c, q, V, M, th, w, lo, hi, ioff, kind, amp, False
+        )
     return V, M
+
+
+@njit(cache=True, inline="always")
+def _torsion_transfer(r, c, t, T, phi, lo, hi, ioff, kind, amp, ahead_only):
+    """State (t, T, φ) at ``r`` into a segment of compliance ``c`` = 1/GJ from its front
+    node state, with its items ``lo:hi`` as in :func:`_bending_transfer`."""
+    nphi = phi - (T * r + t * r * r * HALF) * c
+    nT = T + t * r
+    nt = t
+    for i in range(lo, hi):
+        e = r - ioff[i]
+        if ahead_only and e <= 0.0:
+            continue
+        a = amp[i]
+        if kind[i] == COUPLE:
+            nT += a
+            nphi -= a * e * c
+        else:
+            nt += a
+            nT += a * e
+            nphi -= a * e * e * HALF * c
+    return nt, nT, nphi
 
 
 @njit(cache=True)
@@ -135,37 +146,14 @@ def sweep_torsion(lengths, inv_GJ, items, queries, phi0, out):
     kq = 0
     for seg in range(lengths.shape[0]):
         c = inv_GJ[seg]
+        lo = ptr[seg]
+        hi = ptr[seg + 1]
         while kq < nq and qseg[kq] == seg:
-            r = qoff[kq]
-            qT = T + t * r
-            qphi = phi - (T * r + t * r * r * HALF) * c
-            for i in range(ptr[seg], ptr[seg + 1]):
-                e = r - ioff[i]
-                if e <= 0.0:
-                    continue
-                a = amp[i]
-                if kind[i] == COUPLE:
-                    qT += a
-                    qphi -= a * e * c
-                else:
-                    qT += a * e
-                    qphi -= a * e * e * HALF * c
-            out[kq, 0] = qT
-            out[kq, 1] = qphi
+            _, out[kq, 0], out[kq, 1] = _torsion_transfer(
+                qoff[kq], c, t, T, phi, lo, hi, ioff, kind, amp, True
+            )
             kq += 1
-        d = lengths[seg]
-        phi -= (T * d + t * d * d * HALF) * c
-        T += t * d
-        for i in range(ptr[seg], ptr[seg + 1]):
-            e = d - ioff[i]
-            a = amp[i]
-            if kind[i] == COUPLE:
-                T += a
-                phi -= a * e * c
-            else:
-                t += a
-                T += a * e
-                phi -= a * e * e * HALF * c
+        t, T, phi = _torsion_transfer(lengths[seg], c, t, T, phi, lo, hi, ioff, kind, amp, False)
     return T
 
 
