@@ -269,3 +269,18 @@ def test_repeated_solves_refactor_when_a_spring_changes_piece():
         assert got.vertical_deflection == pytest.approx(fresh.vertical_deflection, rel=1e-12)
         assert got.support_reactions[1].fz == pytest.approx(fresh.support_reactions[1].fz,
                                                             rel=1e-12)
+
+
+def test_chassis_mass_above_the_axis_twists_it_in_a_turn():
+    """Chassis mass m' at height h above the neutral axis in a turn, held in roll at the
+    front end only: a distributed torque t = m' a_y h, so φ(L) = t L² / (2 GJ) without roll
+    feedback; with gravity the weight rolling with the chassis adds to it."""
+    m, ay, h, GJ = 200.0, 2.0, 0.6, 4e5
+    supports = [Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
+                Support.of(L, kz="rigid", ky="rigid")]
+    chassis = BeamChassis.from_properties(L, 30, 3e7, 9e7, GJ, supports, mass_per_length=m,
+                                          neutral_axis_height=1.0, cg_height=1.0 + h)
+    d = chassis.solve(lateral_acceleration=ay, stations=[L], roll_feedback=False)
+    assert d.twist[0] == pytest.approx(m * ay * h * L**2 / (2 * GJ), rel=1e-9)
+    with_g = chassis.solve(lateral_acceleration=ay, gravity=9.81, stations=[L])
+    assert with_g.twist[0] > d.twist[0] * 1.01

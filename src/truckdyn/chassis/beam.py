@@ -375,11 +375,14 @@ class BeamChassis:
         supports: Sequence[Support],
         mass_per_length: float | Sequence[Sequence[float]] = 0.0,
         neutral_axis_height: float = 0.0,
+        cg_height: float | Sequence[Sequence[float]] | None = None,
+        cg_y: float | Sequence[Sequence[float]] = 0.0,
     ) -> BeamChassis:
         """Chassis from properties along it: each a number or a piecewise-constant table
-        ``[[x_from, value], ...]``. ``segments`` is a count (equal lengths) or the list of
-        lengths; a node is added at every table breakpoint that does not fall on one, so
-        that each segment has one value and the answer stays exact."""
+        ``[[x_from, value], ...]`` (``cg_height``, ``cg_y``: where the chassis mass sits in
+        the unit frame, m; default on the neutral axis). ``segments`` is a count (equal
+        lengths) or the list of lengths; a node is added at every table breakpoint that does
+        not fall on one, so that each segment has one value and the answer stays exact."""
         length = _finite(length, "length")
         if length <= 0.0:
             raise BeamInputError(f"length: must be positive, got {length}")
@@ -402,6 +405,8 @@ class BeamChassis:
             "EI_lateral": EI_lateral,
             "GJ": GJ,
             "mass_per_length": mass_per_length,
+            "cg_height": neutral_axis_height if cg_height is None else cg_height,
+            "cg_y": cg_y,
         }
         breaks = []
         parsed = {}
@@ -425,6 +430,8 @@ class BeamChassis:
             value_at("GJ"),
             supports,
             mass=value_at("mass_per_length") * lengths,
+            cg_y=value_at("cg_y"),
+            cg_z=value_at("cg_height"),
             neutral_axis_height=neutral_axis_height,
         )
 

@@ -72,6 +72,10 @@ class ChassisSpec(StrictModel):
     GJ: Property = Field(description="N m²/rad")
     mass_per_length: Property = Field(0.0, description="kg/m")
     neutral_axis_height: Number = Field(0.0, description="m, unit frame")
+    cg_height: Property | None = Field(
+        None, description="m, unit frame: height of the chassis mass (default: neutral axis)"
+    )
+    cg_y: Property = Field(0.0, description="m, unit frame: lateral offset of the chassis mass")
 
 
 _POINT_KEYS = {"kind", "x", "fz", "fy", "mx", "my", "mz", "y", "z"}
@@ -163,6 +167,8 @@ def build(case: ChassisCase) -> tuple[BeamChassis, list[Load], dict]:
         supports,
         mass_per_length=c.mass_per_length,
         neutral_axis_height=c.neutral_axis_height,
+        cg_height=c.cg_height,
+        cg_y=c.cg_y,
     )
     options = {
         "gravity": float(case.gravity),
@@ -192,6 +198,6 @@ def _chassis_key(err: BeamInputError) -> str:
     if head == "mass":
         return f"chassis.mass_per_length{text[len(head):]}"
     if head in {"length", "segments", "EI_vertical", "EI_lateral", "GJ", "mass_per_length",
-                "neutral_axis_height"}:
+                "neutral_axis_height", "cg_height", "cg_y"}:
         return f"chassis.{text}"
     return text
