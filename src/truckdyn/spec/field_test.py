@@ -80,14 +80,19 @@ class LoadCaseSpec(StrictModel):
     gauges: list[GaugeSpec] = Field(min_length=1)
 
 
-class BendingTest(StrictModel):
+class _FieldTest(StrictModel):
+    """What every field-test file has: the chassis, its two supports, its sections."""
+
     schema_version: Literal[1]
-    test: Literal["bending"]
     name: str = ""
     description: str = ""
     chassis_length: Number = Field(gt=0, description="m")
     supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
     sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
+
+
+class BendingTest(_FieldTest):
+    test: Literal["bending"]
     load_cases: list[LoadCaseSpec] = Field(min_length=1)
 
 
@@ -107,20 +112,14 @@ class InclinometerSpec(StrictModel):
         return float(self.roll) if self.roll is not None else math.radians(self.roll_deg)
 
 
-class TorsionTest(StrictModel):
-    schema_version: Literal[1]
+class TorsionTest(_FieldTest):
     test: Literal["torsion"]
-    name: str = ""
-    description: str = ""
-    chassis_length: Number = Field(gt=0, description="m")
-    supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
     track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
     shim_at: Literal["front", "rear"]
     shim_side: Literal["left", "right"]
     shim_height: Number = Field(gt=0, description="m")
     load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
     inclinometers: list[InclinometerSpec] = Field(default_factory=list)
-    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
 
 
 _TESTS: dict[str, type[BendingTest | TorsionTest]] = {
