@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "multibod
 
 @njit(cache=True)
 def _aba_loop(m, d, q, v, tau, fext, qdd, n: int) -> None:
-    for _ in range(n):
+    for _ in range(n):  # as the integrators call it
         kinematics(m, d, q, v)
         aba_passes(m, d, tau, fext, qdd)
 

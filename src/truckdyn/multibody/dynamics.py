@@ -24,6 +24,16 @@ from .model import Data, Model, ModelArrays
 from .spatial import cross, mul33, mul33v
 
 
+@njit(cache=True, inline="always")
+def _column(S: np.ndarray, i: int, c: int, s0: float, s1: float, s2: float, s3: float,
+            s4: float, s5: float, qd: float, vJ: tuple) -> tuple:  # fmt: skip
+    """Stores motion-subspace column c of body i; returns vJ + column · q̇."""
+    S[i, 0, c], S[i, 1, c], S[i, 2, c] = s0, s1, s2
+    S[i, 3, c], S[i, 4, c], S[i, 5, c] = s3, s4, s5
+    return (vJ[0] + s0 * qd, vJ[1] + s1 * qd, vJ[2] + s2 * qd, vJ[3] + s3 * qd, vJ[4] + s4 * qd,
+            vJ[5] + s5 * qd)  # fmt: skip
+
+
 @njit(cache=True, error_model="numpy")
 def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
     """Pass 1: poses, motion subspaces, velocities, velocity-product accelerations; ``IA`` := body
@@ -67,88 +77,30 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
 
         # motion subspace (world axes, at the floating origin) and joint velocity vJ = S q̇
         S = d.S
-        n = m.iv[i + 1] - j
+        vJ = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         if jt == FREE:
             for c in range(3):
                 ex, ey, ez = R[c], R[3 + c], R[6 + c]
                 w = cross(rx, ry, rz, ex, ey, ez)
-                S[i, 0, c], S[i, 1, c], S[i, 2, c], S[i, 3, c], S[i, 4, c], S[i, 5, c] = (
-                    ex,
-                    ey,
-                    ez,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-                S[i, 0, 3 + c], S[i, 1, 3 + c], S[i, 2, 3 + c] = w[0], w[1], w[2]
-                S[i, 3, 3 + c], S[i, 4, 3 + c], S[i, 5, 3 + c] = ex, ey, ez
+                vJ = _column(S, i, c, ex, ey, ez, 0.0, 0.0, 0.0, v[j + c], vJ)
+                vJ = _column(S, i, 3 + c, w[0], w[1], w[2], ex, ey, ez, v[j + 3 + c], vJ)
         elif jt == REVOLUTE:
             e = mul33v(P, ax, ay, az)
             w = cross(rx, ry, rz, e[0], e[1], e[2])
-            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
-                w[0],
-                w[1],
-                w[2],
-                e[0],
-                e[1],
-                e[2],
-            )
+            vJ = _column(S, i, 0, w[0], w[1], w[2], e[0], e[1], e[2], v[j], vJ)
         elif jt == PRISMATIC:
             e = mul33v(P, ax, ay, az)
-            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
-                e[0],
-                e[1],
-                e[2],
-                0.0,
-                0.0,
-                0.0,
-            )
+            vJ = _column(S, i, 0, e[0], e[1], e[2], 0.0, 0.0, 0.0, v[j], vJ)
         elif jt == BOUNCE_ROLL:
-            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
-                P[2],
-                P[5],
-                P[8],
-                0.0,
-                0.0,
-                0.0,
-            )
+            vJ = _column(S, i, 0, P[2], P[5], P[8], 0.0, 0.0, 0.0, v[j], vJ)
             w = cross(rx, ry, rz, P[0], P[3], P[6])
-            S[i, 0, 1], S[i, 1, 1], S[i, 2, 1], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1] = (
-                w[0],
-                w[1],
-                w[2],
-                P[0],
-                P[3],
-                P[6],
-            )
+            vJ = _column(S, i, 1, w[0], w[1], w[2], P[0], P[3], P[6], v[j + 1], vJ)
         elif jt == PITCH_YAW:
             w = cross(rx, ry, rz, P[1], P[4], P[7])
-            S[i, 0, 0], S[i, 1, 0], S[i, 2, 0], S[i, 3, 0], S[i, 4, 0], S[i, 5, 0] = (
-                w[0],
-                w[1],
-                w[2],
-                P[1],
-                P[4],
-                P[7],
-            )
+            vJ = _column(S, i, 0, w[0], w[1], w[2], P[1], P[4], P[7], v[j], vJ)
             w = cross(rx, ry, rz, R[2], R[5], R[8])
-            S[i, 0, 1], S[i, 1, 1], S[i, 2, 1], S[i, 3, 1], S[i, 4, 1], S[i, 5, 1] = (
-                w[0],
-                w[1],
-                w[2],
-                R[2],
-                R[5],
-                R[8],
-            )
-        vJ0 = vJ1 = vJ2 = vJ3 = vJ4 = vJ5 = 0.0
-        for c in range(n):
-            qd = v[j + c]
-            vJ0 += S[i, 0, c] * qd
-            vJ1 += S[i, 1, c] * qd
-            vJ2 += S[i, 2, c] * qd
-            vJ3 += S[i, 3, c] * qd
-            vJ4 += S[i, 4, c] * qd
-            vJ5 += S[i, 5, c] * qd
+            vJ = _column(S, i, 1, w[0], w[1], w[2], R[2], R[5], R[8], v[j + 1], vJ)
+        vJ0, vJ1, vJ2, vJ3, vJ4, vJ5 = vJ
         v0, v1, v2 = vl0 + vJ0, vl1 + vJ1, vl2 + vJ2
         w0, w1, w2 = vl3 + vJ3, vl4 + vJ4, vl5 + vJ5
         d.vel[i, 0], d.vel[i, 1], d.vel[i, 2] = v0, v1, v2
@@ -235,7 +187,7 @@ def _wrench_at_origin(d: Data, fext: np.ndarray, i: int) -> tuple:
     return fx, fy, fz, fext[i, 3] + n[0], fext[i, 4] + n[1], fext[i, 5] + n[2]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _cholesky(A: np.ndarray, n: int) -> None:
     """In place: the leading n×n block of the symmetric positive-definite A becomes its lower
     Cholesky factor L (A = L Lᵀ)."""
@@ -252,7 +204,7 @@ def _cholesky(A: np.ndarray, n: int) -> None:
             A[r, c] = s * inv
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _cholesky_solve(L: np.ndarray, n: int, x: np.ndarray) -> None:
     """In place: x ← (L Lᵀ)⁻¹ x for a factor from :func:`_cholesky`."""
     for r in range(n):
@@ -590,6 +542,32 @@ def acceleration_pass(m: ModelArrays, d: Data, qdd: np.ndarray) -> None:
                 d.acc[i, a] += d.S[i, a, c] * qdd[j + c]
 
 
+@njit(cache=True, inline="always")
+def body_point(d: Data, i: int, x: float, y: float, z: float) -> tuple:
+    """For force elements, after :func:`kinematics`: the point (x, y, z) [m] of body i's frame
+    as (position relative to ``d.origin`` [m], velocity [m/s]), world axes (6-tuple)."""
+    R = d.R
+    px = d.r[i, 0] + R[i, 0, 0] * x + R[i, 0, 1] * y + R[i, 0, 2] * z
+    py = d.r[i, 1] + R[i, 1, 0] * x + R[i, 1, 1] * y + R[i, 1, 2] * z
+    pz = d.r[i, 2] + R[i, 2, 0] * x + R[i, 2, 1] * y + R[i, 2, 2] * z
+    w = cross(d.vel[i, 3], d.vel[i, 4], d.vel[i, 5], px, py, pz)
+    return px, py, pz, d.vel[i, 0] + w[0], d.vel[i, 1] + w[1], d.vel[i, 2] + w[2]
+
+
+@njit(cache=True, inline="always")
+def add_point_force(d: Data, fext: np.ndarray, i: int, px: float, py: float, pz: float,
+                    fx: float, fy: float, fz: float) -> None:  # fmt: skip
+    """For force elements: adds the world-axes force (fx, fy, fz) [N], applied at the point
+    (px, py, pz) [m relative to ``d.origin``], to body i's wrench in ``fext``."""
+    n = cross(px - d.r[i, 0], py - d.r[i, 1], pz - d.r[i, 2], fx, fy, fz)
+    fext[i, 0] += fx
+    fext[i, 1] += fy
+    fext[i, 2] += fz
+    fext[i, 3] += n[0]
+    fext[i, 4] += n[1]
+    fext[i, 5] += n[2]
+
+
 @njit(cache=True, error_model="numpy")
 def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
     """Adds the bushings' wrenches to ``fext`` (after :func:`kinematics`) and returns their
@@ -598,12 +576,7 @@ def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
     energy = 0.0
     for e in range(m.bu_a.shape[0]):
         a, b = m.bu_a[e], m.bu_b[e]
-        Rb = (d.R[b, 0, 0], d.R[b, 0, 1], d.R[b, 0, 2], d.R[b, 1, 0], d.R[b, 1, 1], d.R[b, 1, 2],
-              d.R[b, 2, 0], d.R[b, 2, 1], d.R[b, 2, 2])  # fmt: skip
-        pb = mul33v(Rb, m.bu_pb[e, 0], m.bu_pb[e, 1], m.bu_pb[e, 2])
-        px, py, pz = d.r[b, 0] + pb[0], d.r[b, 1] + pb[1], d.r[b, 2] + pb[2]
-        wb = cross(d.vel[b, 3], d.vel[b, 4], d.vel[b, 5], px, py, pz)
-        dvx, dvy, dvz = d.vel[b, 0] + wb[0], d.vel[b, 1] + wb[1], d.vel[b, 2] + wb[2]
+        px, py, pz, dvx, dvy, dvz = body_point(d, b, m.bu_pb[e, 0], m.bu_pb[e, 1], m.bu_pb[e, 2])
         if a < 0:
             Ra = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
             ax = m.bu_pa[e, 0] - d.origin[0]
@@ -612,8 +585,8 @@ def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
         else:
             Ra = (d.R[a, 0, 0], d.R[a, 0, 1], d.R[a, 0, 2], d.R[a, 1, 0], d.R[a, 1, 1],
                   d.R[a, 1, 2], d.R[a, 2, 0], d.R[a, 2, 1], d.R[a, 2, 2])  # fmt: skip
-            pa = mul33v(Ra, m.bu_pa[e, 0], m.bu_pa[e, 1], m.bu_pa[e, 2])
-            ax, ay, az = d.r[a, 0] + pa[0], d.r[a, 1] + pa[1], d.r[a, 2] + pa[2]
+            ax, ay, az, _, _, _ = body_point(d, a, m.bu_pa[e, 0], m.bu_pa[e, 1], m.bu_pa[e, 2])
+            # velocity of a's point that coincides with b's point
             wa = cross(d.vel[a, 3], d.vel[a, 4], d.vel[a, 5], px, py, pz)
             dvx -= d.vel[a, 0] + wa[0]
             dvy -= d.vel[a, 1] + wa[1]
@@ -621,25 +594,19 @@ def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
         Rat = (Ra[0], Ra[3], Ra[6], Ra[1], Ra[4], Ra[7], Ra[2], Ra[5], Ra[8])
         dl = mul33v(Rat, px - ax, py - ay, pz - az)  # deflection, a's axes
         dd = mul33v(Rat, dvx, dvy, dvz)
-        f0 = -(m.bu_k[e, 0] * dl[0] + m.bu_c[e, 0] * dd[0])
-        f1 = -(m.bu_k[e, 1] * dl[1] + m.bu_c[e, 1] * dd[1])
-        f2 = -(m.bu_k[e, 2] * dl[2] + m.bu_c[e, 2] * dd[2])
-        energy += 0.5 * (m.bu_k[e, 0] * dl[0] ** 2 + m.bu_k[e, 1] * dl[1] ** 2
-                         + m.bu_k[e, 2] * dl[2] ** 2)  # fmt: skip
+        k0, k1, k2 = m.bu_k[e, 0], m.bu_k[e, 1], m.bu_k[e, 2]
+        f0 = -(k0 * dl[0] + m.bu_c[e, 0] * dd[0])
+        f1 = -(k1 * dl[1] + m.bu_c[e, 1] * dd[1])
+        f2 = -(k2 * dl[2] + m.bu_c[e, 2] * dd[2])
+        energy += 0.5 * (k0 * dl[0] ** 2 + k1 * dl[1] ** 2 + k2 * dl[2] ** 2)
         F = mul33v(Ra, f0, f1, f2)
-        n = cross(pb[0], pb[1], pb[2], F[0], F[1], F[2])
-        for c in range(3):
-            fext[b, c] += F[c]
-            fext[b, 3 + c] += n[c]
+        add_point_force(d, fext, b, px, py, pz, F[0], F[1], F[2])
         if a >= 0:
-            n = cross(px - d.r[a, 0], py - d.r[a, 1], pz - d.r[a, 2], F[0], F[1], F[2])
-            for c in range(3):
-                fext[a, c] -= F[c]
-                fext[a, 3 + c] -= n[c]
+            add_point_force(d, fext, a, px, py, pz, -F[0], -F[1], -F[2])
     return energy
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def element_forces(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: np.ndarray,
                    fext: np.ndarray) -> float:  # fmt: skip
     """Adds the model's force elements (joint springs/dampers into ``tau``, bushings into
@@ -649,6 +616,14 @@ def element_forces(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: n
 
 
 @njit(cache=True, error_model="numpy")
+def aba_kernel(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: np.ndarray,
+               fext: np.ndarray, qdd: np.ndarray) -> None:  # fmt: skip
+    """Rigid-body joint accelerations ``qdd`` (:func:`kinematics` + :func:`aba_passes`)."""
+    kinematics(m, d, q, v)
+    aba_passes(m, d, tau, fext, qdd)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def forward_dynamics_kernel(
     m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray, tau: np.ndarray, fext: np.ndarray,
     qdd: np.ndarray
@@ -787,9 +762,9 @@ def aba(model: Model, q: object, v: object, tau: object | None = None,
         fext: object | None = None, data: Data | None = None) -> np.ndarray:  # fmt: skip
     """Rigid-body forward dynamics (articulated-body algorithm) under gravity, generalised forces
     ``tau`` and external wrenches ``fext``, without the model's force elements."""
-    _, _, d = _prepare(model, q, v, data)
     qdd = np.empty(model.nv)
-    aba_passes(model.arrays, d, model.check_tau(tau), model.check_fext(fext), qdd)
+    aba_kernel(model.arrays, model.new_data() if data is None else data, model.check_q(q),
+               model.check_v(v), model.check_tau(tau), model.check_fext(fext), qdd)  # fmt: skip
     return qdd
 
 

@@ -21,7 +21,7 @@ from .model import Data, Model, ModelArrays
 METHODS = ("rk4", "euler")
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _derivative(m: ModelArrays, d: Data, q, v, tau, fext, dq, dv) -> None:
     qdot(m.jtype, m.iq, m.iv, q, v, dq)
     forward_dynamics_kernel(m, d, q, v, tau, fext, dv)
