@@ -135,3 +135,37 @@ def test_numpy_reference_matches_kernel_mf6(shared_tyres):
     for name in ("MagicFormula61_Parameters", "MagicFormula62_Parameters"):
         _compare_reference(load_tir(shared_tyres / "mfeval" / f"{name}.tir"), rng, 3000,
                            mf_reference)
+
+
+def test_radii_and_relaxation_against_mfeval(shared_tyres):
+    """Effective rolling radius on every file; deflection and loaded radius on the MF 6.1
+    example (the README: MFeval 4.0 and 4.3 differ in Rl, ρ for the 6.2 and 5.2 files, and
+    give ρ = 0 for PacejkaBook, which has no valid vertical data for MFeval); relaxation
+    lengths on the MFeval example files (the FEDA files have none: MFeval reports 0, truckdyn
+    its documented defaults 0.5·R0 and R0). Wheel speed Ω, Fx and Fy are the oracle's own
+    columns (inputs of the vertical model)."""
+    from truckdyn.tyres.model import radii
+
+    failures = []
+    for csv, info in sorted(_files(shared_tyres).items()):
+        d = np.genfromtxt(shared_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
+                          encoding="utf-8")
+        tyre = _tyre(shared_tyres, info["tir"])
+        fz = np.minimum(d["in_Fz"], tyre["FZMAX"])
+        gamma = np.clip(d["in_gamma"], tyre["CAMMIN"], tyre["CAMMAX"])
+        got = radii(tyre, fz, d["omega"], d["Fx"], d["Fy"], gamma, d["P"])
+        channels = {"Re": "re"}
+        if csv.startswith("MagicFormula61"):
+            channels |= {"rho": "rho", "Rl": "rl"}
+        if info["tir"].startswith("mfeval/"):
+            channels |= {"sigmax": "sigma_x", "sigmay": "sigma_y"}
+        else:
+            assert np.all(d["sigmax"] == 0) and np.all(d["sigmay"] == 0)
+            r0 = tyre["UNLOADED_RADIUS"]
+            assert np.all(got["sigma_x"] == 0.5 * r0) and np.all(got["sigma_y"] == r0)
+        for ref_name, name in channels.items():
+            ref = d[ref_name].astype(float)
+            err = np.abs(got[name] - ref) / np.abs(ref)
+            if not np.all(err <= RTOL):
+                failures.append(f"{csv} {ref_name}: worst {err.max():.2e}")
+    assert not failures, "\n".join(failures)

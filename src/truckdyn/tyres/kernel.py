@@ -3,17 +3,42 @@
 Each parameter row has a ``kind`` (:data:`KIND_MF`, :data:`KIND_LINEAR`, :data:`KIND_FIALA`)
 and is evaluated by that model's point function; all write the same output columns
 (:data:`truckdyn.tyres.mf.OUT_NAMES`).
+
+Transient (:func:`transient_step`): each tyre carries the contact-patch deflections
+(u, v) [m] as its state, obeying the first-order relaxation equations in deflection form
+
+    du/dt = −Vsx − |Vx|·u/σκ,        dv/dt = Vsy − |Vx|·v/σα,
+
+and the steady-state model is evaluated at κ' = u/σκ, tan α' = v/σα. At constant speed this
+is the usual σ/|Vx|·dκ'/dt + κ' = κ; no slip is ever divided by the speed, so a tyre at rest
+(Vx = 0) is a spring of stiffness Kxκ/σκ (Kyα/σα) with finite force, and a vehicle starts
+from rest without a singularity. The equations are integrated exactly over a step (linear
+with constant coefficients), so any step size is stable. Below VXLOW a damping term is added,
+κ'' = κ' − τ·w·Vsx/σκ and tan α'' = tan α' + τ·w·Vsy/σα, with w = ½(1 + cos(π|Vx|/VXLOW)):
+a damper of coefficient τ times the contact stiffness, which stops a braked vehicle on a slope
+without oscillation; at rest du/dt = −Vsx, so it holds without creep.
 """
 
 from __future__ import annotations
 
+import math
+
 from numba import njit
 
 from .mf import mf_point
+from .params import KIND_FIALA, KIND_LINEAR, KIND_MF, P
+from .simple import simple_point
+from .vertical import pressure_ratio, relaxation_lengths
 
-KIND_MF = 0
-KIND_LINEAR = 1
-KIND_FIALA = 2
+__all__ = ["KIND_FIALA", "KIND_LINEAR", "KIND_MF", "steady", "transient_step"]
+
+
+@njit(cache=True, inline="always")
+def _point(q, kind, version, flags, fz, kappa, alpha, gamma, vx, pressure, mu, out):
+    if kind == KIND_MF:
+        mf_point(q, version, flags, fz, kappa, alpha, gamma, vx, pressure, mu, out)
+    else:
+        simple_point(q, kind, fz, kappa, alpha, vx, mu, out)
 
 
 @njit(cache=True)
@@ -21,6 +46,37 @@ def steady(params, kind, version, flags, tyre, fz, kappa, alpha, gamma, vx, pres
     """Steady state of every point ``i`` with parameter row ``tyre[i]`` into ``out[i, :]``."""
     for i in range(fz.shape[0]):
         k = tyre[i]
-        if kind[k] == KIND_MF:
-            mf_point(params[k], version[k], flags[k], fz[i], kappa[i], alpha[i], gamma[i],
-                     vx[i], pressure[i], mu[i], out[i])
+        _point(params[k], kind[k], version[k], flags[k], fz[i], kappa[i], alpha[i], gamma[i],
+               vx[i], pressure[i], mu[i], out[i])
+
+
+@njit(cache=True)
+def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
+                   dt, tau_low, out):
+    """Advance every tyre's deflection state (n, 2) by ``dt`` [s] and write its forces.
+
+    Per tyre: ``fz`` [N], ``vx`` [m/s] longitudinal speed of the wheel centre over the road,
+    ``vsx`` = Vx − Ω·Re and ``vsy`` [m/s] the slip speeds of the contact point, ``gamma``
+    [rad]; ``tau_low`` [s] the low-speed damping time constant. The forces are those at the
+    end of the step.
+    """
+    for k in range(fz.shape[0]):
+        q = params[k]
+        dpi = pressure_ratio(q, version[k], pressure[k])
+        sx, sy = relaxation_lengths(q, kind[k], version[k], max(fz[k], 0.0), gamma[k], dpi)
+        speed = abs(vx[k])
+        for j, sigma, drive in ((0, sx, -vsx[k]), (1, sy, vsy[k])):
+            a = speed / sigma
+            if a * dt > 1e-9:
+                e = math.exp(-a * dt)
+                state[k, j] = state[k, j] * e + drive * (1.0 - e) / a
+            else:
+                state[k, j] = state[k, j] * (1.0 - a * dt) + drive * dt
+        w = 0.0
+        if speed < q[P.VXLOW]:
+            w = 0.5 * (1.0 + math.cos(math.pi * speed / q[P.VXLOW]))
+        damp = tau_low * w
+        kappa = (state[k, 0] - damp * vsx[k]) / sx
+        alpha = math.atan((state[k, 1] + damp * vsy[k]) / sy)
+        _point(q, kind[k], version[k], flags[k], fz[k], kappa, alpha, gamma[k], vx[k],
+               pressure[k], mu[k], out[k])

@@ -69,16 +69,31 @@ def _weight(B: float, C: float, E: float, x: float, shift: float) -> float:
 
 
 @njit(cache=True, inline="always")
-def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
-    """Pure lateral slip (4.E19–4.E30): Fy0, μy, Kyα, SHy, SVy, By, Cy."""
+def slip_stiffness(q, fz: float, dfz: float, dpi: float) -> float:
+    """Longitudinal slip stiffness Kxκ [N per unit slip] (4.E15)."""
+    return (
+        fz * (q[P.PKX1] + q[P.PKX2] * dfz) * math.exp(q[P.PKX3] * dfz)
+        * (1.0 + q[P.PPX1] * dpi + q[P.PPX2] * dpi * dpi) * q[P.LKX]
+    )
+
+
+@njit(cache=True, inline="always")
+def cornering_stiffness(q, fz: float, gamma: float, dpi: float) -> float:
+    """Cornering stiffness Kyα [N/rad] (4.E25; MF 5.2 is the same form without PKY5, PPY)."""
     fz0p = q[P.LFZO] * q[P.FNOMIN]
-    kya = (
+    return (
         q[P.PKY1] * fz0p * (1.0 + q[P.PPY1] * dpi) * (1.0 - q[P.PKY3] * abs(gamma))
         * math.sin(q[P.PKY4] * math.atan(
             (fz / fz0p) / ((q[P.PKY2] + q[P.PKY5] * gamma * gamma) * (1.0 + q[P.PPY2] * dpi))
         ))
         * q[P.LKY]
     )
+
+
+@njit(cache=True, inline="always")
+def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
+    """Pure lateral slip (4.E19–4.E30): Fy0, μy, Kyα, SHy, SVy, By, Cy."""
+    kya = cornering_stiffness(q, fz, gamma, dpi)
     svyg = fz * (q[P.PVY3] + q[P.PVY4] * dfz) * gamma * q[P.LKYC] * lmuy
     shy = (q[P.PHY1] + q[P.PHY2] * dfz) * q[P.LHY]
     if v6:
@@ -148,10 +163,7 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     dx = mux * fz
     sk = 0.0 if kx == 0.0 else (1.0 if kx > 0.0 else -1.0)
     ex = (q[P.PEX1] + q[P.PEX2] * dfz + q[P.PEX3] * dfz * dfz) * (1.0 - q[P.PEX4] * sk) * q[P.LEX]
-    kxk = (
-        fz * (q[P.PKX1] + q[P.PKX2] * dfz) * math.exp(q[P.PKX3] * dfz)
-        * (1.0 + q[P.PPX1] * dpi + q[P.PPX2] * dpi * dpi) * q[P.LKX]
-    )
+    kxk = slip_stiffness(q, fz, dfz, dpi)
     bx = kxk / (cx * dx + EPS * _sgn(dx))
     fx0 = dx * math.sin(_mf(bx, cx, ex, kx)) + svx
 

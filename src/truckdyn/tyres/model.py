@@ -16,10 +16,11 @@ from typing import Literal, Protocol
 
 import numpy as np
 
-from . import kernel
+from . import kernel, vertical
 from .mf import ELLIPSE, LIMITS, MIRROR, N_OUT, OUT_NAMES
 from .params import P
 from .tir import MagicFormulaTyre, TyreFileError, load_tir
+from .vertical import N_VERT, VERT_NAMES
 
 Combined = Literal["file", "pacejka", "ellipse"]
 Side = Literal["left", "right"] | None
@@ -78,6 +79,23 @@ def flags_for(tyre: TyreModel, *, limits: bool = True, combined: Combined = "fil
     return flags
 
 
+def tables_of(tyres: Sequence[TyreModel]) -> tuple[np.ndarray, np.ndarray]:
+    """The load–deflection and bottoming tables of ``tyres`` as padded arrays for the
+    kernels: values (n, 4, m) (rows pen, fz, bottoming pen, bottoming fz) and counts (n, 2)."""
+    found = [getattr(t, "tables", {}) for t in tyres]
+    m = max([2] + [len(tab[name]) for tab in found for name in
+                   ("DEFLECTION_LOAD_CURVE", "BOTTOMING_CURVE") if name in tab])
+    values = np.zeros((len(tyres), 4, m))
+    counts = np.zeros((len(tyres), 2), dtype=np.int64)
+    for i, tab in enumerate(found):
+        for j, name in enumerate(("DEFLECTION_LOAD_CURVE", "BOTTOMING_CURVE")):
+            if name in tab:
+                rows = tab[name]
+                values[i, 2 * j: 2 * j + 2, : len(rows)] = rows.T
+                counts[i, j] = len(rows)
+    return values, counts
+
+
 class TyreSet:
     """The tyres of a vehicle, compiled into flat arrays for one kernel call.
 
@@ -101,6 +119,7 @@ class TyreSet:
              for t, s in zip(tyres, sides, strict=True)], dtype=np.int64,
         )
         self.index = np.arange(len(tyres), dtype=np.int64)
+        self.tables, self.table_counts = tables_of(self.tyres)
 
     def __len__(self) -> int:
         return len(self.tyres)
@@ -111,6 +130,18 @@ class TyreSet:
         """Allocation-free evaluation: one value per tyre in each input, ``out`` (n, N_OUT)."""
         kernel.steady(self.params, self.kind, self.version, self.flags, self.index, fz, kappa,
                       alpha, gamma, vx, pressure, mu, out)
+
+    def new_state(self) -> np.ndarray:
+        """A transient state (contact deflections u, v [m] per tyre) at rest: zeros (n, 2)."""
+        return np.zeros((len(self), 2))
+
+    def transient_step(self, state: np.ndarray, fz: np.ndarray, vx: np.ndarray,
+                       vsx: np.ndarray, vsy: np.ndarray, gamma: np.ndarray,
+                       pressure: np.ndarray, mu: np.ndarray, dt: float, out: np.ndarray,
+                       tau_low: float = 0.2) -> None:
+        """Advance ``state`` by ``dt`` and write the forces (see :mod:`truckdyn.tyres.kernel`)."""
+        kernel.transient_step(self.params, self.kind, self.version, self.flags, state, fz, vx,
+                              vsx, vsy, gamma, pressure, mu, dt, tau_low, out)
 
 
 def _column(x, n: int, name: str) -> np.ndarray:
@@ -143,3 +174,42 @@ def steady_state(tyre: TyreModel, fz, kappa, alpha, gamma=0.0, vx=None, pressure
     kernel.steady(tyre.params[None, :], np.array([tyre.kind], np.int64),
                   np.array([tyre.version], np.int64), flags, np.zeros(n, np.int64), *cols, out)
     return {name: out[:, j] for j, name in enumerate(OUT_NAMES)}
+
+
+def _single(tyre: TyreModel, n: int):
+    tabs, counts = tables_of([tyre])
+    return (tyre.params[None, :], np.array([tyre.kind], np.int64),
+            np.array([tyre.version], np.int64), tabs, counts, np.zeros(n, np.int64))
+
+
+def radii(tyre: TyreModel, fz, omega=0.0, fx=0.0, fy=0.0, gamma=0.0,
+          pressure=None) -> dict[str, np.ndarray]:
+    """Deflection ``rho`` [m], loaded radius ``rl`` and effective rolling radius ``re`` [m],
+    relaxation lengths ``sigma_x``, ``sigma_y`` [m] at load ``fz`` [N] and wheel speed
+    ``omega`` [rad/s] (``fx``, ``fy`` [N] enter the MF 6.x vertical stiffness)."""
+    n = max(np.size(v) for v in (fz, omega, fx, fy, gamma))
+    cols = [_column(v, n, name) for v, name in (
+        (fz, "fz"), (omega, "omega"), (fx, "fx"), (fy, "fy"), (gamma, "gamma"),
+        (np.nan if pressure is None else pressure, "pressure"))]
+    params, kind, version, tabs, counts, index = _single(tyre, n)
+    out = np.empty((n, N_VERT))
+    vertical.vertical_state(params, kind, version, tabs, counts, index, *cols, out)
+    return {name: out[:, j] for j, name in enumerate(VERT_NAMES)}
+
+
+def vertical_parameters(tyre: TyreModel) -> dict[str, float]:
+    """:func:`radii` at the nominal load and rest, as plain numbers."""
+    return {k: float(v[0]) for k, v in radii(tyre, tyre.params[P.FNOMIN]).items()}
+
+
+def vertical_force(tyre: TyreModel, rho, rho_dot=0.0, omega=0.0, fx=0.0, fy=0.0,
+                   pressure=None) -> np.ndarray:
+    """Fz [N] from deflection ``rho`` [m] and its rate [m/s]; 0 when off the ground."""
+    n = max(np.size(v) for v in (rho, rho_dot, omega, fx, fy))
+    cols = [_column(v, n, name) for v, name in (
+        (rho, "rho"), (rho_dot, "rho_dot"), (omega, "omega"), (fx, "fx"), (fy, "fy"),
+        (np.nan if pressure is None else pressure, "pressure"))]
+    params, _, version, tabs, counts, index = _single(tyre, n)
+    out = np.empty(n)
+    vertical.vertical_forces(params, version, tabs, counts, index, *cols, out)
+    return out

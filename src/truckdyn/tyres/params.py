@@ -3,7 +3,9 @@
 ``P.NAME`` is the index of parameter ``NAME`` in a tyre's ``params`` vector (an ``IntEnum``,
 usable as a constant inside Numba kernels). Values are SI (after the file's ``[UNITS]``).
 A parameter a file does not give takes its default: scale factors 1, ``PKY4`` 2 (MF 5.2),
-``Q_RE0`` 1, wide input ranges, everything else 0.
+``Q_RE0`` 1, wide input ranges, everything else 0. The ``SIMPLE_*`` entries hold the
+parameters of the linear and Fiala models (:mod:`truckdyn.tyres.simple`), which share the
+vector's layout so that the vertical and transient kernels read every model alike.
 """
 
 from __future__ import annotations
@@ -11,10 +13,20 @@ from __future__ import annotations
 import math
 from enum import IntEnum
 
+KIND_MF = 0
+KIND_LINEAR = 1
+KIND_FIALA = 2
+
 _SCALING = (
     "LFZO LCX LMUX LEX LKX LHX LVX LCY LMUY LEY LKY LHY LVY LTR LRES LXAL LYKA LVYKA LS LKYC "
     "LKZC LVMX LMX LMY LMP LGAX LGAY LGAZ LSGKP LSGAL"
 ).split()
+
+# parameters of the simple models (linear, Fiala); never read from a .tir file
+SIMPLE_NAMES: tuple[str, ...] = tuple(
+    "SIMPLE_KX SIMPLE_KY SIMPLE_MUX SIMPLE_MUY SIMPLE_SLIDE SIMPLE_TRAIL SIMPLE_RR "
+    "SIMPLE_SIGMA_X SIMPLE_SIGMA_Y".split()
+)
 
 PARAM_NAMES: tuple[str, ...] = tuple(
     (
@@ -41,6 +53,7 @@ PARAM_NAMES: tuple[str, ...] = tuple(
         "QDZ10 QDZ11 QEZ1 QEZ2 QEZ3 QEZ4 QEZ5 QHZ1 QHZ2 QHZ3 QHZ4 PPZ1 PPZ2 SSZ1 SSZ2 SSZ3 SSZ4 "
     ).split()
     + _SCALING
+    + list(SIMPLE_NAMES)
 )
 
 P = IntEnum("P", PARAM_NAMES, start=0)
@@ -51,6 +64,7 @@ DEFAULTS: dict[str, float] = {
     **dict.fromkeys(PARAM_NAMES, 0.0),
     **dict.fromkeys(_SCALING, 1.0),
     "PKY4": 2.0,
+    "SIMPLE_SLIDE": 1.0,
     "Q_RE0": 1.0,
     "VXLOW": 1.0,
     "FZMAX": math.inf,

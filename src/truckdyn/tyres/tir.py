@@ -349,7 +349,7 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
             if name in seen and name != "MASS":
                 raise TyreFileError(f"{where}: also given in [{seen[name]}]")
             seen[name] = section
-            if name not in P.__members__:
+            if name not in P.__members__ or name.startswith("SIMPLE_"):
                 unused.append(key)
                 continue
             if isinstance(entry.value, str):
