@@ -14,6 +14,8 @@ from typing import Annotated
 import numpy as np
 import typer
 
+from truckdyn.io.results import write_atomic, write_json
+
 app = typer.Typer(
     help=(
         "truckdyn: simulator of heavy commercial vehicles.\n\n"
@@ -89,8 +91,6 @@ def _solve_case(case: Path, stations: list[float] | None):
 
 
 def _write_outputs(d, name: str, json_out: Path | None, plot_out: Path | None) -> None:
-    from truckdyn.io.results import write_json
-
     if json_out is not None:
         typer.echo(f"wrote {write_json(json_out, d.to_dict())}")
     if plot_out is not None:
@@ -105,7 +105,8 @@ def chassis_solve(
     case: Annotated[Path, typer.Argument(help="chassis case file (YAML, schema_version 1)")],
     stations: Annotated[
         str | None,
-        typer.Option(help="comma-separated stations x [m] to report (default: every node)"),
+        typer.Option(help="comma-separated stations x (m from the front end) to report "
+                          "(default: every node)"),
     ] = None,
     json_out: Annotated[
         Path | None, typer.Option("--json", help="write the results as JSON here")
@@ -128,7 +129,6 @@ def chassis_identify(
     ] = None,
 ) -> None:
     """Identify EI (bending test) or GJ (torsion test) from a field test."""
-    from truckdyn.io.results import write_json
     from truckdyn.spec.field_test import describe, identify_file
     from truckdyn.spec.files import SpecError
 
@@ -156,6 +156,10 @@ def demo(
     typer.echo(_summary("flatbed (shipped)", d))
     _write_outputs(d, "flatbed semi-trailer chassis, 0.2 g left turn",
                    out / "flatbed.json", out / "flatbed.png")
+    text = case.read_text(encoding="utf-8")
+    copy = write_atomic(out / "flatbed_case.yaml", lambda tmp: tmp.write_text(text))
+    typer.echo(f"wrote {copy} (the case itself: edit it, then run "
+               f"`truckdyn chassis solve {copy} --plot my.png`)")
 
 
 if __name__ == "__main__":
