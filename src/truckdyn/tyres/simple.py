@@ -106,11 +106,11 @@ class _SimpleTyre:
                   "SIMPLE_TRAIL": trail, "SIMPLE_RR": rolling_resistance, "SIMPLE_SLIDE": slide,
                   "SIMPLE_SIGMA_X": relaxation_x, "SIMPLE_SIGMA_Y": relaxation_y,
                   "LONGVL": longvl, "VXLOW": vxlow}
-        for name in ("FNOMIN", "SIMPLE_MUX", "SIMPLE_MUY", "UNLOADED_RADIUS",
-                     "VERTICAL_STIFFNESS", "LONGVL"):
-            if not values[name] > 0:
-                raise ValueError(f"{name.removeprefix('SIMPLE_').lower()} must be positive, "
-                                 f"got {values[name]}")
+        for name, value in (("fnomin", fnomin), ("mu_x", mu_x), ("mu_y", mu_y),
+                            ("unloaded_radius", unloaded_radius),
+                            ("vertical_stiffness", vertical_stiffness), ("longvl", longvl)):
+            if not value > 0:
+                raise ValueError(f"{name} must be positive, got {value}")
         if not 0.0 < slide <= 1.0:
             raise ValueError(f"slide must be in (0, 1], got {slide}")
         params = np.array([DEFAULTS[n] for n in PARAM_NAMES], dtype=float)
@@ -120,25 +120,27 @@ class _SimpleTyre:
 
     @classmethod
     def from_mf(cls, tyre, fz: float | None = None):
-        """Parameters derived from a Magic Formula tyre at load ``fz`` (default FNOMIN):
-        slip and cornering stiffness, peak friction, small-slip trail, vertical and rolling
-        properties, so that both agree at small slip at that load."""
+        """Parameters derived from a Magic Formula tyre at load ``fz`` (default FNOMIN): the
+        MF's slopes dFx/dκ, dFy/dα and the trail −dMz/dFy at zero slip, its peak friction
+        μx, μy, its vertical, rolling-resistance and relaxation data; so both have the same
+        slopes at small slip at that load (the MF's offsets SHx, SVy, … are not carried)."""
         from .model import steady_state, vertical_parameters
 
         fz = tyre["FNOMIN"] if fz is None else float(fz)
-        small = 1e-4
-        r = steady_state(tyre, fz, [0.0, 0.0], [0.0, small], 0.0, combined="pacejka",
-                         limits=False)
+        h = 1e-7
+        r = steady_state(tyre, fz, [-h, h, 0.0, 0.0], [0.0, 0.0, -h, h], 0.0,
+                         combined="pacejka", limits=False)
         fnom = tyre["FNOMIN"]
+        kx = (r["fx"][1] - r["fx"][0]) / (2 * h)
+        ky = (r["fy"][3] - r["fy"][2]) / (2 * h)
+        dmz = (r["mz"][3] - r["mz"][2]) / (2 * h)
         vert = vertical_parameters(tyre)
-        fy_lin = r["fy"][1] - r["fy"][0]
-        trail = -(r["mz"][1] - r["mz"][0]) / fy_lin if fy_lin != 0 else 0.0
         return cls.of(
-            fnomin=fnom, kx=r["kxk"][0] * fnom / fz, ky=r["kya"][0] * fnom / fz,
+            fnomin=fnom, kx=kx * fnom / fz, ky=ky * fnom / fz,
             mu_x=abs(r["mux"][0]), mu_y=abs(r["muy"][0]),
             unloaded_radius=tyre["UNLOADED_RADIUS"],
             vertical_stiffness=tyre["VERTICAL_STIFFNESS"],
-            vertical_damping=tyre["VERTICAL_DAMPING"], trail=trail,
+            vertical_damping=tyre["VERTICAL_DAMPING"], trail=-dmz / ky if ky != 0 else 0.0,
             rolling_resistance=-r["my"][0] / (tyre["UNLOADED_RADIUS"] * fz),
             relaxation_x=vert["sigma_x"], relaxation_y=vert["sigma_y"],
             longvl=tyre["LONGVL"], vxlow=tyre["VXLOW"],
