@@ -142,3 +142,21 @@ def test_truck_equilibrium_and_labelled_modes() -> None:
     assert any(lbl.startswith("cabin") for lbl in res.labels)
     assert all(lbl for lbl in res.labels)
     np.testing.assert_allclose(res.energy_shares.sum(axis=1), 1.0)
+
+
+def test_gyroscope_linearised_about_its_spin() -> None:
+    """A spinning rotor in a spring-restrained pitch/yaw gimbal, linearised about steady spin:
+    nutation and precession at ω± = (√(H² + 4Ak) ± H) / 2A, H = C Ω (no gravity)."""
+    A_g, C, A_r, k, spin = 0.3, 0.8, 0.5, 40.0, 30.0
+    b = TreeBuilder(gravity=(0.0, 0.0, 0.0))
+    b.add_body("gimbal", "world", "pitch_yaw", mass=2.0, inertia=(0.4, A_g, A_g), stiffness=k)
+    b.add_body("rotor", "gimbal", "revolute", axis=(1.0, 0.0, 0.0), mass=5.0,
+               inertia=(C, A_r, A_r))  # fmt: skip
+    model = b.build()
+    A, H = A_g + A_r, C * spin
+    expected = np.sort([(np.sqrt(H * H + 4 * A * k) + s * H) / (2 * A) for s in (-1, 1)])
+    res = modes(model, np.zeros(3), [0.0, 0.0, spin])
+    np.testing.assert_allclose(res.frequencies_hz, expected / (2 * np.pi), rtol=1e-7)
+    # without spin both are √(k/A)
+    still = modes(model, np.zeros(3))
+    np.testing.assert_allclose(still.frequencies_hz, np.sqrt(k / A) / (2 * np.pi), rtol=1e-7)

@@ -204,3 +204,27 @@ def test_bias_forces_vanish_at_rest_without_gravity() -> None:
     model, q, v = undamped_free_tree((0.0, 0.0, 0.0))
     assert np.abs(bias_forces(model, q, np.zeros(model.nv))).max() == 0.0
     assert np.abs(bias_forces(model, q, v)).max() > 0.0
+
+
+def test_dampers_dissipate_energy() -> None:
+    model = with_bushings(7, 10, np.random.default_rng(8))
+    assert model.arrays.damping.max() > 0 and model.arrays.bu_c.max() > 0
+    q, v, _ = random_state(model, np.random.default_rng(9), 0.5)
+    traj = simulate(model, q, v, 1.0, 1e-3, every=20)
+    e = total_energy(model, traj)
+    assert np.all(np.diff(e) < 0), np.diff(e).max()
+    assert e[-1] < 0.9 * e[0]
+
+
+def test_far_from_the_world_origin_the_dynamics_is_unchanged() -> None:
+    """The floating origin: a truck 10 km away has the same accelerations to round-off."""
+    model = tractor_semitrailer(springs=False)
+    rng = np.random.default_rng(10)
+    q, v, _ = random_state(model, rng, 0.3)
+    tau, fext = rng.normal(size=model.nv), 1e3 * rng.normal(size=(model.nb, 6))
+    far = q.copy()
+    far[:3] += (8.0e3, -6.0e3, 0.0)
+    near_qdd, far_qdd = aba(model, q, v, tau, fext), aba(model, far, v, tau, fext)
+    assert np.linalg.norm(far_qdd - near_qdd) <= 1e-12 * np.linalg.norm(near_qdd)
+    M_near, M_far = mass_matrix(model, q), mass_matrix(model, far)
+    assert np.linalg.norm(M_far - M_near) <= 1e-12 * np.linalg.norm(M_near)

@@ -1,4 +1,28 @@
-"""Compiled multibody core: rigid-body dynamics of tree-structured vehicle combinations."""
+"""Compiled multibody core: rigid-body dynamics of tree-structured vehicle combinations.
+
+Build a tree, freeze it, run it::
+
+    b = TreeBuilder()                                  # gravity (0, 0, -9.81) m/s², ISO 8855
+    b.add_body("frame", "world", "free", mass=6000.0, inertia=(3e3, 2e4, 2e4),
+               translation=(0.0, 0.0, 1.0))
+    for k, (x, y) in enumerate([(2.0, 0.9), (2.0, -0.9), (-2.0, 0.9), (-2.0, -0.9)]):
+        b.add_bushing(f"mount_{k}", "world", (x, y, 1.0), "frame", (x, y, 0.0),
+                      stiffness=(1e5, 1e5, 3e5), damping=(2e3, 2e3, 6e3))
+    b.add_body("cabin", "frame", "free", mass=1400.0, inertia=(1.2e3, 1.1e3, 1.0e3),
+               translation=(1.5, 0.0, 0.8), stiffness=(2e5, 2e5, 4e5, 3e5, 3e5, 2e5),
+               damping=3e3)
+    model = b.build()                                  # immutable flat arrays + names
+    q = static_equilibrium(model).q                    # preloaded start
+    run = simulate(model, q, np.zeros(model.nv), t_end=10.0, dt=1e-3)   # one compiled loop
+    print(modes(model, q).labels)
+
+Layers: :mod:`.model` (builder, Model, Data workspace, State), :mod:`.joints` (joint types and
+their compiled branches), :mod:`.dynamics` (kinematics, CRBA, RNEA, ABA, force elements,
+energies, momentum), :mod:`.integrate`, :mod:`.equilibrium`, :mod:`.modes`, :mod:`.examples`
+(the reference 44-DOF tractor + semi-trailer and random trees). Compiled force elements added
+later use :func:`.dynamics.body_point` and :func:`.dynamics.add_point_force` after
+:func:`.dynamics.kinematics`, then :func:`.dynamics.aba_passes`.
+"""
 
 from .dynamics import (
     Kinematics,

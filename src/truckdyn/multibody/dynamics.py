@@ -37,7 +37,7 @@ def _column(S: np.ndarray, i: int, c: int, s0: float, s1: float, s2: float, s3: 
 @njit(cache=True, error_model="numpy")
 def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
     """Pass 1: poses, motion subspaces, velocities, velocity-product accelerations; ``IA`` := body
-    inertia, ``pA`` := gyroscopic bias force ``v ×* I v``."""
+    inertia, ``pa`` := gyroscopic bias force ``v ×* I v``."""
     nb = m.parent.shape[0]
     for i in range(nb):
         lam = m.parent[i]
@@ -165,7 +165,7 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         IA[i, 4, 4] = Ic[4] + M * (c2sum - cy * cy)
         IA[i, 4, 5] = IA[i, 5, 4] = Ic[5] - mcy * cz
         IA[i, 5, 5] = Ic[8] + M * (c2sum - cz * cz)
-        # momentum h = I v, bias pA = v ×* h
+        # momentum h = I v, bias pa = v ×* h
         wc = cross(w0, w1, w2, cx, cy, cz)
         h0, h1, h2 = M * (v0 + wc[0]), M * (v1 + wc[1]), M * (v2 + wc[2])
         ch = cross(cx, cy, cz, h0, h1, h2)
@@ -343,7 +343,7 @@ def aba_passes(m: ModelArrays, d: Data, tau: np.ndarray, fext: np.ndarray, qdd: 
     """Passes 2 and 3 of the articulated-body algorithm after :func:`kinematics`: joint
     accelerations ``qdd`` for generalised forces ``tau`` and external wrenches ``fext``.
 
-    Articulated inertias are kept in their upper triangle; slot nb of ``IA``/``pA`` holds the
+    Articulated inertias are kept in their upper triangle; slot nb of ``IA``/``pa`` holds the
     massless intermediate frame of a two-axis joint (two 1-DOF steps, bias ``cm`` before the
     second axis), slot nb + 1 receives what roots pass to the world. A free joint (S invertible)
     passes on Ia = 0 and pa = S⁻ᵀ τ; its body's acceleration is I⁻¹ (pa − p). Written without
@@ -679,10 +679,11 @@ def momentum_kernel(m: ModelArrays, d: Data, out: np.ndarray) -> None:
 # ----------------------------------------------------------------------------- checked Python API
 
 
-def _prepare(model: Model, q: object, v: object | None, data: Data | None) -> tuple:
+def _prepare(model: Model, q: object, v: object | None) -> tuple:
+    """Checked (q, v) and a fresh workspace after :func:`kinematics`."""
     qa = model.check_q(q)
     va = np.zeros(model.nv) if v is None else model.check_v(v)
-    d = model.new_data() if data is None else data
+    d = model.new_data()
     kinematics(model.arrays, d, qa, va)
     return qa, va, d
 
@@ -722,7 +723,7 @@ def forward_kinematics(model: Model, q: object, v: object | None = None,
                        qdd: object | None = None) -> Kinematics:  # fmt: skip
     """Poses, velocities and accelerations of all bodies for coordinates ``q``, velocities ``v``
     and accelerations ``qdd`` (zero when omitted)."""
-    _, _, d = _prepare(model, q, v, None)
+    _, _, d = _prepare(model, q, v)
     a = np.zeros(model.nv) if qdd is None else model.check_vector(qdd, model.nv, "accelerations")
     acceleration_pass(model.arrays, d, a)
     r = d.r
@@ -736,7 +737,7 @@ def forward_kinematics(model: Model, q: object, v: object | None = None,
 
 def mass_matrix(model: Model, q: object) -> np.ndarray:
     """Joint-space mass matrix M(q), nv × nv [kg, kg·m, kg·m²]."""
-    _, _, d = _prepare(model, q, None, None)
+    _, _, d = _prepare(model, q, None)
     M = np.empty((model.nv, model.nv))
     crba_passes(model.arrays, d, M)
     return M
@@ -746,7 +747,7 @@ def inverse_dynamics(model: Model, q: object, v: object, qdd: object,
                      fext: object | None = None) -> np.ndarray:  # fmt: skip
     """Rigid-body inverse dynamics (RNEA): the generalised forces that give accelerations ``qdd``
     under gravity and external wrenches ``fext`` (force elements not included)."""
-    _, _, d = _prepare(model, q, v, None)
+    _, _, d = _prepare(model, q, v)
     a = model.check_vector(qdd, model.nv, "accelerations")
     tau = np.empty(model.nv)
     rnea_passes(model.arrays, d, a, model.check_fext(fext), tau)
@@ -785,7 +786,7 @@ def forward_dynamics(
 def element_wrenches(model: Model, q: object, v: object) -> tuple[np.ndarray, np.ndarray]:
     """The model's force elements as generalised forces (nv; joint springs/dampers) and external
     wrenches ((nb, 6); bushings)."""
-    qa, va, d = _prepare(model, q, v, None)
+    qa, va, d = _prepare(model, q, v)
     tau, fext = np.zeros(model.nv), np.zeros((model.nb, 6))
     element_forces(model.arrays, d, qa, va, tau, fext)
     return tau, fext
@@ -793,7 +794,7 @@ def element_wrenches(model: Model, q: object, v: object) -> tuple[np.ndarray, np
 
 def energy(model: Model, q: object, v: object) -> tuple[float, float]:
     """Kinetic and potential energy [J] (potential: gravity, joint springs, bushings)."""
-    qa, va, d = _prepare(model, q, v, None)
+    qa, va, d = _prepare(model, q, v)
     kinetic, potential = energy_kernel(model.arrays, d, qa, va)
     return float(kinetic), float(potential)
 
@@ -801,7 +802,7 @@ def energy(model: Model, q: object, v: object) -> tuple[float, float]:
 def momentum(model: Model, q: object, v: object) -> tuple[np.ndarray, np.ndarray]:
     """Linear momentum [kg·m/s] and angular momentum about the world origin [kg·m²/s], world
     axes."""
-    _, _, d = _prepare(model, q, v, None)
+    _, _, d = _prepare(model, q, v)
     out = np.empty(6)
     momentum_kernel(model.arrays, d, out)
     return out[:3].copy(), out[3:].copy()
