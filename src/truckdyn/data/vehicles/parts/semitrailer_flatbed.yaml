@@ -1,0 +1,30 @@
+# Flatbed semi-trailer, 13.6 m, tridem, two 10 t blocks: the trailer of the chassis case
+# src/truckdyn/data/chassis/flatbed.yaml, with the same chassis numbers (keep them equal; see
+# the sources there and VEHICLE-DATA.md §2). Stations x from the front end: kingpin 1.60 m,
+# tridem 7.92 / 9.23 / 10.54 m (found: EU1, LHV, CHK).
+# Tare 5 798 kg: main beams, deck and gear spread as 305 kg/m (guess, as the case file) and
+# three trailer axles of 550 kg (guess, §1.9).
+schema_version: 1
+kind: semitrailer
+description: 13.6 m flatbed, beam chassis, tridem, two 10 t blocks 1 m and 11 m from the rear
+chassis:
+  kind: beam
+  length: 13.6
+  EI_vertical: [[0.0, 1.98e7], [2.0, 9.3e7]]   # H500 beams, gooseneck (derived / guess, §2)
+  EI_lateral: 1.5e8             # (guess, §2)
+  GJ: 1.0e6                     # (guess, §2)
+  mass_per_length: 305.0        # tare less axles, spread evenly (guess, as the case file)
+  neutral_axis_height: 1.05     # deck 1.30 m less half the beam depth
+  lumped: {split_stations: [4.143, 6.687]}   # as the curtain-sider (guess, §1.10)
+  beam: {segments: 136}
+payload:
+  # two 10 t blocks, 1.0 m tall on the 1.30 m deck, centres 1 m and 11 m from the rear end
+  # (guess, as the case file; MODEL.md §5); footprint 1.0 x 2.4 m (guess, not in the sheet)
+  - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
+  - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
+axles:
+  - {name: axle1, x: 7.92, include: ../modules/trailer_axle.yaml}
+  - {name: axle2, x: 9.23, include: ../modules/trailer_axle.yaml}
+  - {name: axle3, x: 10.54, include: ../modules/trailer_axle.yaml}
+axle_groups:
+  - {name: tridem, axles: [axle1, axle2, axle3]}

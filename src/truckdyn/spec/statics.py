@@ -1,0 +1,152 @@
+"""Static axle loads of a combination standing on a flat road, every body rigid.
+
+The hand calculation of VEHICLE-DATA.md §4, done for any combination: each unit balances
+its weight items, the coupling loads and its supports in vertical force and pitch moment.
+A support is an axle group (tandem, tridem: equal shares, so it acts at the group's mean
+station) or an axle of its own. A coupling passes a vertical force where its joint is not
+free in pitch at both ends (fifth wheel, turntable, a drawbar rigid on the towed unit), and
+a pitch moment where it is locked in pitch (turntable). Two equations per unit; the system
+must be square and regular, else the combination does not stand (too few supports) or is
+statically indeterminate (group the axles). Loads are symmetric left/right.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.vehicle import Combination, Coupling, Unit
+
+G = 9.81
+"""m/s², as in MODEL.md §2.1."""
+
+PASSES: dict[str, Callable[[Coupling], tuple[bool, bool]]] = {
+    "fifth_wheel": lambda c: (True, False),
+    "turntable": lambda c: (True, True),
+    "drawbar": lambda c: (not c.hinged_at_towed, False),
+}
+"""Per coupling kind: (passes a vertical force, passes a pitch moment) in statics."""
+
+
+@dataclass(frozen=True)
+class AxleLoad:
+    """Static tyre load of one axle, per side (N, upward on the axle)."""
+
+    unit: str
+    axle: str
+    fz_left: float
+    fz_right: float
+
+    @property
+    def kg(self) -> float:
+        """The axle load as a mass (kg), as axle loads are usually quoted."""
+        return (self.fz_left + self.fz_right) / G
+
+
+@dataclass(frozen=True)
+class StaticLoads:
+    """Axle loads in unit order, front to rear; coupling vertical loads (N, on the towed
+    unit, upward); the combination's weight (N)."""
+
+    axles: tuple[AxleLoad, ...]
+    couplings: tuple[float, ...]
+    weight: float
+
+
+def mass_items(unit: Unit) -> list[tuple[float, float]]:
+    """``(mass kg, station m)`` of every mass of a unit: frame, equipment, payload, cabin,
+    drive-line, axles."""
+    c = unit.chassis
+    rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
+    ends = [r[0] for r in rows[1:]] + [c.length]
+    items = [((end - x0) * q, 0.5 * (x0 + end)) for (x0, q), end in zip(rows, ends, strict=True)]
+    items += [(m.mass, m.cg[0]) for m in (*unit.masses, *unit.payload)]
+    items += [(m.mass, m.mount[0] + m.cg[0]) for m in (unit.cabin, unit.driveline) if m]
+    items += [(a.unsprung_mass, a.x) for a in unit.axles]
+    return [(m, x) for m, x in items if m]
+
+
+def unit_mass(unit: Unit) -> float:
+    """Total mass of a unit (kg)."""
+    return sum(m for m, _ in mass_items(unit))
+
+
+def _supports(unit: Unit) -> list[list[int]]:
+    """Axle indices of each support: declared groups, then the axles of no group."""
+    index = {a.name: i for i, a in enumerate(unit.axles)}
+    groups = [[index[n] for n in g.axles] for g in unit.axle_groups]
+    grouped = {i for g in groups for i in g}
+    return groups + [[i] for i in range(len(unit.axles)) if i not in grouped]
+
+
+def static_axle_loads(c: Combination) -> StaticLoads:
+    """Static axle loads of a validated combination (see the module docstring)."""
+    order = {u.name: i for i, u in enumerate(c.units)}
+    n_eq = 2 * len(c.units)
+    columns: list[np.ndarray] = []
+    rhs = np.zeros(n_eq)
+    supports = []
+    for i, u in enumerate(c.units):
+        for m, x in mass_items(u):
+            rhs[2 * i] += m * G
+            rhs[2 * i + 1] += m * G * x
+        for group in _supports(u):
+            col = np.zeros(n_eq)
+            col[2 * i] = 1.0
+            col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))
+            columns.append(col)
+            supports.append((u, group))
+    force_columns = []
+    for cp in c.couplings:
+        a, b = order[cp.towing], order[cp.towed]
+        force, moment = PASSES[cp.kind](cp)
+        if force:
+            col = np.zeros(n_eq)
+            col[[2 * b, 2 * b + 1, 2 * a, 2 * a + 1]] = (1.0, cp.x_towed, -1.0, -cp.x_towing)
+            force_columns.append(len(columns))
+            columns.append(col)
+        else:
+            force_columns.append(None)
+        if moment:
+            col = np.zeros(n_eq)
+            col[[2 * b + 1, 2 * a + 1]] = (1.0, -1.0)
+            columns.append(col)
+    matrix = np.array(columns).T
+    if len(columns) != n_eq or np.linalg.matrix_rank(matrix) < n_eq:
+        raise SpecError(_why_not(c, len(columns), n_eq))
+    solution = np.linalg.solve(matrix, rhs)
+    loads = []
+    for s, (u, group) in enumerate(supports):
+        for k in group:
+            half = 0.5 * solution[s] / len(group)
+            loads.append((order[u.name], k, AxleLoad(u.name, u.axles[k].name, half, half)))
+    lifted = [a for *_, a in loads if a.fz_left <= 0.0]
+    if lifted:
+        raise SpecError(
+            f"{c.source}: axles lift off in the static state: "
+            + ", ".join(f"{a.unit}.{a.axle} ({2 * a.fz_left:.0f} N)" for a in lifted)
+            + "; move mass or axles"
+        )
+    loads.sort(key=lambda t: t[:2])
+    return StaticLoads(
+        tuple(a for *_, a in loads),
+        tuple(0.0 if j is None else float(solution[j]) for j in force_columns),
+        float(rhs[0::2].sum()),
+    )
+
+
+def _why_not(c: Combination, unknowns: int, equations: int) -> str:
+    if unknowns > equations:
+        return (
+            f"{c.source}: the static axle loads are indeterminate ({unknowns} supports and "
+            f"coupling loads for {equations} balance equations): put axles that share load "
+            "into axle_groups"
+        )
+    return (
+        f"{c.source}: the combination cannot stand: {unknowns} supports and coupling loads "
+        f"for {equations} balance equations; a unit with one axle group needs a coupling "
+        "that passes load (a fifth wheel, a turntable, or a drawbar not hinged_at_towed)"
+    )

@@ -1,0 +1,841 @@
+"""Vehicle files (``schema_version: 1``): a combination of units, their modules and couplings.
+
+A combination is an ordered list of units (the towing unit first) and the couplings between
+them. Every quantity is SI; an angle is in degrees only under a key ending ``_deg``.
+
+Positions in a unit are in the *unit frame*: ``x`` is the station in m rearward from the
+front end of the unit's chassis (as in chassis case files and the beam solver), ``y`` is to
+the left, ``z`` is the height above flat ground in the static laden state. A module placed
+by a ``mount: [x, y, z]`` (cabin, drive-line) gives its own positions relative to that point,
+in the same axes, so it can be moved or swapped without touching its contents.
+
+Any mapping may be ``include: PATH`` (relative to the file that says it) plus keys that
+override the included file's top-level keys: ``{name: steer, x: 1.44, include:
+modules/steer_axle.yaml}``. An included file carries its own ``schema_version: 1``. A tyre
+is referred to by ``tyre: {file: NAME.tir}``: found next to the file that names it, else
+among the tyres shipped in ``truckdyn/data/tyres``. Every error names the file the key was
+written in and its key path.
+"""
+
+from __future__ import annotations
+
+import difflib
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union, get_args
+
+from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
+from pydantic_core import PydanticCustomError
+
+from truckdyn.spec.chassis_case import Number, Property
+from truckdyn.spec.files import (
+    SpecError,
+    StrictModel,
+    _describe,
+    _is_union_tag,
+    key_path,
+    read_yaml,
+)
+
+SCHEMA_VERSION = 1
+
+Positive = Annotated[Number, Field(gt=0)]
+NonNegative = Annotated[Number, Field(ge=0)]
+Fraction = Annotated[Number, Field(ge=0, le=1)]
+AngleDeg = Annotated[Number, Field(gt=0, le=90)]
+Vec3 = Annotated[list[Number], Field(min_length=3, max_length=3)]
+PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
+Name = Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$")]
+
+
+def _strictly_increasing(values: list[float], what: str) -> None:
+    for i in range(1, len(values)):
+        if values[i] <= values[i - 1]:
+            raise ValueError(
+                f"{what} must increase strictly; entry {i} ({values[i]:g}) is not above "
+                f"entry {i - 1} ({values[i - 1]:g})"
+            )
+
+
+def _increasing_list(values: list[float]) -> list[float]:
+    _strictly_increasing(values, "the values")
+    return values
+
+
+def _force_table(rows: list[list[float]]) -> list[list[float]]:
+    _strictly_increasing([r[0] for r in rows], "the first column")
+    forces = [r[1] for r in rows]
+    for i in range(1, len(forces)):
+        if forces[i] < forces[i - 1]:
+            raise ValueError(f"the force column must not decrease; row {i} is below row {i - 1}")
+    return rows
+
+
+Increasing = Annotated[list[Number], Field(min_length=1), AfterValidator(_increasing_list)]
+Row = Annotated[list[Number], Field(min_length=2, max_length=2)]
+ForceTable = Annotated[list[Row], Field(min_length=2), AfterValidator(_force_table)]
+
+
+class Spec(StrictModel):
+    """Base of the vehicle-file models: an unknown key is reported with the keys that are
+    allowed there (and a hint when it differs only by ``_deg``)."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _known_keys(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            for key in data:
+                if key not in cls.model_fields:
+                    raise PydanticCustomError(
+                        "unknown_key", "{reason}",
+                        {"key": str(key), "reason": _unknown_key(str(key), cls.model_fields)},
+                    )
+        return data
+
+
+def _unknown_key(key: str, fields: dict) -> str:
+    if f"{key}_deg" in fields:
+        hint = f" (this angle is given in degrees as {key}_deg)"
+    elif key.endswith("_deg") and key.removesuffix("_deg") in fields:
+        hint = f" (this quantity is SI, in radians: {key.removesuffix('_deg')})"
+    elif key.endswith("_deg"):
+        hint = " (degrees are accepted only under the keys ending _deg listed here)"
+    else:
+        close = difflib.get_close_matches(key, list(fields), n=1)
+        hint = f" (did you mean {close[0]}?)" if close else ""
+    return f"unknown key{hint}; keys here are: {', '.join(fields)}"
+
+
+def kinds(*models: type[Spec]) -> tuple[dict[str, type[Spec]], Any]:
+    """The registry ``{kind: model}`` of models told apart by their ``kind`` literal, and
+    the discriminated union that validates any of them."""
+    registry = {get_args(m.model_fields["kind"].annotation)[0]: m for m in models}
+    return registry, Annotated[Union[models], Field(discriminator="kind")]  # noqa: UP007
+
+
+# ------------------------------------------------------------------ force elements
+
+
+class LinearLaw(Spec):
+    """Linear spring (N/m) or damper (N s/m) about the static design position."""
+
+    kind: Literal["linear"]
+    rate: Positive
+
+
+class TableLaw(Spec):
+    """Spring ``[[compression m, force N], ...]`` or damper ``[[velocity m/s, force N],
+    ...]`` (compression positive, from the static design position, the force added to the
+    static preload); the first column increases strictly, the force never decreases."""
+
+    kind: Literal["table"]
+    table: ForceTable
+
+
+FORCE_LAWS, ForceLaw = kinds(LinearLaw, TableLaw)
+
+
+class BumpStops(Spec):
+    """Clearances (m) from the design position to the stops, and the stop rate (N/m)."""
+
+    bump: Positive
+    rebound: Positive
+    rate: Positive
+
+
+class Levelling(Spec):
+    """Air-spring levelling valve: restores the design ride height with this time constant."""
+
+    time_constant: Positive = Field(description="s")
+
+
+class TyreRef(Spec):
+    """A tyre property file (``.tir``): next to the file that names it, else a shipped tyre."""
+
+    file: str
+    _path: Path | None = PrivateAttr(None)
+
+    @property
+    def path(self) -> Path:
+        """The ``.tir`` file found when the vehicle file was loaded."""
+        if self._path is None:
+            raise SpecError(f"tyre {self.file!r}: not resolved (load the vehicle file)")
+        return self._path
+
+
+# ------------------------------------------------------------------------- modules
+
+
+class Suspension(Spec):
+    """One axle's suspension: per-side spring and damper, bump stops, roll properties."""
+
+    spring: ForceLaw = Field(description="per side")
+    spring_spacing: Positive = Field(description="m, lateral distance between the springs")
+    damper: ForceLaw = Field(description="per side")
+    damper_spacing: Positive = Field(description="m")
+    bump_stops: BumpStops
+    anti_roll_stiffness: NonNegative = Field(
+        0.0, description="N m/rad, auxiliary roll stiffness (bar, bushings) beyond the springs"
+    )
+    roll_centre_height: NonNegative = Field(description="m above ground")
+    levelling: Levelling | None = None
+
+
+class Steering(Spec):
+    """Road-wheel angle = steering-wheel angle / ratio; ``ackermann`` 0 (parallel) to 1."""
+
+    ratio: Positive
+    ackermann: Fraction = 0.0
+    max_angle_deg: AngleDeg = Field(description="largest road-wheel angle (inner wheel)")
+
+
+class Brake(Spec):
+    """Brake torque on the axle = gain × pedal (0..1), after a pneumatic dead time and a
+    first-order build-up (zero: immediate)."""
+
+    gain: Positive = Field(description="N m on the whole axle at full pedal")
+    dead_time: NonNegative = Field(0.0, description="s")
+    time_constant: NonNegative = Field(0.0, description="s")
+
+
+class Axle(Spec):
+    """A rigid beam axle: bounce and roll on its suspension, one or two tyres per side.
+
+    ``kind``: ``steer``, ``drive`` or ``trailer`` (neither steered nor driven: a trailer
+    axle, or a tag axle on a motor unit)."""
+
+    name: Name
+    kind: Literal["steer", "drive", "trailer"]
+    x: Number = Field(description="m, station of the axle centre")
+    z: Positive = Field(description="m, axle-centre height (static loaded radius)")
+    track: Positive = Field(description="m, between wheel centres (twin: pair centres)")
+    tyres: Literal["single", "twin"] = "single"
+    twin_spacing: Positive | None = Field(None, description="m, twin tyres centre to centre")
+    tyre: TyreRef
+    unsprung_mass: Positive = Field(description="kg, beam, hubs, brakes and wheels")
+    roll_inertia: Positive = Field(description="kg m², unsprung mass about its roll axis")
+    wheel_spin_inertia: Positive = Field(description="kg m², per tyre and rim")
+    suspension: Suspension
+    steering: Steering | None = None
+    brake: Brake | None = None
+
+
+class AxleGroup(Spec):
+    """Axles that share load (a tandem or tridem): equal static loads within the group."""
+
+    name: Name
+    axles: list[Name] = Field(min_length=2)
+
+
+class MassItem(Spec):
+    """A rigid mass fixed to the chassis (equipment, a body, a payload block): CG in the
+    unit frame; inertia about its own CG, or a uniform ``box`` [lx, ly, lz] it fills."""
+
+    name: Name
+    mass: Positive = Field(description="kg")
+    cg: Vec3
+    inertia: PositiveVec3 | None = Field(None, description="kg m², [ixx, iyy, izz]")
+    box: PositiveVec3 | None = Field(None, description="m, [length, width, height]")
+
+    @model_validator(mode="after")
+    def _one_inertia(self) -> MassItem:
+        if (self.inertia is None) == (self.box is None):
+            raise ValueError("give exactly one of inertia [ixx, iyy, izz] or box [lx, ly, lz]")
+        return self
+
+
+class CornerPair(Spec):
+    """A pair of vertical spring/damper corners at ±y (relative to the module's mount)."""
+
+    x: Number
+    y: Positive = Field(description="m, half the lateral spacing")
+    z: Number = 0.0
+    spring: ForceLaw
+    damper: ForceLaw
+    bump_stops: BumpStops
+
+
+class LateralLink(Spec):
+    """Lateral spring/damper, per side."""
+
+    rate: NonNegative = Field(description="N/m")
+    damping: NonNegative = Field(description="N s/m")
+
+
+class Cabin(Spec):
+    """The cabin: a rigid body on four corners, lateral links at the front, lateral dampers
+    at the rear; positions relative to ``mount``."""
+
+    mount: Vec3
+    mass: Positive
+    cg: Vec3
+    inertia: PositiveVec3 = Field(description="kg m², [ixx, iyy, izz] about the CG")
+    front: CornerPair
+    rear: CornerPair
+    front_lateral: LateralLink
+    rear_lateral_damping: NonNegative = Field(description="N s/m, per side")
+    roll_stiffness: NonNegative = Field(0.0, description="N m/rad, anti-roll bar / Panhard")
+    levelling: Levelling | None = None
+
+
+class BushingPair(Spec):
+    """A pair of rubber bushings at ±y (relative to the module's mount)."""
+
+    x: Number
+    y: Positive
+    z: Number = 0.0
+    vertical: Positive = Field(description="N/m, per bushing")
+    lateral: Positive
+    longitudinal: Positive
+    damping: NonNegative = Field(description="N s/m, per bushing")
+
+
+class TorqueMap(Spec):
+    """Engine torque (N m) over engine speed (rad/s) and throttle (0..1): one row of
+    ``torque`` per throttle value, one column per speed; throttle 0 is the drag curve."""
+
+    speed: Increasing
+    throttle: Annotated[list[Fraction], Field(min_length=2), AfterValidator(_increasing_list)]
+    torque: list[list[Number]]
+
+    @model_validator(mode="after")
+    def _shape(self) -> TorqueMap:
+        if len(self.torque) != len(self.throttle) or any(
+            len(row) != len(self.speed) for row in self.torque
+        ):
+            raise ValueError(
+                f"the torque table needs {len(self.throttle)} rows (one per throttle value) of "
+                f"{len(self.speed)} values (one per speed)"
+            )
+        return self
+
+
+class Gears(Spec):
+    """A gearbox: ratios from first to top gear, each strictly below the one before."""
+
+    kind: Literal["gears"]
+    ratios: Annotated[list[Positive], Field(min_length=1)]
+    shift_time: NonNegative = Field(0.0, description="s, traction interruption per shift")
+
+    @model_validator(mode="after")
+    def _descending(self) -> Gears:
+        for i in range(1, len(self.ratios)):
+            if self.ratios[i] >= self.ratios[i - 1]:
+                raise ValueError(f"ratios: gear {i + 1} ({self.ratios[i]:g}) is not below "
+                                 f"gear {i} ({self.ratios[i - 1]:g}); list first gear first")
+        return self
+
+
+class CVT(Spec):
+    """A continuously variable ratio between ``ratio_min`` and ``ratio_max``."""
+
+    kind: Literal["cvt"]
+    ratio_min: Positive
+    ratio_max: Positive
+
+    @model_validator(mode="after")
+    def _ordered(self) -> CVT:
+        if self.ratio_min >= self.ratio_max:
+            raise ValueError("ratio_min must be below ratio_max")
+        return self
+
+
+GEARBOXES, Gearbox = kinds(Gears, CVT)
+
+
+class Driveline(Spec):
+    """Engine and gearbox as one mass on four bushings; torque map, gearbox, final drive."""
+
+    mount: Vec3
+    mass: Positive
+    cg: Vec3
+    inertia: PositiveVec3
+    front_mounts: BushingPair
+    rear_mounts: BushingPair
+    torque: TorqueMap
+    gearbox: Gearbox
+    final_drive: Positive
+    driven_axles: list[Name] = Field(min_length=1)
+
+
+class Aerodynamics(Spec):
+    """Aerodynamic drag ½ ρ (Cd A) v², acting at ``height``."""
+
+    drag_area: Positive = Field(description="m², Cd × frontal area")
+    height: Positive = Field(description="m, centre of pressure above ground")
+    air_density: Positive = Field(1.225, description="kg/m³ (ISA sea level)")
+
+
+# ------------------------------------------------------------------------- chassis
+
+
+class LumpedOptions(Spec):
+    """Rigid masses joined by torsion joints at ``split_stations`` (or ``bodies`` equal
+    spans); each joint's stiffness follows from GJ over the spans."""
+
+    bodies: int = Field(2, ge=2)
+    split_stations: Increasing | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> LumpedOptions:
+        if self.split_stations is not None:
+            if "bodies" in self.model_fields_set and self.bodies != len(self.split_stations) + 1:
+                raise ValueError(
+                    f"bodies is {self.bodies} but {len(self.split_stations)} split_stations "
+                    f"make {len(self.split_stations) + 1}; give one of the two"
+                )
+        return self
+
+
+class BeamOptions(Spec):
+    """The quasi-static beam: segments (a count or lengths), how segment mass loads it, and
+    the error-estimate tolerances that decide a re-solve (MODEL.md §2.5)."""
+
+    segments: Annotated[int, Field(ge=1)] | Annotated[list[Positive], Field(min_length=1)] = 50
+    segment_load: Literal["uniform", "point"] = "uniform"
+    force_tol: Positive = Field(50.0, description="N")
+    moment_tol: Positive = Field(50.0, description="N m")
+
+
+CHASSIS_KINDS: dict[str, tuple[str, ...]] = {
+    "rigid": (),
+    "lumped": ("GJ",),
+    "beam": ("EI_vertical", "EI_lateral", "GJ"),
+}
+"""The chassis kinds and the properties each needs (the others are optional for it)."""
+
+
+class Chassis(Spec):
+    """The frame: one ``kind`` key switches between rigid, lumped and beam; properties are
+    numbers or piecewise-constant tables ``[[x_from, value], ...]`` along the stations."""
+
+    kind: Literal["rigid", "lumped", "beam"]
+    length: Positive = Field(description="m")
+    EI_vertical: Property | None = Field(None, description="N m²")
+    EI_lateral: Property | None = Field(None, description="N m²")
+    GJ: Property | None = Field(None, description="N m²/rad")
+    mass_per_length: Property = Field(0.0, description="kg/m, the frame's own mass")
+    neutral_axis_height: Number = Field(0.0, description="m above ground")
+    lumped: LumpedOptions = LumpedOptions()
+    beam: BeamOptions = BeamOptions()
+
+    @model_validator(mode="after")
+    def _properties(self) -> Chassis:
+        missing = [k for k in CHASSIS_KINDS[self.kind] if getattr(self, k) is None]
+        if missing:
+            raise ValueError(
+                f"chassis kind {self.kind} needs {', '.join(missing)} "
+                f"({self.kind} uses {', '.join(CHASSIS_KINDS[self.kind])})"
+            )
+        for key in ("EI_vertical", "EI_lateral", "GJ", "mass_per_length"):
+            value = getattr(self, key)
+            if value is not None:
+                _check_property(key, value, self.length)
+        return self
+
+
+def _check_property(key: str, value: float | list[list[float]], length: float) -> None:
+    rows = value if isinstance(value, list) else [[0.0, value]]
+    xs = [r[0] for r in rows]
+    if xs[0] != 0.0:
+        raise ValueError(f"{key}: the table must start at x_from = 0, not {xs[0]:g}")
+    _strictly_increasing(xs, f"{key}: x_from")
+    if xs[-1] >= length:
+        raise ValueError(f"{key}: x_from {xs[-1]:g} m is not below the length {length:g} m")
+    low = min(r[1] for r in rows)
+    if low < 0 or (low == 0 and key != "mass_per_length"):
+        rule = "must not be negative" if key == "mass_per_length" else "must be positive"
+        raise ValueError(f"{key}: {rule}, got {low:g}")
+
+
+# --------------------------------------------------------------------------- units
+
+
+class UnitKind(StrictModel):
+    """What a unit kind may carry and how it may be towed."""
+
+    motor: bool
+    towed_by: tuple[str, ...]
+
+
+UNIT_KINDS: dict[str, UnitKind] = {
+    "tractor": UnitKind(motor=True, towed_by=()),
+    "rigid_truck": UnitKind(motor=True, towed_by=()),
+    "semitrailer": UnitKind(motor=False, towed_by=("fifth_wheel",)),
+    "dolly": UnitKind(motor=False, towed_by=("drawbar",)),
+    "full_trailer": UnitKind(motor=False, towed_by=("drawbar", "turntable")),
+}
+
+
+class Unit(Spec):
+    """One unit of the combination: chassis, fixed masses, payload, axles and modules."""
+
+    name: Name
+    kind: Literal["tractor", "rigid_truck", "semitrailer", "dolly", "full_trailer"]
+    description: str = ""
+    chassis: Chassis
+    masses: list[MassItem] = Field(default_factory=list, description="fixed equipment, body")
+    payload: list[MassItem] = Field(default_factory=list)
+    cabin: Cabin | None = None
+    driveline: Driveline | None = None
+    axles: list[Axle] = Field(min_length=1, description="front to rear")
+    axle_groups: list[AxleGroup] = Field(default_factory=list)
+    aerodynamics: Aerodynamics | None = None
+
+
+# ----------------------------------------------------------------------- couplings
+
+
+class _Coupling(Spec):
+    towing: Name
+    towed: Name
+    x_towing: Number = Field(description="m, station of the coupling on the towing unit")
+    x_towed: Number = Field(description="m, station of the coupling on the towed unit")
+    height: Positive = Field(description="m above ground")
+
+
+class FifthWheel(_Coupling):
+    """Kingpin on a fifth wheel: free in pitch and yaw, roll through lash and stiffness."""
+
+    kind: Literal["fifth_wheel"]
+    roll_stiffness: Positive = Field(description="N m/rad")
+    lash_deg: NonNegative = 0.0
+    pitch_limit_deg: AngleDeg | None = None
+
+
+class Turntable(_Coupling):
+    """Ring turntable: free in yaw only (a drawbar trailer's body on its front axle unit)."""
+
+    kind: Literal["turntable"]
+
+
+class Drawbar(_Coupling):
+    """Drawbar eye on a pintle hitch: free in yaw and pitch at the hitch. ``hinged_at_towed``:
+    the drawbar is also hinged on the towed unit (turntable trailer), so it passes no
+    vertical load; otherwise it is rigid on the towed unit (converter dolly, centre-axle
+    trailer). Roll is free unless ``roll_stiffness`` is given."""
+
+    kind: Literal["drawbar"]
+    hinged_at_towed: bool
+    roll_stiffness: Positive | None = None
+
+
+COUPLINGS, Coupling = kinds(FifthWheel, Turntable, Drawbar)
+
+
+class Combination(Spec):
+    """A vehicle file: units in order (the towing unit first) and the couplings."""
+
+    schema_version: Literal[1]
+    name: str = ""
+    description: str = ""
+    units: list[Unit] = Field(min_length=1)
+    couplings: list[Coupling] = Field(default_factory=list)
+    _source: Path | None = PrivateAttr(None)
+
+    @property
+    def source(self) -> str:
+        """The file this combination was loaded from (for messages)."""
+        return str(self._source) if self._source is not None else "(vehicle)"
+
+    def unit(self, name: str) -> Unit:
+        """The unit called ``name``; the error lists the names."""
+        for u in self.units:
+            if u.name == name:
+                return u
+        raise KeyError(f"unknown unit {name!r}; units are: {_names(self.units)}")
+
+
+def _names(items) -> str:
+    return ", ".join(i.name for i in items)
+
+
+# -------------------------------------------------------------------------- files
+
+
+def shipped_tyres() -> Path:
+    """The folder of the tyre files shipped with truckdyn."""
+    return Path(str(resources.files("truckdyn") / "data" / "tyres"))
+
+
+def shipped_vehicle(name: str) -> Path:
+    """Path of a vehicle file shipped with truckdyn (``data/vehicles/NAME.yaml``)."""
+    return Path(str(resources.files("truckdyn") / "data" / "vehicles" / f"{name}.yaml"))
+
+
+class _Sources:
+    """Includes resolved into one tree, remembering in which file every key was written."""
+
+    def __init__(self, root: Path) -> None:
+        self.origins: dict[tuple, tuple[Path, tuple]] = {}
+        self.sites: dict[tuple, tuple[Path, tuple]] = {}  # where each include was written
+        self.included_from: dict[Path, str] = {}
+        self.root = root
+
+    def resolve(self, data: Any, file: Path, here: tuple, local: tuple, chain: tuple) -> Any:
+        self.origins[here] = (file, local)
+        if isinstance(data, list):
+            return [self.resolve(v, file, (*here, i), (*local, i), chain)
+                    for i, v in enumerate(data)]
+        if not isinstance(data, dict):
+            return data
+        out: dict = {}
+        if "include" in data:
+            target = self._target(data["include"], file, (*local, "include"), chain)
+            self.sites[here] = (file, local)
+            out = self.resolve(self._part(target), target, here, (), (*chain, target))
+        for key, value in data.items():
+            if key == "include":
+                continue
+            if key in out:  # an override of an included key: forget where the old one was
+                for stale in [k for k in self.origins if k[: len(here) + 1] == (*here, key)]:
+                    del self.origins[stale]
+            out[key] = self.resolve(value, file, (*here, key), (*local, key), chain)
+        return out
+
+    def _target(self, value: Any, file: Path, local: tuple, chain: tuple) -> Path:
+        where = f"{file}: {key_path(local)}"
+        if not isinstance(value, str) or not value:
+            raise SpecError(f"{where}: expected the path of a YAML file (got {value!r})")
+        target = (file.parent / value).resolve()
+        if not target.is_file():
+            raise SpecError(f"{where}: included file {value!r} not found (looked for {target})")
+        if target in chain:
+            raise SpecError(f"{where}: {value!r} includes itself (through {target.name})")
+        self.included_from.setdefault(target, f"{file} at {key_path(local)}")
+        return target
+
+    @staticmethod
+    def _part(target: Path) -> dict:
+        data = read_yaml(target)
+        if not isinstance(data, dict):
+            raise SpecError(f"{target}: expected a mapping of keys at the top level")
+        version = data.pop("schema_version", None)
+        if version is None:
+            raise SpecError(f"{target}: schema_version: required key is missing")
+        if version != SCHEMA_VERSION or isinstance(version, bool):
+            raise SpecError(
+                f"{target}: schema_version: unsupported schema_version {version!r} "
+                f"(this truckdyn reads {SCHEMA_VERSION})"
+            )
+        return data
+
+    def file_of(self, loc: tuple) -> Path:
+        return self._origin(loc)[0]
+
+    def _origin(self, loc: tuple) -> tuple[Path, tuple]:
+        if loc in self.sites:
+            return self.sites[loc]
+        for n in range(len(loc), -1, -1):
+            if loc[:n] in self.origins:
+                file, local = self.origins[loc[:n]]
+                return file, (*local, *loc[n:])
+        return self.root, loc
+
+    def line(self, loc: tuple, reason: str) -> str:
+        file, local = self._origin(loc)
+        note = f" (included from {self.included_from[file]})" if file in self.included_from else ""
+        return f"{file}: {key_path(local)}: {reason}{note}"
+
+    def error(self, problems: list[tuple[tuple, str]]) -> SpecError:
+        return SpecError("\n".join(self.line(loc, reason) for loc, reason in problems))
+
+
+def _data_loc(data: Any, loc: tuple) -> tuple:
+    """``loc`` without the union tags pydantic puts in it (a ``kind`` value, a type name)."""
+    out: list = []
+    tagged = False  # the kind tag of the current mapping is skipped once
+    for part in loc:
+        if _is_union_tag(part) or (
+            not tagged and isinstance(data, dict) and part == data.get("kind")
+        ):
+            tagged = True
+            continue
+        tagged = False
+        out.append(part)
+        if isinstance(data, dict):
+            data = data.get(part)
+        elif isinstance(data, list) and isinstance(part, int) and 0 <= part < len(data):
+            data = data[part]
+        else:
+            data = None
+    return tuple(out)
+
+
+def _problems(err: ValidationError, data: Any) -> list[tuple[tuple, str]]:
+    out, seen = [], set()
+    for e in err.errors():
+        loc = _data_loc(data, e["loc"])
+        if e["type"] == "unknown_key":
+            loc, reason = (*loc, e["ctx"]["key"]), e["ctx"]["reason"]
+        elif e["type"] == "value_error" and isinstance(e.get("input"), dict):
+            reason = e["msg"].removeprefix("Value error, ")
+        else:
+            reason = _describe(e)
+        if loc not in seen:
+            seen.add(loc)
+            out.append((loc, reason))
+    return out
+
+
+def load_vehicle(path: str | Path) -> Combination:
+    """Read a vehicle file with its includes, validate it and check its topology; tyre
+    references are resolved to files. Errors are a :class:`SpecError` naming file and key."""
+    path = Path(path)
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise SpecError(f"{path}: expected a mapping of keys at the top level")
+    sources = _Sources(path)
+    data = sources.resolve(data, path, (), (), (path.resolve(),))
+    try:
+        combination = Combination.model_validate(data)
+    except ValidationError as err:
+        raise sources.error(_problems(err, data)) from None
+    problems = list(_topology(combination)) + list(_tyres(combination, sources))
+    if problems:
+        raise sources.error(problems)
+    combination._source = path
+    return combination
+
+
+# ------------------------------------------------------------------ cross checks
+
+
+def _inside(loc: tuple, x: float, unit: Unit, what: str) -> list[tuple[tuple, str]]:
+    length = unit.chassis.length
+    if 0.0 <= x <= length:
+        return []
+    return [(loc, f"{what} at {x:g} m is outside the chassis of {unit.name} [0, {length:g}] m")]
+
+
+def _unit_problems(u: Unit, at: tuple) -> list[tuple[tuple, str]]:
+    rules = UNIT_KINDS[u.kind]
+    out: list[tuple[tuple, str]] = []
+    names = [a.name for a in u.axles]
+    for i, a in enumerate(u.axles):
+        here = (*at, "axles", i)
+        if a.name in names[:i]:
+            out.append(((*here, "name"), f"axle name {a.name!r} is used twice in {u.name}"))
+        out += _inside((*here, "x"), a.x, u, f"axle {a.name}")
+        if i and a.x <= u.axles[i - 1].x:
+            ahead = u.axles[i - 1]
+            out.append(((*here, "x"), f"axles are listed front to rear: {a.x:g} m is not "
+                                      f"behind axle {ahead.name} at {ahead.x:g} m"))
+        if (a.kind == "steer") != (a.steering is not None):
+            need = "needs steering" if a.kind == "steer" else "takes no steering (not a steer axle)"
+            out.append(((*here, "steering"), f"a {a.kind} axle {need}"))
+        if (a.tyres == "twin") != (a.twin_spacing is not None):
+            need = "needs twin_spacing" if a.tyres == "twin" else "takes no twin_spacing"
+            out.append(((*here, "twin_spacing"), f"an axle with {a.tyres} tyres {need}"))
+        if a.kind in ("steer", "drive") and not rules.motor:
+            out.append(((*here, "kind"), f"a {u.kind} has no {a.kind} axle (use kind trailer)"))
+        if a.kind == "drive" and (u.driveline is None or a.name not in u.driveline.driven_axles):
+            out.append((here, f"drive axle {a.name} is not among the driven_axles "
+                                         f"of a driveline on {u.name}"))
+    grouped: dict[str, str] = {}
+    for g, group in enumerate(u.axle_groups):
+        for k, name in enumerate(group.axles):
+            here = (*at, "axle_groups", g, "axles", k)
+            if name not in names:
+                out.append((here, f"unknown axle {name!r}; axles of {u.name} are: "
+                                  f"{_names(u.axles)}"))
+            elif name in grouped:
+                out.append((here, f"axle {name} is already in group {grouped[name]}"))
+            grouped[name] = group.name
+    for key in ("cabin", "driveline"):
+        module = getattr(u, key)
+        if module is not None and not rules.motor:
+            out.append(((*at, key), f"a {u.kind} carries no {key}"))
+    if u.driveline is not None:
+        d = u.driveline
+        for k, name in enumerate(d.driven_axles):
+            kinds_of = {a.name: a.kind for a in u.axles}
+            if kinds_of.get(name) != "drive":
+                drive = ", ".join(n for n, kd in kinds_of.items() if kd == "drive") or "none"
+                out.append(((*at, "driveline", "driven_axles", k),
+                            f"{name!r} is not a drive axle of {u.name}; drive axles are: {drive}"))
+        for key in ("front_mounts", "rear_mounts"):
+            out += _inside((*at, "driveline", key, "x"), d.mount[0] + getattr(d, key).x, u,
+                           f"driveline {key}")
+    if u.cabin is not None:
+        for key in ("front", "rear"):
+            out += _inside((*at, "cabin", key, "x"), u.cabin.mount[0] + getattr(u.cabin, key).x,
+                           u, f"cabin {key} corners")
+    for key in ("masses", "payload"):
+        for i, item in enumerate(getattr(u, key)):
+            out += _inside((*at, key, i, "cg"), item.cg[0], u, f"the CG of {item.name}")
+    splits = u.chassis.lumped.split_stations or []
+    for i, x in enumerate(splits):
+        if not 0.0 < x < u.chassis.length:
+            out.append(((*at, "chassis", "lumped", "split_stations", i),
+                        f"split station {x:g} m is not inside the chassis "
+                        f"(0, {u.chassis.length:g}) m"))
+    return out
+
+
+def _topology(c: Combination) -> list[tuple[tuple, str]]:
+    out: list[tuple[tuple, str]] = []
+    order: dict[str, int] = {}
+    for i, u in enumerate(c.units):
+        if u.name in order:
+            out.append((("units", i, "name"), f"unit name {u.name!r} is used twice"))
+        order.setdefault(u.name, i)
+        if UNIT_KINDS[u.kind].motor and i:
+            out.append((("units", i, "kind"), f"a {u.kind} must be the first unit"))
+        if not i and not UNIT_KINDS[u.kind].motor:
+            motors = ", ".join(k for k, r in UNIT_KINDS.items() if r.motor)
+            out.append((("units", 0, "kind"), f"the first unit must be a motor unit ({motors})"))
+        out += _unit_problems(u, ("units", i))
+    towed_by: dict[str, int] = {}
+    unknown = False
+    for j, cp in enumerate(c.couplings):
+        here = ("couplings", j)
+        bad = [key for key in ("towing", "towed") if getattr(cp, key) not in order]
+        for key in bad:
+            out.append(((*here, key), f"unknown unit {getattr(cp, key)!r}; units are: "
+                                      f"{_names(c.units)}"))
+        if bad:
+            unknown = True
+            continue
+        towing, towed = c.units[order[cp.towing]], c.units[order[cp.towed]]
+        if order[cp.towed] <= order[cp.towing]:
+            out.append(((*here, "towed"), f"{towed.name} must come after {towing.name} in units "
+                                          "(a unit is towed by one before it)"))
+        allowed = UNIT_KINDS[towed.kind].towed_by
+        if cp.kind not in allowed:
+            choice = ", ".join(allowed) or "nothing: it is a motor unit"
+            out.append(((*here, "kind"), f"a {towed.kind} is not towed by a {cp.kind}; "
+                                         f"it is towed by: {choice}"))
+        if cp.towed in towed_by:
+            out.append(((*here, "towed"), f"{cp.towed} is already towed by "
+                                          f"couplings[{towed_by[cp.towed]}]"))
+        towed_by.setdefault(cp.towed, j)
+        out += _inside((*here, "x_towing"), cp.x_towing, towing, f"the {cp.kind}")
+        out += _inside((*here, "x_towed"), cp.x_towed, towed, f"the {cp.kind}")
+    for i, u in enumerate(c.units[1:], start=1):
+        if u.name not in towed_by and not unknown:
+            out.append((("units", i), f"unit {u.name} is not towed: add a coupling with "
+                                      f"towed: {u.name}"))
+    return out
+
+
+def _tyres(c: Combination, sources: _Sources) -> list[tuple[tuple, str]]:
+    out = []
+    shipped = shipped_tyres()
+    for i, u in enumerate(c.units):
+        for j, a in enumerate(u.axles):
+            loc = ("units", i, "axles", j, "tyre", "file")
+            if not a.tyre.file.endswith(".tir"):
+                out.append((loc, f"expected a .tir tyre file, got {a.tyre.file!r}"))
+                continue
+            here = sources.file_of(loc).parent / a.tyre.file
+            candidates = [here, shipped / a.tyre.file]
+            found = next((p for p in candidates if p.is_file()), None)
+            if found is None:
+                names = ", ".join(sorted(p.name for p in shipped.glob("*.tir")))
+                out.append((loc, f"tyre file {a.tyre.file!r} not found next to "
+                                 f"{sources.file_of(loc).name} nor among the shipped tyres: "
+                                 f"{names}"))
+            else:
+                a.tyre._path = found.resolve()
+    return out
