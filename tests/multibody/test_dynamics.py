@@ -213,7 +213,7 @@ def test_dampers_dissipate_energy() -> None:
     traj = simulate(model, q, v, 1.0, 1e-3, every=20)
     e = total_energy(model, traj)
     assert np.all(np.diff(e) < 0), np.diff(e).max()
-    assert e[-1] < 0.9 * e[0]
+    assert e[0] - e[-1] > 10.0  # J: far above the integration error
 
 
 def test_far_from_the_world_origin_the_dynamics_is_unchanged() -> None:

@@ -22,7 +22,9 @@ RTOL = 1e-9
 
 
 def rel_err(ours: np.ndarray, ref: np.ndarray) -> float:
-    return float(np.linalg.norm(ours - ref) / np.linalg.norm(ref))
+    """Relative error; absolute when the reference is exactly zero (a body fixed to the world)."""
+    num, den = np.linalg.norm(ours - ref), np.linalg.norm(ref)
+    return float(num / den if den > 0 else num)
 
 
 def compare(model, rng, n_states: int = 2) -> dict[str, float]:
@@ -81,19 +83,22 @@ def test_random_trees_match_pinocchio() -> None:
     rng = np.random.default_rng(20261213)
     worst: dict[str, float] = {}
     seen: set[str] = set()
+    roots = 0
     for t in range(60):
         n = 40 if t % 10 == 0 else int(rng.integers(1, 41))
         model = random_tree(n, rng)
         seen.update(model.joint_kinds)
+        roots += int(np.sum(model.arrays.parent < 0) > 1)
         for key, err in compare(model, rng).items():
             worst[key] = max(worst.get(key, 0.0), err)
     assert seen == set(JOINT_KINDS)
+    assert roots > 3  # trees with several roots (vehicles) were among them
     assert len(worst) == 8
-    assert max(worst.values()) <= RTOL, worst
+    assert np.all(np.array(list(worst.values())) <= RTOL), worst  # NaN fails too
 
 
 def test_tractor_semitrailer_matches_pinocchio() -> None:
     model = tractor_semitrailer()
     assert model.nv == 44
     worst = compare(model, np.random.default_rng(7), n_states=5)
-    assert max(worst.values()) <= RTOL, worst
+    assert np.all(np.array(list(worst.values())) <= RTOL), worst  # NaN fails too

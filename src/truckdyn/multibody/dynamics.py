@@ -351,6 +351,10 @@ def aba_passes(m: ModelArrays, d: Data, tau: np.ndarray, fext: np.ndarray, qdd: 
     """
     nb = m.parent.shape[0]
     IA, pA, R, ud = d.IA, d.pa, d.R, d.ud
+    for a in range(6):  # the world's sink
+        pA[nb + 1, a] = 0.0
+        for b in range(6):
+            IA[nb + 1, a, b] = 0.0
     for i in range(nb - 1, -1, -1):
         lam = m.parent[i]
         dst = lam if lam >= 0 else nb + 1

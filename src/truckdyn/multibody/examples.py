@@ -96,14 +96,15 @@ def tractor_semitrailer(springs: bool = True) -> Model:
 
 def random_tree(n_bodies: int, rng: np.random.Generator, kinds: tuple[str, ...] | None = None,
                 gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)) -> Model:  # fmt: skip
-    """A random tree of ``n_bodies`` bodies: random parents, joint types (all of
-    :data:`JOINT_KINDS` unless ``kinds``; body 0 always free), placements, axes, masses, centres
-    of mass and physically valid inertias, and random joint springs/dampers."""
+    """A random tree of ``n_bodies`` bodies: random parents (one in twenty on the world), joint
+    types (all of :data:`JOINT_KINDS` unless ``kinds``; body 0 always free), placements, axes,
+    masses, centres of mass and physically valid inertias, and random joint springs/dampers."""
     kinds = tuple(JOINT_KINDS) if kinds is None else kinds
     b = TreeBuilder(gravity=gravity)
     for i in range(n_bodies):
         kind = "free" if i == 0 else str(rng.choice(kinds))
-        parent = "world" if i == 0 else f"b{rng.integers(0, i)}"
+        # mostly one tree; now and then another root (a second vehicle)
+        parent = "world" if i == 0 or rng.random() < 0.05 else f"b{rng.integers(0, i)}"
         A = rng.normal(size=(3, 3))
         Q, _ = np.linalg.qr(A)
         Q *= np.sign(np.linalg.det(Q))
