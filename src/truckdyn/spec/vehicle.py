@@ -570,6 +570,7 @@ class _Sources:
         self.origins: dict[tuple, tuple[Path, tuple]] = {}
         self.sites: dict[tuple, tuple[Path, tuple]] = {}  # where each include was written
         self.included_from: dict[Path, str] = {}
+        self.parts: dict[Path, dict] = {}  # each included file is read once
         self.root = root
 
     def resolve(self, data: Any, file: Path, here: tuple, local: tuple, chain: tuple) -> Any:
@@ -583,7 +584,9 @@ class _Sources:
         if "include" in data:
             target = self._target(data["include"], file, (*local, "include"), chain)
             self.sites[here] = (file, local)
-            out = self.resolve(self._part(target), target, here, (), (*chain, target))
+            if target not in self.parts:
+                self.parts[target] = self._part(target)
+            out = self.resolve(self.parts[target], target, here, (), (*chain, target))
         for key, value in data.items():
             if key == "include":
                 continue
@@ -642,12 +645,15 @@ class _Sources:
 
 
 def _data_loc(data: Any, loc: tuple) -> tuple:
-    """``loc`` without the union tags pydantic puts in it (a ``kind`` value, a type name)."""
+    """``loc`` without the union tags pydantic puts in it: type names, and the ``kind``
+    value of a mapping where it is no key of it or the next part is (``spring.table``)."""
     out: list = []
-    tagged = False  # the kind tag of the current mapping is skipped once
-    for part in loc:
+    tagged = False  # a mapping's kind tag is skipped once
+    for i, part in enumerate(loc):
+        nxt = loc[i + 1] if i + 1 < len(loc) else None
         if _is_union_tag(part) or (
             not tagged and isinstance(data, dict) and part == data.get("kind")
+            and (part not in data or nxt in data)
         ):
             tagged = True
             continue

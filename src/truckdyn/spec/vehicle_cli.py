@@ -1,0 +1,136 @@
+"""``truckdyn vehicle check FILE`` and ``truckdyn schema``: vehicle files from the command line.
+
+Bad input prints one line per problem, each naming the file, the key and what is wrong, and
+exits with 2. ``truckdyn schema`` writes JSON Schemas that editors use to check a file as it
+is typed: put ``# yaml-language-server: $schema=schemas/vehicle.schema.json`` at its top.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from pydantic import BaseModel
+
+from truckdyn.spec.chassis_case import ChassisCase
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.statics import G, StaticLoads, static_axle_loads, unit_mass
+from truckdyn.spec.vehicle import (
+    SCHEMA_VERSION,
+    Axle,
+    Cabin,
+    Combination,
+    Driveline,
+    Unit,
+    load_vehicle,
+    shipped_vehicle,
+)
+
+vehicle_app = typer.Typer(
+    help=(
+        "Vehicle files (YAML, schema_version 1): a combination of units, modules and "
+        "couplings. `truckdyn vehicle check FILE` validates one without running it."
+    ),
+    no_args_is_help=True,
+)
+
+PART_SCHEMAS: dict[str, type[BaseModel]] = {
+    "vehicle-unit": Unit,
+    "vehicle-axle": Axle,
+    "vehicle-cabin": Cabin,
+    "vehicle-driveline": Driveline,
+}
+"""Schemas of the part files that a vehicle file includes, by file stem."""
+
+
+def _fail(message: str) -> None:
+    for line in message.splitlines():
+        typer.echo(f"error: {line}", err=True)
+    raise typer.Exit(2)
+
+
+def describe(c: Combination, loads: StaticLoads) -> str:
+    """The summary ``vehicle check`` prints: units, masses, axles, static axle loads."""
+    lines = [f"vehicle: {c.name or c.source} ({c.source})", "units:"]
+    for u in c.units:
+        lines.append(f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}"
+                     f"{unit_mass(u):10.1f} kg  {len(u.axles)} axles")
+    lines.append(f"total mass {loads.weight / G:.1f} kg, {len(loads.axles)} axles, "
+                 f"{len(c.couplings)} couplings")
+    lines.append("static axle loads (flat road, rigid bodies, equal shares within groups):")
+    head = f"  {'unit':<14} {'axle':<10} {'left [N]':>11} {'right [N]':>11} {'axle [kg]':>10}"
+    lines.append(head)
+    for a in loads.axles:
+        lines.append(f"  {a.unit:<14} {a.axle:<10} {a.fz_left:11.1f} {a.fz_right:11.1f} "
+                     f"{a.kg:10.1f}")
+    for cp, fz in zip(c.couplings, loads.couplings, strict=True):
+        lines.append(f"coupling {cp.kind} {cp.towing} -> {cp.towed}: vertical load "
+                     f"{fz:.1f} N ({fz / G:.1f} kg)")
+    total = sum(a.fz_left + a.fz_right for a in loads.axles)
+    lines.append(f"tyre loads sum to {total:.1f} N = weight {loads.weight:.1f} N")
+    return "\n".join(lines)
+
+
+@vehicle_app.command("check")
+def check(
+    file: Annotated[
+        str, typer.Argument(help="vehicle file (YAML), or the name of a shipped vehicle")
+    ],
+) -> None:
+    """Validate a vehicle file and print its units, masses and static axle loads."""
+    path = Path(file)
+    if not path.exists() and shipped_vehicle(file).is_file():
+        path = shipped_vehicle(file)
+    try:
+        combination = load_vehicle(path)
+        loads = static_axle_loads(combination)
+    except SpecError as err:
+        _fail(str(err))
+    typer.echo(describe(combination, loads))
+
+
+def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
+    """JSON Schema of ``model`` for editors: every mapping may instead be an ``include``
+    (then its other keys are optional). A part file carries ``schema_version`` and may
+    leave out any top-level key, which the including file then gives (an axle's x)."""
+    schema = model.model_json_schema()
+    for node in [schema, *schema.get("$defs", {}).values()]:
+        if node.get("type") != "object" or "properties" not in node:
+            continue
+        node["properties"]["include"] = {
+            "type": "string", "description": "path of a YAML file whose keys this mapping takes"
+        }
+        if "required" in node:
+            node["anyOf"] = [{"required": ["include"]}, {"required": node.pop("required")}]
+    if part:
+        schema.pop("anyOf", None)
+        schema["properties"]["schema_version"] = {"const": SCHEMA_VERSION}
+        schema["required"] = ["schema_version"]
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    return schema
+
+
+def write_schemas(out: Path) -> list[Path]:
+    """Write the JSON Schemas of vehicle files, their part files and chassis case files."""
+    out.mkdir(parents=True, exist_ok=True)
+    schemas = {"vehicle": editor_schema(Combination)}
+    schemas |= {stem: editor_schema(m, part=True) for stem, m in PART_SCHEMAS.items()}
+    case = ChassisCase.model_json_schema()
+    case["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schemas["chassis-case"] = case
+    written = []
+    for stem, schema in schemas.items():
+        path = out / f"{stem}.schema.json"
+        path.write_text(json.dumps(schema, indent=2) + "\n", encoding="utf-8")
+        written.append(path)
+    return written
+
+
+def schema(
+    out: Annotated[Path, typer.Option(help="folder for the schema files")] = Path("schemas"),
+) -> None:
+    """Write the JSON Schemas of vehicle files (and their parts) and chassis case files."""
+    for path in write_schemas(out):
+        typer.echo(f"wrote {path}")
