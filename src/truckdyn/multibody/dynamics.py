@@ -19,9 +19,21 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .joints import BOUNCE_ROLL, FREE, PITCH_YAW, PRISMATIC, REVOLUTE, joint_frame, spring
+from .joints import (
+    BOUNCE_ROLL,
+    FREE,
+    JOINT_KINDS,
+    PITCH_YAW,
+    PRISMATIC,
+    REVOLUTE,
+    joint_frame,
+    spring,
+)
 from .model import Data, Model, ModelArrays
 from .spatial import cross, mul33, mul33v
+
+if any(k.nv > 2 and k.code != FREE for k in JOINT_KINDS.values()):
+    raise ImportError("aba_passes handles joints of 0, 1 or 2 axes and the free joint only")
 
 
 @njit(cache=True, inline="always")
@@ -404,7 +416,7 @@ def aba_passes(m: ModelArrays, d: Data, tau: np.ndarray, fext: np.ndarray, qdd: 
                       cb[i, 5] - cm[i, 5])  # fmt: skip
             _aba_step(d, i, 0, nb, dst, tau[j], cm[i, 0], cm[i, 1], cm[i, 2], cm[i, 3], cm[i, 4],
                       cm[i, 5])  # fmt: skip
-        else:  # fixed
+        else:  # fixed (n = 0)
             for a in range(6):
                 pA[dst, a] += pA[i, a]
                 for b in range(a, 6):

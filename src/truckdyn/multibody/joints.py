@@ -20,9 +20,11 @@ type           nq  nv  meaning
                        axis (a fifth wheel: pitch of the plate, articulation about the kingpin)
 =============  ==  ==  ==========================================================================
 
-Adding a joint type: a registry entry here, a branch in :func:`joint_frame` and
-:func:`qdot`/:func:`integrate_q`/:func:`spring` below (multi-coordinate types only; 1-DOF types
-share the scalar branch), and a branch for its motion subspace in ``dynamics.kinematics``.
+Adding a joint type: a registry entry here, a branch in :func:`joint_frame`, a branch for its
+motion subspace (and, for a two-axis chain, the bias ``cm``) in ``dynamics.kinematics``, and —
+only if its coordinates are not simply integrated velocities, like the quaternion — branches in
+:func:`qdot`, :func:`integrate_q` and :func:`spring`. ``dynamics.aba_passes`` handles joints of 0,
+1 or 2 axes and the free joint (checked when ``dynamics`` is imported).
 """
 
 from __future__ import annotations

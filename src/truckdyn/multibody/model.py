@@ -333,7 +333,11 @@ class TreeBuilder:
         (parent ← joint) in the parent's frame; ``axis`` (unit, placement frame) for revolute and
         prismatic joints. ``stiffness``/``damping`` are joint spring/damper rates per velocity
         coordinate (a number or nv values), relaxed at ``q_rest`` (default: zero, identity
-        quaternion). Returns the body's name."""
+        quaternion); for a free joint the three translational rates act along the placement
+        frame's axes and the rotational ones on the rotation vector from ``q_rest`` (see
+        :func:`.joints.spring`). Mass [kg] > 0; ``inertia`` [kg·m²] about the centre of mass, body
+        axes, as 3 principal moments or a 3x3 tensor (positive definite, physically valid).
+        Returns the body's name."""
         if not isinstance(name, str) or not name or name == WORLD:
             raise ValueError(
                 f"body name must be a non-empty string other than 'world', got {name!r}"
