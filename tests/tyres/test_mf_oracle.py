@@ -120,7 +120,8 @@ def _compare_reference(tyre, rng, n, mf_reference):
     alpha = rng.uniform(-0.6, 0.6, n)
     gamma = rng.uniform(-0.15, 0.15, n)
     vx = rng.uniform(-5.0, 40.0, n)
-    pressure = np.full(n, tyre["INFLPRES"] if tyre.version != 52 else 0.0)
+    pressure = (rng.uniform(0.7, 1.4, n) * tyre["NOMPRES"] if tyre.version != 52
+                else np.zeros(n))
     got = steady_state(tyre, fz, kappa, alpha, gamma, vx, pressure, combined="pacejka")
     ref = mf_reference(tyre.params, tyre.version, fz, kappa, alpha, gamma, vx, pressure)
     for key, r in ref.items():
@@ -169,3 +170,52 @@ def test_radii_and_relaxation_against_mfeval(shared_tyres):
             if not np.all(err <= RTOL):
                 failures.append(f"{csv} {ref_name}: worst {err.max():.2e}")
     assert not failures, "\n".join(failures)
+
+
+def test_friction_ellipse_method():
+    """FE_METHOD (the FEDA files): without the curves' shifts, pure slip is unchanged;
+    combined slip stays inside the ellipse of the peak factors Dx = μx·Fz, Dy = μy·Fz."""
+    tyre = load_tir(shipped_tyre_path("335_65R22_5_G275MSA_70psi"))
+    assert tyre.fe_method
+    for name in ("PHX1", "PHX2", "PVX1", "PVX2", "PHY1", "PHY2", "PHY3", "PVY1", "PVY2",
+                 "PVY3", "PVY4"):
+        tyre.params[P[name]] = 0.0  # the ellipse works on the shifted slips
+    fz = tyre["FNOMIN"]
+    kappa = np.linspace(-0.8, 0.0, 41)
+    alpha = np.linspace(-0.19, 0.19, 39)
+    pure_x = steady_state(tyre, fz, kappa, 0.0, combined="pacejka")
+    pure_y = steady_state(tyre, fz, 0.0, alpha, combined="pacejka")
+    np.testing.assert_allclose(steady_state(tyre, fz, kappa, 0.0)["fx"], pure_x["fx"],
+                               rtol=1e-12)
+    np.testing.assert_allclose(steady_state(tyre, fz, 0.0, alpha)["fy"], pure_y["fy"],
+                               rtol=1e-12)
+    k, a = np.meshgrid(kappa, alpha)
+    r = steady_state(tyre, fz, k.ravel(), a.ravel())
+    ellipse = (r["fx"] / (r["mux"] * fz)) ** 2 + (r["fy"] / (r["muy"] * fz)) ** 2
+    assert np.all(ellipse <= 1 + 1e-12)
+    assert ellipse.max() > 0.9  # and it is reached near the peaks
+    # the FEDA files have RBY1 = RCY1 = 0: Pacejka's weighting would not reduce Fy with κ,
+    # the ellipse does
+    both = steady_state(tyre, fz, -0.3, 0.1)
+    assert abs(both["fy"][0]) < 0.7 * abs(steady_state(tyre, fz, 0.0, 0.1)["fy"][0])
+    assert steady_state(tyre, fz, -0.3, 0.1, combined="pacejka")["fy"][0] == pytest.approx(
+        steady_state(tyre, fz, 0.0, 0.1, combined="pacejka")["fy"][0], rel=1e-12)
+
+
+def test_road_friction_scales_the_peaks_not_the_stiffness(shared_tyres):
+    for tyre in (load_tir(shipped_tyre_path("CityBus_Pac02Tire")),
+                 load_tir(shared_tyres / "mfeval" / "MagicFormula61_Parameters.tir")):
+        fz = tyre["FNOMIN"]
+        kappa = np.linspace(-0.6, 0.6, 24001)
+        alpha = np.linspace(-0.6, 0.6, 24001)
+        for mu in (0.3, 0.6):
+            dry = steady_state(tyre, fz, kappa, 0.0, limits=False)
+            wet = steady_state(tyre, fz, kappa, 0.0, mu=mu, limits=False)
+            assert np.abs(wet["fx"]).max() == pytest.approx(mu * np.abs(dry["fx"]).max(),
+                                                            rel=1e-3)
+            dry = steady_state(tyre, fz, 0.0, alpha, limits=False)
+            wet = steady_state(tyre, fz, 0.0, alpha, mu=mu, limits=False)
+            # SVy is constant over α, so half the peak-to-peak is the peak factor Dy
+            assert np.ptp(wet["fy"]) == pytest.approx(mu * np.ptp(dry["fy"]), rel=1e-3)
+            np.testing.assert_allclose(wet["muy"], mu * dry["muy"], rtol=1e-14)
+            assert wet["kxk"][0] == dry["kxk"][0] and wet["kya"][0] == dry["kya"][0]
