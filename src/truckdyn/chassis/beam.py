@@ -547,7 +547,7 @@ class BeamChassis:
         (the shears are the force sums; M_front = V L − M(L) per bending plane)."""
         Vv, Mv, Vl, Ml, T = totals
         L = self.length
-        return math.hypot(Vv, Vl), math.sqrt(T**2 + (Mv - Vv * L) ** 2 + (Ml - Vl * L) ** 2)
+        return math.hypot(Vv, Vl), math.hypot(T, Mv - Vv * L, Ml - Vl * L)
 
     def _deform(self, layout: _Items, u: np.ndarray, queries):
         """States at sorted stations (or at (segment, offset) pairs) for the solution u."""
@@ -578,8 +578,12 @@ class BeamChassis:
             raise BeamInputError(
                 f"segment_load: expected 'uniform' or 'point', got {segment_load!r}"
             )
-        g = _finite(gravity, "gravity")
-        ay = _finite(lateral_acceleration, "lateral_acceleration")
+        with np.errstate(over="ignore", invalid="ignore"):  # checked once at the end
+            return self._items(loads, _finite(gravity, "gravity"),
+                               _finite(lateral_acceleration, "lateral_acceleration"),
+                               segment_load, roll_feedback)
+
+    def _items(self, loads, g, ay, segment_load, roll_feedback) -> _Items:
         z_na = self.neutral_axis_height
         b = _ItemBuilder()
         L = self.length
@@ -632,7 +636,13 @@ class BeamChassis:
                     for i in np.nonzero((h != 0.0) & (fz != 0.0))[0]:
                         coef = float(-h[i] * fz[i] / self.lengths[i])
                         b.feedback_pieces(self.x_nodes[i:i + 2], coef)
-        return b.build().with_supports(self._support_items, self.x_nodes)
+        layout = b.build().with_supports(self._support_items, self.x_nodes)
+        if not all(np.all(np.isfinite(a)) for a in (*layout.amp, layout.fb_coef)):
+            raise BeamInputError(
+                "loads: the loads overflow double precision (mass × gravity or a load too "
+                "large); check the units"
+            )
+        return layout
 
     # -- solving
 
@@ -1022,6 +1032,11 @@ class BeamLoadCase:
         status, newton, feedback = kernel.solve_supports(*self.kernel_args)
         if status != kernel.OK:
             raise BeamSolveError(_STATUS_WORDS[status])
+        if not np.all(np.isfinite(self.u)):
+            raise BeamSolveError(
+                "the solution is not finite: loads or stiffnesses are too large or too small "
+                "for double precision (check their units)"
+            )
         self.iterations = {"newton": int(newton), "roll_feedback": int(feedback)}
 
     def set_feedback_from(self, other: BeamLoadCase) -> None:
@@ -1066,6 +1081,11 @@ class BeamLoadCase:
             inv = np.empty_like(order)
             inv[order] = np.arange(order.size)
             out_v, out_l, out_t = out_v[inv], out_l[inv], out_t[inv]
+        if not all(np.all(np.isfinite(a)) for a in (out_v, out_l, out_t, totals)):
+            raise BeamSolveError(
+                "the deformation is not finite: loads, stiffnesses or heights are too large "
+                "for double precision (check their units)"
+            )
         force, moment = c._resultant(totals)
         reactions = []
         for k, s in enumerate(c.supports):
