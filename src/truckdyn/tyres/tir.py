@@ -97,7 +97,6 @@ class TirFile:
     path: str
     sections: dict[str, dict[str, TirEntry]]
     tables: dict[str, tuple[np.ndarray, int]] = field(default_factory=dict)
-    section_lines: dict[str, int] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
 
 
@@ -145,7 +144,6 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
         except UnicodeDecodeError:
             text = data.decode("latin-1")
     sections: dict[str, dict[str, TirEntry]] = {}
-    section_lines: dict[str, int] = {}
     tables: dict[str, tuple[list[list[float]], int]] = {}
     notes: list[str] = []
     current: str | None = None
@@ -176,7 +174,6 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
                 tables[current] = ([], n)
             else:
                 sections[current] = {}
-            section_lines[current] = n
             continue
         where = f"{path}:{n}"
         if current is None:
@@ -218,7 +215,7 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
         if not rows:
             raise TyreFileError(f"{path}:{n}: [{name}]: table has no rows")
         out_tables[name] = (np.array(rows, dtype=float), n)
-    return TirFile(path, sections, out_tables, section_lines, notes)
+    return TirFile(path, sections, out_tables, notes)
 
 
 # ---------------------------------------------------------------- validated tyre
