@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from numba import njit
 
 from truckdyn.multibody import (
     TreeBuilder,
@@ -21,6 +22,7 @@ from truckdyn.multibody import (
     simulate,
     simulate_reference,
 )
+from truckdyn.multibody.dynamics import aba_passes, body_point_acceleration, kinematics
 from truckdyn.multibody.equilibrium import static_residual
 from truckdyn.multibody.examples import random_state, random_tree, tractor_semitrailer
 from truckdyn.multibody.joints import integrate_q
@@ -228,3 +230,24 @@ def test_far_from_the_world_origin_the_dynamics_is_unchanged() -> None:
     assert np.linalg.norm(far_qdd - near_qdd) <= 1e-12 * np.linalg.norm(near_qdd)
     M_near, M_far = mass_matrix(model, q), mass_matrix(model, far)
     assert np.linalg.norm(M_far - M_near) <= 1e-12 * np.linalg.norm(M_near)
+
+
+@njit(cache=True)
+def _sensor(m, d, q, v, tau, fext, qdd, body, x, y, z):
+    kinematics(m, d, q, v)
+    aba_passes(m, d, tau, fext, qdd)
+    return body_point_acceleration(d, body, x, y, z)
+
+
+def test_sensor_acceleration_includes_gravity_like_an_accelerometer() -> None:
+    rng = np.random.default_rng(11)
+    model = tractor_semitrailer(springs=False)
+    q, v, _ = random_state(model, rng, 0.3)
+    tau, fext = rng.normal(size=model.nv), rng.normal(size=(model.nb, 6))
+    for body in ("cabin", "wheel_drive_left", "payload_front"):
+        point = rng.normal(size=3)
+        qdd = np.empty(model.nv)
+        sensed = _sensor(model.arrays, model.new_data(), q, v, tau, fext, qdd,
+                         model.body_index(body), *point)  # fmt: skip
+        _, _, acc = forward_kinematics(model, q, v, qdd).point(body, point)
+        np.testing.assert_allclose(sensed, acc - model.arrays.gravity, rtol=1e-10, atol=1e-9)

@@ -571,6 +571,26 @@ def body_point(d: Data, i: int, x: float, y: float, z: float) -> tuple:
 
 
 @njit(cache=True, inline="always")
+def body_point_acceleration(d: Data, i: int, x: float, y: float, z: float) -> tuple:
+    """For sensors, after :func:`aba_passes`: the acceleration [m/s²] of the point (x, y, z) of
+    body i's frame, world axes, *with gravity as an accelerometer feels it* (a − g: 9.81 m/s²
+    upwards at rest), because the passes carry gravity as an upward acceleration of the world.
+    (After :func:`acceleration_pass` it is the plain inertial acceleration.)"""
+    R = d.R
+    px = R[i, 0, 0] * x + R[i, 0, 1] * y + R[i, 0, 2] * z
+    py = R[i, 1, 0] * x + R[i, 1, 1] * y + R[i, 1, 2] * z
+    pz = R[i, 2, 0] * x + R[i, 2, 1] * y + R[i, 2, 2] * z
+    px, py, pz = px + d.r[i, 0], py + d.r[i, 1], pz + d.r[i, 2]
+    w0, w1, w2 = d.vel[i, 3], d.vel[i, 4], d.vel[i, 5]
+    vp = cross(w0, w1, w2, px, py, pz)
+    vx, vy, vz = d.vel[i, 0] + vp[0], d.vel[i, 1] + vp[1], d.vel[i, 2] + vp[2]
+    ap = cross(d.acc[i, 3], d.acc[i, 4], d.acc[i, 5], px, py, pz)
+    wv = cross(w0, w1, w2, vx, vy, vz)
+    return (d.acc[i, 0] + ap[0] + wv[0], d.acc[i, 1] + ap[1] + wv[1],
+            d.acc[i, 2] + ap[2] + wv[2])  # fmt: skip
+
+
+@njit(cache=True, inline="always")
 def add_point_force(d: Data, fext: np.ndarray, i: int, px: float, py: float, pz: float,
                     fx: float, fy: float, fz: float) -> None:  # fmt: skip
     """For force elements: adds the world-axes force (fx, fy, fz) [N], applied at the point
