@@ -287,3 +287,43 @@ def test_unit_masses_of_the_reference_vehicle():
     with pytest.raises(KeyError, match="unknown unit 'dolly'; units are: tractor, trailer"):
         c.unit("dolly")
     assert static_axle_loads(c).weight == pytest.approx(40000.0 * 9.81, rel=1e-12)
+
+
+def test_optional_modules_and_the_other_kinds_validate(vehicles):
+    part = vehicles / "parts" / "tractor_4x2.yaml"
+    edit(part, "cabin: {include", "aerodynamics: {drag_area: 5.8, height: 2.0}\ncabin: {include")
+    edit(part, "  beam: {segments: 62}", "  beam: {segments: [3.0, 3.24], segment_load: point}")
+    driveline = vehicles / "modules" / "driveline_325kw_amt12.yaml"
+    text = driveline.read_text()
+    driveline.write_text(text[: text.index("gearbox:")] + "gearbox: {kind: cvt, ratio_min: 0.8, "
+                         "ratio_max: 15.0}\n" + text[text.index("final_drive:"):])
+    tractor = load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml").unit("tractor")
+    assert tractor.aerodynamics.air_density == 1.225
+    assert tractor.driveline.gearbox.kind == "cvt" and tractor.chassis.beam.segments == [3.0, 3.24]
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("split_stations: [3.34]}", "split_stations: [3.34], bodies: 3}",
+     r"chassis\.lumped: bodies is 3 but 1 split_stations make 2"),
+    ("  EI_vertical: 1.38e7", "  kind_note: beam\n#",
+     r"chassis\.kind_note: unknown key"),
+    ("cabin: {include", "aerodynamics: {drag_area: 0.0, height: 2.0}\ncabin: {include",
+     r"aerodynamics\.drag_area: Input should be greater than 0"),
+])
+def test_bad_optional_modules(vehicles, old, new, message):
+    edit(vehicles / "parts" / "tractor_4x2.yaml", old, new)
+    with pytest.raises(SpecError, match=r"tractor_4x2\.yaml: " + message):
+        load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml")
+
+
+def test_a_beam_chassis_needs_its_stiffnesses(vehicles):
+    part = vehicles / "parts" / "tractor_4x2.yaml"
+    edit(part, "kind: lumped ", "kind: beam ")
+    assert load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml").units[0].chassis.kind == "beam"
+    edit(part, "  EI_vertical: 1.38e7", "#")
+    edit(part, "kind: beam ", "kind: rigid ")
+    assert load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml").units[0].chassis.kind == "rigid"
+    edit(part, "kind: rigid ", "kind: beam ")
+    with pytest.raises(SpecError, match=r"tractor_4x2\.yaml: chassis: chassis kind beam needs "
+                                        r"EI_vertical \(beam uses EI_vertical, EI_lateral, GJ\)"):
+        load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml")

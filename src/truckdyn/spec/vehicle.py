@@ -569,7 +569,7 @@ class _Sources:
     def __init__(self, root: Path) -> None:
         self.origins: dict[tuple, tuple[Path, tuple]] = {}
         self.sites: dict[tuple, tuple[Path, tuple]] = {}  # where each include was written
-        self.included_from: dict[Path, str] = {}
+        self.targets: dict[tuple, Path] = {}  # the file included there
         self.parts: dict[Path, dict] = {}  # each included file is read once
         self.root = root
 
@@ -584,6 +584,7 @@ class _Sources:
         if "include" in data:
             target = self._target(data["include"], file, (*local, "include"), chain)
             self.sites[here] = (file, local)
+            self.targets[here] = target
             if target not in self.parts:
                 self.parts[target] = self._part(target)
             out = self.resolve(self.parts[target], target, here, (), (*chain, target))
@@ -605,7 +606,6 @@ class _Sources:
             raise SpecError(f"{where}: included file {value!r} not found (looked for {target})")
         if target in chain:
             raise SpecError(f"{where}: {value!r} includes itself (through {target.name})")
-        self.included_from.setdefault(target, f"{file} at {key_path(local)}")
         return target
 
     @staticmethod
@@ -635,13 +635,23 @@ class _Sources:
                 return file, (*local, *loc[n:])
         return self.root, loc
 
-    def line(self, loc: tuple, reason: str) -> str:
-        file, local = self._origin(loc)
-        note = f" (included from {self.included_from[file]})" if file in self.included_from else ""
-        return f"{file}: {key_path(local)}: {reason}{note}"
+    def _site(self, loc: tuple, file: Path) -> str:
+        """`` (included from FILE at KEY)`` for the include nearest above ``loc``."""
+        for n in range(len(loc), -1, -1):
+            if self.targets.get(loc[:n]) == file and loc[:n] != loc:
+                where, local = self.sites[loc[:n]]
+                return f" (included from {where} at {key_path((*local, 'include'))})"
+        return ""
 
     def error(self, problems: list[tuple[tuple, str]]) -> SpecError:
-        return SpecError("\n".join(self.line(loc, reason) for loc, reason in problems))
+        """One line per problem; a problem in a file included at several places is named
+        once, with the first place."""
+        lines: dict[str, str] = {}
+        for loc, reason in problems:
+            file, local = self._origin(loc)
+            head = f"{file}: {key_path(local)}: {reason}"
+            lines.setdefault(head, head + self._site(loc, file))
+        return SpecError("\n".join(lines.values()))
 
 
 def _data_loc(data: Any, loc: tuple) -> tuple:
