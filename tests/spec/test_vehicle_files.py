@@ -269,6 +269,20 @@ def test_a_trailer_without_a_coupling_and_a_trailer_first_are_errors(vehicles):
         load_vehicle(top)
 
 
+def test_an_unknown_key_does_not_hide_the_other_problems_of_its_mapping(vehicles):
+    edit(vehicles / "tractor_semitrailer_4x2.yaml", "kind: fifth_wheel",
+         "kind: drawbar\n    hinged_at_towed: 1")
+    with pytest.raises(SpecError) as err:
+        load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml")
+    lines = sorted(ln.split(": ", 1)[1] for ln in str(err.value).splitlines())
+    assert [ln.split(":")[0] for ln in lines] == [
+        "couplings[0].hinged_at_towed", "couplings[0].lash_deg", "couplings[0].pitch_limit_deg"]
+    assert "valid boolean" in lines[0]
+    assert "lash_deg: unknown key (degrees are accepted only under the keys ending _deg listed " \
+           "here); keys here are: towing, towed, x_towing, x_towed, height, kind, " \
+           "hinged_at_towed, roll_stiffness" in lines[1]
+
+
 def test_several_problems_are_reported_together(vehicles):
     edit(vehicles / "tractor_semitrailer_4x2.yaml", "height: 1.15", "height: -1.0")
     edit(vehicles / "parts" / "tractor_4x2.yaml", "length: 6.24", "length: 0")

@@ -25,7 +25,6 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Union, get_args
 
 from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
-from pydantic_core import PydanticCustomError
 
 from truckdyn.spec.chassis_case import Number, Property
 from truckdyn.spec.files import (
@@ -76,6 +75,14 @@ Row = Annotated[list[Number], Field(min_length=2, max_length=2)]
 ForceTable = Annotated[list[Row], Field(min_length=2), AfterValidator(_force_table)]
 
 
+class _UnknownKey:
+    """Stands in for the value of an unknown key, carrying the message that names the keys
+    allowed there; pydantic still reports the key (extra="forbid") with all other errors."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+
+
 class Spec(StrictModel):
     """Base of the vehicle-file models: an unknown key is reported with the keys that are
     allowed there (and a hint when it differs only by ``_deg``)."""
@@ -83,13 +90,10 @@ class Spec(StrictModel):
     @model_validator(mode="before")
     @classmethod
     def _known_keys(cls, data: Any) -> Any:
-        if isinstance(data, dict):
-            for key in data:
-                if key not in cls.model_fields:
-                    raise PydanticCustomError(
-                        "unknown_key", "{reason}",
-                        {"key": str(key), "reason": _unknown_key(str(key), cls.model_fields)},
-                    )
+        fields = cls.model_fields
+        if isinstance(data, dict) and not set(data) <= set(fields):
+            return {k: v if k in fields else _UnknownKey(_unknown_key(str(k), fields))
+                    for k, v in data.items()}
         return data
 
 
@@ -682,8 +686,8 @@ def _problems(err: ValidationError, data: Any) -> list[tuple[tuple, str]]:
     out, seen = [], set()
     for e in err.errors():
         loc = _data_loc(data, e["loc"])
-        if e["type"] == "unknown_key":
-            loc, reason = (*loc, e["ctx"]["key"]), e["ctx"]["reason"]
+        if isinstance(e.get("input"), _UnknownKey):
+            reason = e["input"].reason
         elif e["type"] == "value_error" and isinstance(e.get("input"), dict):
             reason = e["msg"].removeprefix("Value error, ")
         else:
