@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from truckdyn.multibody import aba, simulate, static_equilibrium
-from truckdyn.multibody.dynamics import aba_passes, kinematics
+from truckdyn.multibody.dynamics import aba_passes, forward_dynamics_kernel, kinematics
 from truckdyn.multibody.examples import random_state, random_tree, tractor_semitrailer
 
 # the Pinocchio twin of a model lives with the tests (Pinocchio is a test/benchmark dependency)
@@ -25,9 +25,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "multibod
 
 @njit(cache=True)
 def _aba_loop(m, d, q, v, tau, fext, qdd, n: int) -> None:
-    for _ in range(n):  # as the integrators call it
+    for _ in range(n):
         kinematics(m, d, q, v)
         aba_passes(m, d, tau, fext, qdd)
+
+
+@njit(cache=True)
+def _fd_loop(m, d, q, v, tau, fext, qdd, n: int) -> None:
+    for _ in range(n):  # as the integrators call it: with joint springs/dampers and bushings
+        forward_dynamics_kernel(m, d, q, v, tau, fext, qdd)
 
 
 def _best_us(fn, n: int, repeats: int = 7) -> float:
@@ -40,14 +46,15 @@ def _best_us(fn, n: int, repeats: int = 7) -> float:
     return best * 1e6
 
 
-def _aba_us(model, rng) -> tuple[float, tuple]:
+def _aba_us(model, rng, loop=_aba_loop) -> tuple[float, tuple]:
+    """Best µs per evaluation of ``loop`` at a random state, and that state."""
     q, v, _ = random_state(model, rng, 0.3)
     tau = rng.normal(size=model.nv)
     fext = rng.normal(size=(model.nb, 6))
     d, qdd = model.new_data(), np.empty(model.nv)
     args = (model.arrays, d, q, v, tau, fext, qdd)
-    _aba_loop(*args, 1)
-    return _best_us(lambda n: _aba_loop(*args, n), 5000), (q, v, tau, fext)
+    loop(*args, 1)
+    return _best_us(lambda n: loop(*args, n), 5000), (q, v, tau, fext)
 
 
 def run() -> dict[str, float]:
@@ -57,6 +64,7 @@ def run() -> dict[str, float]:
     rng = np.random.default_rng(2026)
     truck = tractor_semitrailer()
     ours, (q, v, tau, fext) = _aba_us(truck, rng)
+    with_elements, _ = _aba_us(truck, rng, _fd_loop)
 
     tw = PinTwin(truck)
     qp, vp, tp, fe = tw.q(q), tw.v(v), tw.v(tau), tw.set_fext(q, fext)
@@ -90,6 +98,7 @@ def run() -> dict[str, float]:
     return {
         "aba_us_44dof": ours,
         "aba_speedup_vs_pinocchio": pin_us / ours,
+        "forward_dynamics_with_elements_us_44dof": with_elements,
         "pin_aba_python_us_44dof": pin_us,
         "aba_python_call_us_44dof": python_us,
         "aba_vs_pinocchio_max_abs_diff": agreement,

@@ -12,6 +12,7 @@ from truckdyn.multibody import (
     mass_matrix,
     point_wrench,
     simulate,
+    static_equilibrium,
 )
 from truckdyn.multibody.examples import tractor_semitrailer
 
@@ -146,3 +147,10 @@ def test_unstable_step_is_reported() -> None:
     m = b.build()
     with pytest.raises(FloatingPointError, match=r"non-finite at t = .*the step is too large"):
         simulate(m, [0.1], [0.0], 100.0, 0.1, method="euler")
+
+
+def test_equilibrium_failure_is_explained() -> None:
+    b = TreeBuilder()
+    b.add_body("falling", "world", "prismatic", axis=(0, 0, 1), mass=1.0, inertia=(1, 1, 1))
+    with pytest.raises(RuntimeError, match="static equilibrium not found: .*force elements hold"):
+        static_equilibrium(b.build(), max_iterations=5)
