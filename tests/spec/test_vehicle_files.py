@@ -198,7 +198,8 @@ BAD = [
     ("modules/steer_axle.yaml", "max_angle_deg: 45.0", "max_angle_deg: 450.0",
      r"steering\.max_angle_deg: .*less than or equal to 90"),
     ("modules/steer_axle.yaml", "roll_centre_height: 0.60", "roll_centre_height_deg: 0.60",
-     r"suspension\.roll_centre_height_deg: unknown key \(this quantity is SI"),
+     r"suspension\.roll_centre_height_deg: unknown key \(this quantity is in SI units: "
+     r"roll_centre_height\)"),
     ("modules/steer_axle.yaml", "kind: steer", "kind: trailer",
      r"steer_axle\.yaml: steering: a trailer axle takes no steering"),
     ("modules/drive_axle.yaml", "twin_spacing: 0.35", "wheel_base: 0.35",

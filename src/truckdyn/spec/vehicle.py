@@ -101,7 +101,7 @@ def _unknown_key(key: str, fields: dict) -> str:
     if f"{key}_deg" in fields:
         hint = f" (this angle is given in degrees as {key}_deg)"
     elif key.endswith("_deg") and key.removesuffix("_deg") in fields:
-        hint = f" (this quantity is SI, in radians: {key.removesuffix('_deg')})"
+        hint = f" (this quantity is in SI units: {key.removesuffix('_deg')})"
     elif key.endswith("_deg"):
         hint = " (degrees are accepted only under the keys ending _deg listed here)"
     else:

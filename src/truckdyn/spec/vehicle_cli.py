@@ -56,9 +56,9 @@ def describe(c: Combination, loads: StaticLoads) -> str:
     lines = [f"vehicle: {c.name or c.source} ({c.source})", "units:"]
     for u in c.units:
         lines.append(f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}"
-                     f"{unit_mass(u):10.1f} kg  {len(u.axles)} axles")
-    lines.append(f"total mass {loads.weight / G:.1f} kg, {len(loads.axles)} axles, "
-                 f"{len(c.couplings)} couplings")
+                     f"{unit_mass(u):10.1f} kg  axles: {len(u.axles)}")
+    lines.append(f"total mass {loads.weight / G:.1f} kg; axles: {len(loads.axles)}; "
+                 f"couplings: {len(c.couplings)}")
     lines.append("static axle loads (flat road, rigid bodies, equal shares within groups):")
     head = f"  {'unit':<14} {'axle':<10} {'left [N]':>11} {'right [N]':>11} {'axle [kg]':>10}"
     lines.append(head)
