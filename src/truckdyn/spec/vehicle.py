@@ -26,7 +26,7 @@ from typing import Annotated, Any, Literal, Union, get_args
 
 from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
 
-from truckdyn.spec.chassis_case import Number, Property
+from truckdyn.spec.chassis_case import Property
 from truckdyn.spec.files import (
     SpecError,
     StrictModel,
@@ -38,6 +38,7 @@ from truckdyn.spec.files import (
 
 SCHEMA_VERSION = 1
 
+Number = float  # strict: an int is taken, a bool or a string is not
 Positive = Annotated[Number, Field(gt=0)]
 NonNegative = Annotated[Number, Field(ge=0)]
 Fraction = Annotated[Number, Field(ge=0, le=1)]
