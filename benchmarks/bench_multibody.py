@@ -59,7 +59,7 @@ def _aba_us(model, rng, loop=_aba_loop) -> tuple[float, tuple]:
 
 def run() -> dict[str, float]:
     import pinocchio as pin
-    from oracle import PinTwin
+    from pinocchio_twin import PinTwin
 
     rng = np.random.default_rng(2026)
     truck = tractor_semitrailer()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
-from oracle import PinTwin
+from pinocchio_twin import PinTwin
 
 from truckdyn.multibody import (
     aba,

@@ -152,5 +152,5 @@ def test_unstable_step_is_reported() -> None:
 def test_equilibrium_failure_is_explained() -> None:
     b = TreeBuilder()
     b.add_body("falling", "world", "prismatic", axis=(0, 0, 1), mass=1.0, inertia=(1, 1, 1))
-    with pytest.raises(RuntimeError, match="static equilibrium not found: .*force elements hold"):
+    with pytest.raises(RuntimeError, match=r"static equilibrium not found: .*force elements hold"):
         static_equilibrium(b.build(), max_iterations=5)
