@@ -76,7 +76,7 @@ def test_file_variants():
 
 BAD = [
     (lambda t: t.replace("PROPERTY_FILE_FORMAT       = 'PAC2002'", "USE_MODE_X = 1"),
-     r": \[MODEL\] FITTYP: missing"),
+     r":\d+: \[MODEL\] FITTYP: missing"),
     (lambda t: t.replace("[MODEL]", "[MODEL]\nFITTYP = 7"), r":\d+: \[MODEL\] FITTYP: unsupp"),
     (lambda t: _set(t, "FNOMIN", "'heavy'"), r":\d+: \[VERTICAL\] FNOMIN: expected a number"),
     (lambda t: _set(t, "FNOMIN", "'heavy"), r":\d+: \[VERTICAL\] FNOMIN: unterminated"),
@@ -86,7 +86,8 @@ BAD = [
     (lambda t: "PCX1 = 1\n" + t, r":1: 'PCX1' before any \[SECTION\]"),
     (lambda t: t.replace("[VERTICAL]", "[VERTICAL"), r":\d+: malformed section header"),
     (lambda t: _set(t, "LENGTH", "'furlong'"), r":\d+: \[UNITS\] LENGTH: unknown unit"),
-    (lambda t: re.sub(r"(?m)^PCY1.*$", "", t), r": PCY1: required parameter is missing"),
+    (lambda t: re.sub(r"(?m)^PCY1.*$", "", t),
+     r":\d+: \[LATERAL_COEFFICIENTS\] PCY1: required parameter is missing"),
     (lambda t: _set(t, "FZMIN", "1e6"), r":\d+: FZMIN: must not exceed FZMAX"),
     (lambda t: t + "[DEFLECTION_LOAD_CURVE]\n{pen fz}\n0 0\n0.1 abc\n",
      r":\d+: \[DEFLECTION_LOAD_CURVE\]: table row"),
@@ -142,9 +143,9 @@ def test_malformed_files_raise_only_tyre_file_errors_with_location(text):
         tyre = _load(text)
     except TyreFileError as err:
         msg = str(err)
-        assert msg.startswith(f"{PATH}:") or msg.startswith(f"{PATH}: ")
-        # a line number, or the name of a key
-        assert re.match(rf"^{re.escape(PATH)}:(\d+|\?):", msg) or re.search(r"[A-Z_0-9]{3,}", msg)
+        # a line number, or (a section missing altogether) the section and key
+        assert re.match(rf"^{re.escape(PATH)}:\d+: ", msg) or re.match(
+            rf"^{re.escape(PATH)}: \[[A-Z_]+\] [A-Z_0-9]+: ", msg), msg
     else:
         assert tyre.params.shape == (len(P),)
         assert np.all(~np.isnan(tyre.params))

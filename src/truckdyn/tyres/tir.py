@@ -97,6 +97,7 @@ class TirFile:
     path: str
     sections: dict[str, dict[str, TirEntry]]
     tables: dict[str, tuple[np.ndarray, int]] = field(default_factory=dict)
+    section_lines: dict[str, int] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
 
 
@@ -146,6 +147,7 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
     sections: dict[str, dict[str, TirEntry]] = {}
     tables: dict[str, tuple[list[list[float]], int]] = {}
     notes: list[str] = []
+    section_lines: dict[str, int] = {}
     current: str | None = None
     for n, line in enumerate(re.split(r"\r\n|\r|\n", text), start=1):
         stripped = line.strip()
@@ -174,6 +176,7 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
                 tables[current] = ([], n)
             else:
                 sections[current] = {}
+            section_lines[current] = n
             continue
         where = f"{path}:{n}"
         if current is None:
@@ -215,7 +218,7 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
         if not rows:
             raise TyreFileError(f"{path}:{n}: [{name}]: table has no rows")
         out_tables[name] = (np.array(rows, dtype=float), n)
-    return TirFile(path, sections, out_tables, notes)
+    return TirFile(path, sections, out_tables, section_lines, notes)
 
 
 # ---------------------------------------------------------------- validated tyre
@@ -308,8 +311,9 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
     fmt, _ = meta("PROPERTY_FILE_FORMAT", str)
     if fittyp is None:
         if fmt is None or fmt.upper() not in ("PAC2002", "MF_05", "MF_52", "PAC2002_52"):
+            line = raw.section_lines.get("MODEL")
             raise TyreFileError(
-                f"{raw.path}: [MODEL] FITTYP: missing (required unless "
+                f"{raw.path}{f':{line}' if line else ''}: [MODEL] FITTYP: missing (required unless "
                 "PROPERTY_FILE_FORMAT is 'PAC2002' or 'MF_05')"
             )
         version = 52
@@ -353,9 +357,11 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
                 raise TyreFileError(f"{where}: expected a number, got {entry.value!r}")
             params[P[name]] = entry.value * _factor(units, _DIMENSIONS.get(key, (0,) * 6))
             given.add(name)
-    for name in REQUIRED:
+    for name, section in REQUIRED.items():
         if name not in given:
-            raise TyreFileError(f"{raw.path}: {name}: required parameter is missing")
+            line = raw.section_lines.get(section)
+            where = f"{raw.path}:{line}: [{section}]" if line else f"{raw.path}: [{section}]"
+            raise TyreFileError(f"{where} {name}: required parameter is missing")
     for name, where_key, positive in (("FNOMIN", "[VERTICAL]", True),
                                       ("UNLOADED_RADIUS", "[DIMENSION]", True),
                                       ("VERTICAL_STIFFNESS", "[VERTICAL]", True),
