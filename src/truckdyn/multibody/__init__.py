@@ -21,7 +21,8 @@ their compiled branches), :mod:`.dynamics` (kinematics, CRBA, RNEA, ABA, force e
 energies, momentum), :mod:`.integrate`, :mod:`.equilibrium`, :mod:`.modes`, :mod:`.examples`
 (the reference 44-DOF tractor + semi-trailer and random trees). Compiled force elements added
 later use :func:`.dynamics.body_point` and :func:`.dynamics.add_point_force` after
-:func:`.dynamics.kinematics`, then :func:`.dynamics.aba_passes`.
+:func:`.dynamics.kinematics`, then :func:`.dynamics.aba_passes`; sensors read
+:func:`.dynamics.body_point_acceleration` after it.
 """
 
 from .dynamics import (

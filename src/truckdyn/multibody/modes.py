@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dynamics import crba_passes, forward_dynamics_kernel, kinematics
+from .dynamics import forward_dynamics_kernel, mass_matrix
 from .joints import integrate_q
 from .model import Model
 
@@ -94,11 +94,7 @@ def modes(model: Model, q: object, v: object | None = None, *, tau: object | Non
     lam_o = lam[osc][order]
     shapes = vec[:nv, osc][:, order]
     shapes = shapes / shapes[np.abs(shapes).argmax(axis=0), np.arange(shapes.shape[1])]
-    d = model.new_data()
-    qa = model.check_q(q)
-    kinematics(model.arrays, d, qa, np.zeros(nv))
-    M = np.empty((nv, nv))
-    crba_passes(model.arrays, d, M)
+    M = mass_matrix(model, q)
     e = np.abs(np.real(np.conj(shapes) * (M @ shapes)))  # (nv, n) kinetic energy by velocity
     per_joint = np.zeros((shapes.shape[1], model.nb))
     iv = model.arrays.iv
