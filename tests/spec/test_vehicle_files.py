@@ -127,7 +127,13 @@ BAD = [
     ("tractor_semitrailer_4x2.yaml", "height: 1.15", "height: '1.15'",
      r"tractor_semitrailer_4x2\.yaml: couplings\[0\]\.height: .*valid number"),
     ("tractor_semitrailer_4x2.yaml", "kind: fifth_wheel", "kind: fifth_whel",
-     r"couplings\[0\]: .*'fifth_wheel', 'turntable', 'drawbar'"),
+     r"couplings\[0\]\.kind: expected kind to be one of: fifth_wheel, turntable, drawbar "
+     r"\(got 'fifth_whel'\)"),
+    ("tractor_semitrailer_4x2.yaml", "  - kind: fifth_wheel\n", "  - roll_deg: 1\n",
+     r"couplings\[0\]\.kind: expected kind to be one of: .* \(kind is missing\)"),
+    ("modules/steer_axle.yaml", "spring: {kind: linear, rate: 3.0e5}", "spring: 3.0e5",
+     r"steer_axle\.yaml: suspension\.spring: expected a mapping with a kind key: expected kind "
+     r"to be one of: linear, table \(got 300000\.0\)"),
     ("tractor_semitrailer_4x2.yaml", "roll_stiffness: 3.55e6",
      "roll_stiffness: 3.55e6\n    roll_stiffnes: 1.0",
      r"couplings\[0\]\.roll_stiffnes: unknown key \(did you mean roll_stiffness\?\)"),

@@ -24,7 +24,15 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union, get_args
 
-from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
+from pydantic import (
+    AfterValidator,
+    Discriminator,
+    Field,
+    PrivateAttr,
+    Tag,
+    ValidationError,
+    model_validator,
+)
 
 from truckdyn.spec.chassis_case import Property
 from truckdyn.spec.files import (
@@ -115,7 +123,16 @@ def kinds(*models: type[Spec]) -> tuple[dict[str, type[Spec]], Any]:
     """The registry ``{kind: model}`` of models told apart by their ``kind`` literal, and
     the discriminated union that validates any of them."""
     registry = {get_args(m.model_fields["kind"].annotation)[0]: m for m in models}
-    return registry, Annotated[Union[models], Field(discriminator="kind")]  # noqa: UP007
+    choices = tuple(Annotated[m, Tag(k)] for k, m in registry.items())
+    tag = Discriminator(
+        _kind_of, custom_error_type="unknown_kind",
+        custom_error_message=f"expected kind to be one of: {', '.join(registry)}",
+    )
+    return registry, Annotated[Union[choices], tag]  # noqa: UP007
+
+
+def _kind_of(value: Any) -> Any:
+    return value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
 
 
 # ------------------------------------------------------------------ force elements
@@ -687,8 +704,15 @@ def _problems(err: ValidationError, data: Any) -> list[tuple[tuple, str]]:
     out, seen = [], set()
     for e in err.errors():
         loc = _data_loc(data, e["loc"])
-        if isinstance(e.get("input"), _UnknownKey):
-            reason = e["input"].reason
+        given = e.get("input")
+        if isinstance(given, _UnknownKey):
+            reason = given.reason
+        elif e["type"] == "unknown_kind" and isinstance(given, dict):
+            loc = (*loc, "kind")
+            got = f"got {given['kind']!r}" if "kind" in given else "kind is missing"
+            reason = f"{e['msg']} ({got})"
+        elif e["type"] == "unknown_kind":
+            reason = f"expected a mapping with a kind key: {e['msg']} (got {given!r})"
         elif e["type"] == "value_error" and isinstance(e.get("input"), dict):
             reason = e["msg"].removeprefix("Value error, ")
         else:
