@@ -138,6 +138,8 @@ def test_simulate_rejects_bad_input(truck) -> None:
         simulate(truck, q, v, 1.0005, 1e-2)
     with pytest.raises(ValueError, match="every must be a positive integer"):
         simulate(truck, q, v, 1.0, 1e-2, every=0)
+    with pytest.raises(ValueError, match="100 steps are not a whole number of outputs every 3"):
+        simulate(truck, q, v, 1.0, 1e-2, every=3)
 
 
 def test_unstable_step_is_reported() -> None:

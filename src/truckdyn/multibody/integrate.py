@@ -121,6 +121,8 @@ def simulate(model: Model, q0: object, v0: object, t_end: float, dt: float, *,
     n_steps = round(t_end / dt)
     if abs(n_steps * dt - t_end) > 1e-9 * max(t_end, dt):
         raise ValueError(f"t_end = {t_end} s is not a whole number of steps of {dt} s")
+    if n_steps % every:
+        raise ValueError(f"{n_steps} steps are not a whole number of outputs every {every} steps")
     q = model.check_q(q0).copy()
     v = model.check_v(v0).copy()
     n_out = n_steps // every + 1
