@@ -7,7 +7,7 @@ import pytest
 
 from truckdyn.spec.chassis_case import ChassisCase
 from truckdyn.spec.files import SpecError, load
-from truckdyn.spec.statics import static_axle_loads, unit_mass
+from truckdyn.spec.statics import mass_properties, static_axle_loads
 from truckdyn.spec.vehicle import COUPLINGS, FORCE_LAWS, GEARBOXES, load_vehicle, shipped_vehicle
 
 SHIPPED = [
@@ -303,8 +303,8 @@ def test_several_problems_are_reported_together(vehicles):
 
 def test_unit_masses_of_the_reference_vehicle():
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
-    assert unit_mass(c.unit("tractor")) == pytest.approx(7700.0, abs=1e-9)
-    assert unit_mass(c.unit("trailer")) == pytest.approx(32300.0, abs=1e-9)
+    assert mass_properties(c.unit("tractor")).mass == pytest.approx(7700.0, abs=1e-9)
+    assert mass_properties(c.unit("trailer")).mass == pytest.approx(32300.0, abs=1e-9)
     with pytest.raises(KeyError, match="unknown unit 'dolly'; units are: tractor, trailer"):
         c.unit("dolly")
     assert static_axle_loads(c).weight == pytest.approx(40000.0 * 9.81, rel=1e-12)
@@ -348,3 +348,24 @@ def test_a_beam_chassis_needs_its_stiffnesses(vehicles):
     with pytest.raises(SpecError, match=r"tractor_4x2\.yaml: chassis: chassis kind beam needs "
                                         r"EI_vertical \(beam uses EI_vertical, EI_lateral, GJ\)"):
         load_vehicle(vehicles / "tractor_semitrailer_4x2.yaml")
+
+
+def test_mass_properties_of_the_shipped_files_match_the_sheet():
+    """VEHICLE-DATA.md §1.2, §1.3, §1.9, §3.1. Whole-unit roll inertia is left out: the
+    axles' roll inertia here (mass at half-track, an upper bound) is not the sheet's."""
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    tractor, trailer = c.units
+    sprung = mass_properties(tractor, sprung_only=True)
+    assert sprung.mass == pytest.approx(6000.0)
+    assert sprung.cg[0] - 1.44 == pytest.approx(0.84, abs=0.01)
+    assert sprung.cg[2] == pytest.approx(1.22, abs=0.005)
+    assert sprung.inertia == pytest.approx((4410, 16800, 16100), rel=0.02)
+    whole = mass_properties(tractor)
+    assert whole.cg[0] - 1.44 == pytest.approx(1.196, abs=0.001)
+    assert whole.inertia[1:] == pytest.approx((26700, 25900), rel=0.04)
+    laden = mass_properties(trailer, sprung_only=True)
+    assert laden.inertia == pytest.approx((31700, 488500, 488300), rel=1e-3)
+    total = mass_properties(trailer)
+    assert (total.cg[0] - 1.60, total.cg[2]) == pytest.approx((5.354, 2.15), abs=0.006)
+    six = mass_properties(load_vehicle(shipped_vehicle("tractor_semitrailer_6x4")).units[0])
+    assert six.inertia[2] == pytest.approx(29900, rel=0.01)  # PBS yaw inertia

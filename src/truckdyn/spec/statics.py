@@ -56,22 +56,68 @@ class StaticLoads:
     weight: float
 
 
-def mass_items(unit: Unit) -> list[tuple[float, float]]:
-    """``(mass kg, station m)`` of every mass of a unit: frame, equipment, payload, cabin,
-    drive-line, axles."""
+@dataclass(frozen=True)
+class Body:
+    """A rigid mass of a unit: kg, position in the unit frame (station, y, z), inertia
+    (ixx, iyy, izz) about its own CG; ``sprung`` unless it is an axle."""
+
+    mass: float
+    at: tuple[float, float, float]
+    inertia: tuple[float, float, float]
+    sprung: bool = True
+
+
+def _box(mass: float, size: list[float]) -> tuple[float, float, float]:
+    lx, ly, lz = size
+    return mass / 12 * (ly**2 + lz**2), mass / 12 * (lx**2 + lz**2), mass / 12 * (lx**2 + ly**2)
+
+
+def bodies(unit: Unit) -> list[Body]:
+    """Every mass of a unit: the frame (a line mass on the neutral axis, one body per
+    table row), equipment, payload, cabin, drive-line, and the axles (an axle's own
+    inertia: its roll inertia in roll and yaw, its wheels' spin inertia in pitch)."""
     c = unit.chassis
     rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
     ends = [r[0] for r in rows[1:]] + [c.length]
-    items = [((end - x0) * q, 0.5 * (x0 + end)) for (x0, q), end in zip(rows, ends, strict=True)]
-    items += [(m.mass, m.cg[0]) for m in (*unit.masses, *unit.payload)]
-    items += [(m.mass, m.mount[0] + m.cg[0]) for m in (unit.cabin, unit.driveline) if m]
-    items += [(a.unsprung_mass, a.x) for a in unit.axles]
-    return [(m, x) for m, x in items if m]
+    out = []
+    for (x0, q), end in zip(rows, ends, strict=True):
+        m, span = q * (end - x0), end - x0
+        out.append(Body(m, (0.5 * (x0 + end), 0.0, c.neutral_axis_height),
+                        (0.0, m * span**2 / 12, m * span**2 / 12)))
+    for item in (*unit.masses, *unit.payload):
+        own = item.inertia if item.inertia is not None else _box(item.mass, item.box)
+        out.append(Body(item.mass, tuple(item.cg), tuple(own)))
+    for module in (unit.cabin, unit.driveline):
+        if module is not None:
+            at = tuple(p + q for p, q in zip(module.mount, module.cg, strict=True))
+            out.append(Body(module.mass, at, tuple(module.inertia)))
+    for a in unit.axles:
+        spin = (4 if a.tyres == "twin" else 2) * a.wheel_spin_inertia
+        out.append(Body(a.unsprung_mass, (a.x, 0.0, a.z), (a.roll_inertia, spin, a.roll_inertia),
+                        sprung=False))
+    return [b for b in out if b.mass > 0.0]
 
 
-def unit_mass(unit: Unit) -> float:
-    """Total mass of a unit (kg)."""
-    return sum(m for m, _ in mass_items(unit))
+@dataclass(frozen=True)
+class MassProperties:
+    """Mass (kg), CG (station, y, z) and inertia (ixx, iyy, izz) about the CG, unit axes."""
+
+    mass: float
+    cg: tuple[float, float, float]
+    inertia: tuple[float, float, float]
+
+
+def mass_properties(unit: Unit, sprung_only: bool = False) -> MassProperties:
+    """The rigid-body mass properties of a unit (or of its sprung part: without axles)."""
+    parts = [b for b in bodies(unit) if b.sprung or not sprung_only]
+    pos = np.array([b.at for b in parts])
+    m = np.array([b.mass for b in parts])
+    total = float(m.sum())
+    cg = m @ pos / total
+    d2 = (pos - cg) ** 2
+    offsets = np.stack([d2[:, 1] + d2[:, 2], d2[:, 0] + d2[:, 2], d2[:, 0] + d2[:, 1]], axis=1)
+    inertia = np.array([b.inertia for b in parts]).sum(axis=0) + m @ offsets
+    return MassProperties(total, tuple(float(v) for v in cg), tuple(float(v) for v in inertia))
 
 
 def _supports(unit: Unit) -> list[list[int]]:
@@ -90,9 +136,9 @@ def static_axle_loads(c: Combination) -> StaticLoads:
     rhs = np.zeros(n_eq)
     supports = []
     for i, u in enumerate(c.units):
-        for m, x in mass_items(u):
-            rhs[2 * i] += m * G
-            rhs[2 * i + 1] += m * G * x
+        for b in bodies(u):
+            rhs[2 * i] += b.mass * G
+            rhs[2 * i + 1] += b.mass * G * b.at[0]
         for group in _supports(u):
             col = np.zeros(n_eq)
             col[2 * i] = 1.0

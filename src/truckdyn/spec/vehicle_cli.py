@@ -16,7 +16,7 @@ from pydantic import BaseModel
 
 from truckdyn.spec.chassis_case import ChassisCase
 from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, StaticLoads, static_axle_loads, unit_mass
+from truckdyn.spec.statics import G, StaticLoads, mass_properties, static_axle_loads
 from truckdyn.spec.vehicle import (
     SCHEMA_VERSION,
     Axle,
@@ -53,10 +53,12 @@ def _fail(message: str) -> None:
 
 def describe(c: Combination, loads: StaticLoads) -> str:
     """The summary ``vehicle check`` prints: units, masses, axles, static axle loads."""
-    lines = [f"vehicle: {c.name or c.source} ({c.source})", "units:"]
+    lines = [f"vehicle: {c.name or c.source} ({c.source})",
+             "units (CG: station from the chassis front, height above ground):"]
     for u in c.units:
-        lines.append(f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}"
-                     f"{unit_mass(u):10.1f} kg  axles: {len(u.axles)}")
+        p = mass_properties(u)
+        lines.append(f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}{p.mass:10.1f} kg"
+                     f"  CG x {p.cg[0]:6.3f} z {p.cg[2]:5.3f} m  axles: {len(u.axles)}")
     lines.append(f"total mass {loads.weight / G:.1f} kg; axles: {len(loads.axles)}; "
                  f"couplings: {len(c.couplings)}")
     lines.append("static axle loads (flat road, rigid bodies, equal shares within groups):")
