@@ -174,26 +174,19 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     # combined slip
     svyk = 0.0
     if flags & ELLIPSE:
-        # friction ellipse (ADAMS FE_METHOD, as in Chrono ChPac02Tire)
-        kc = kappa + shx + svx / (kxk + EPS * _sgn(kxk))
-        ac = alpha + shy + svy / (kya + EPS * _sgn(kya))
-        sac = math.sin(ac)
-        h = math.hypot(kc, sac)
-        tanb = abs(sac) / abs(kc) if kc != 0.0 else 1e12
-        if h == 0.0:
-            tanb = 0.0
+        # friction ellipse (ADAMS FE_METHOD, as in Chrono ChPac02Tire), with
+        # tan β = |sin αc|/|κc| multiplied through so that κc = 0 needs no special case
+        akc = abs(kappa + shx + svx / (kxk + EPS * _sgn(kxk)))
+        asa = abs(math.sin(alpha + shy + svy / (kya + EPS * _sgn(kya))))
         mux_act = abs(fx0 - svx) / fz
         muy_act = abs(fy0 - svy) / fz
-        mux_max = abs(dx) / fz
-        muy_max = abs(dy) / fz
-        fx = 0.0
-        fy = 0.0
-        if mux_act > 0.0:
-            mx_ = 1.0 / math.hypot(1.0 / mux_act, tanb / muy_max)
-            fx = fx0 * mx_ / mux_act
-        if muy_act > 0.0:
-            my_ = tanb / math.hypot(1.0 / mux_max, tanb / muy_act)
-            fy = fy0 * my_ / muy_act
+        fx = fx0
+        fy = fy0
+        if akc + asa > 0.0 and dx != 0.0 and dy != 0.0:
+            den_x = math.hypot(akc, asa * mux_act / (abs(dy) / fz))
+            den_y = math.hypot(akc * muy_act / (abs(dx) / fz), asa)
+            fx = fx0 * akc / den_x if den_x > 0.0 else 0.0
+            fy = fy0 * asa / den_y if den_y > 0.0 else 0.0
         gyk = fy / fy0 if fy0 != 0.0 else 1.0
     else:
         bxa = (q[P.RBX1] + q[P.RBX3] * g2) * _cos_atan(q[P.RBX2] * kappa) * q[P.LXAL]
