@@ -182,6 +182,13 @@ couplings:
     assert math.fsum(2 * a.fz_left for a in loads.axles) == pytest.approx(loads.weight, 1e-12)
 
 
+def test_a_kingpin_over_the_tridem_centre_leaves_the_trailer_free_in_pitch(tmp_path):
+    text = SHEET_4X2.replace("x_towed: 1.60", "x_towed: 9.23")
+    with pytest.raises(SpecError, match=r"cannot stand: the supports of a unit do not hold it "
+                                        r"in pitch"):
+        static_axle_loads(load_vehicle(write(tmp_path, text)))
+
+
 def test_an_axle_that_lifts_off_is_an_error(tmp_path):
     text = TWO_AXLE.replace("cg: [3.0, 0.0, 1.2]", "cg: [7.9, 0.0, 1.2]")
     with pytest.raises(SpecError, match=r"vehicle\.yaml: axles lift off in the static state: "

@@ -1,4 +1,5 @@
-"""Static axle loads of a combination standing on a flat road, every body rigid.
+"""Rigid-body mass properties of a unit, and static axle loads of a combination standing on
+a flat road, every body rigid.
 
 The hand calculation of VEHICLE-DATA.md §4, done for any combination: each unit balances
 its weight items, the coupling loads and its supports in vertical force and pitch moment.
@@ -190,6 +191,11 @@ def _why_not(c: Combination, unknowns: int, equations: int) -> str:
             f"{c.source}: the static axle loads are indeterminate ({unknowns} supports and "
             f"coupling loads for {equations} balance equations): put axles that share load "
             "into axle_groups"
+        )
+    if unknowns == equations:
+        return (
+            f"{c.source}: the combination cannot stand: the supports of a unit do not hold it "
+            "in pitch (two supports at the same station?)"
         )
     return (
         f"{c.source}: the combination cannot stand: {unknowns} supports and coupling loads "
