@@ -431,7 +431,7 @@ class Chassis(Spec):
     """The frame: one ``kind`` key switches between rigid, lumped and beam; properties are
     numbers or piecewise-constant tables ``[[x_from, value], ...]`` along the stations."""
 
-    kind: Literal["rigid", "lumped", "beam"]
+    kind: Literal[tuple(CHASSIS_KINDS)]
     length: Positive = Field(description="m")
     EI_vertical: Property | None = Field(None, description="N m²")
     EI_lateral: Property | None = Field(None, description="N m²")
@@ -490,10 +490,15 @@ UNIT_KINDS: dict[str, UnitKind] = {
 
 
 class Unit(Spec):
-    """One unit of the combination: chassis, fixed masses, payload, axles and modules."""
+    """One unit of the combination: chassis, fixed masses, payload, axles and modules.
+
+    The sprung body is the frame's line mass (``chassis.mass_per_length``) with ``masses``,
+    ``payload``, the cabin and the drive-line; its mass, CG and inertia are derived from
+    them (``truckdyn.spec.statics.mass_properties``), never given twice. Each module is
+    fixed at its own mount point (``mount``, an axle's ``x``)."""
 
     name: Name
-    kind: Literal["tractor", "rigid_truck", "semitrailer", "dolly", "full_trailer"]
+    kind: Literal[tuple(UNIT_KINDS)]
     description: str = ""
     chassis: Chassis
     masses: list[MassItem] = Field(default_factory=list, description="fixed equipment, body")
