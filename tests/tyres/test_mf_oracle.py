@@ -219,3 +219,25 @@ def test_road_friction_scales_the_peaks_not_the_stiffness(shared_tyres):
             assert np.ptp(wet["fy"]) == pytest.approx(mu * np.ptp(dry["fy"]), rel=1e-3)
             np.testing.assert_allclose(wet["muy"], mu * dry["muy"], rtol=1e-14)
             assert wet["kxk"][0] == dry["kxk"][0] and wet["kya"][0] == dry["kya"][0]
+
+
+def test_inflation_pressure_mf6(shared_tyres):
+    """MF 6.x pressure: NaN means INFLPRES; with the limit checks on, pressures beyond
+    [PRESMIN, PRESMAX] act as the bound; the pressure changes the forces (the oracle runs at
+    the nominal pressure only, so its terms are checked against the NumPy copy above);
+    MF 5.2 ignores it."""
+    tyre = load_tir(shared_tyres / "mfeval" / "MagicFormula61_Parameters.tir")
+    args = (tyre["FNOMIN"], [0.05, -0.1], [0.03, 0.12], 0.01, 15.0)
+    default = steady_state(tyre, *args)
+    at_inflpres = steady_state(tyre, *args, pressure=tyre["INFLPRES"])
+    high = steady_state(tyre, *args, pressure=2e6)
+    at_max = steady_state(tyre, *args, pressure=tyre["PRESMAX"])
+    unclipped = steady_state(tyre, *args, pressure=2e6, limits=False)
+    for key in ("fx", "fy", "mz", "mx", "my"):
+        np.testing.assert_array_equal(default[key], at_inflpres[key])
+        np.testing.assert_array_equal(high[key], at_max[key])
+        assert np.all(at_max[key] != default[key]) and np.all(unclipped[key] != high[key])
+    bus = load_tir(shipped_tyre_path("CityBus_Pac02Tire"))
+    a = steady_state(bus, 3e4, 0.05, 0.03, pressure=5e5)
+    b = steady_state(bus, 3e4, 0.05, 0.03, pressure=9e5)
+    assert all(a[k][0] == b[k][0] for k in ("fx", "fy", "mz", "mx", "my"))
