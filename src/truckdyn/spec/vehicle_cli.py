@@ -3,30 +3,22 @@
 Bad input prints one line per problem, each naming the file, the key and what is wrong, and
 exits with 2. ``truckdyn schema`` writes JSON Schemas that editors use to check a file as it
 is typed: put ``# yaml-language-server: $schema=schemas/vehicle.schema.json`` at its top.
+The spec modules are imported when a command runs, so that ``truckdyn --help`` stays quick.
 """
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
-from pydantic import BaseModel
 
-from truckdyn.spec.chassis_case import ChassisCase
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, StaticLoads, mass_properties, static_axle_loads
-from truckdyn.spec.vehicle import (
-    SCHEMA_VERSION,
-    Axle,
-    Cabin,
-    Combination,
-    Driveline,
-    Unit,
-    load_vehicle,
-    shipped_vehicle,
-)
+if TYPE_CHECKING:
+    from pydantic import BaseModel
+
+    from truckdyn.spec.statics import StaticLoads
+    from truckdyn.spec.vehicle import Combination
 
 vehicle_app = typer.Typer(
     help=(
@@ -36,15 +28,6 @@ vehicle_app = typer.Typer(
     no_args_is_help=True,
 )
 
-PART_SCHEMAS: dict[str, type[BaseModel]] = {
-    "vehicle-unit": Unit,
-    "vehicle-axle": Axle,
-    "vehicle-cabin": Cabin,
-    "vehicle-driveline": Driveline,
-}
-"""Schemas of the part files that a vehicle file includes, by file stem."""
-
-
 def _fail(message: str) -> None:
     for line in message.splitlines():
         typer.echo(f"error: {line}", err=True)
@@ -53,6 +36,8 @@ def _fail(message: str) -> None:
 
 def describe(c: Combination, loads: StaticLoads) -> str:
     """The summary ``vehicle check`` prints: units, masses, axles, static axle loads."""
+    from truckdyn.spec.statics import G, mass_properties
+
     lines = [f"vehicle: {c.name or c.source} ({c.source})",
              "units (CG: station from the chassis front, height above ground):"]
     for u in c.units:
@@ -82,6 +67,10 @@ def check(
     ],
 ) -> None:
     """Validate a vehicle file and print its units, masses and static axle loads."""
+    from truckdyn.spec.files import SpecError
+    from truckdyn.spec.statics import static_axle_loads
+    from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
+
     path = Path(file)
     if not path.exists() and shipped_vehicle(file).is_file():
         path = shipped_vehicle(file)
@@ -97,6 +86,8 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
     """JSON Schema of ``model`` for editors: every mapping may instead be an ``include``
     (then its other keys are optional). A part file carries ``schema_version`` and may
     leave out any top-level key, which the including file then gives (an axle's x)."""
+    from truckdyn.spec.vehicle import SCHEMA_VERSION
+
     schema = model.model_json_schema()
     for node in [schema, *schema.get("$defs", {}).values()]:
         if node.get("type") != "object" or "properties" not in node:
@@ -115,10 +106,15 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
 
 
 def write_schemas(out: Path) -> list[Path]:
-    """Write the JSON Schemas of vehicle files, their part files and chassis case files."""
+    """Write the JSON Schemas of vehicle files, of the part files they include (unit, axle,
+    cabin, drive-line) and of chassis case files."""
+    from truckdyn.spec.chassis_case import ChassisCase
+    from truckdyn.spec.vehicle import Axle, Cabin, Combination, Driveline, Unit
+
     out.mkdir(parents=True, exist_ok=True)
+    parts = {"unit": Unit, "axle": Axle, "cabin": Cabin, "driveline": Driveline}
     schemas = {"vehicle": editor_schema(Combination)}
-    schemas |= {stem: editor_schema(m, part=True) for stem, m in PART_SCHEMAS.items()}
+    schemas |= {f"vehicle-{stem}": editor_schema(m, part=True) for stem, m in parts.items()}
     case = ChassisCase.model_json_schema()
     case["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schemas["chassis-case"] = case
