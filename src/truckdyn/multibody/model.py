@@ -149,7 +149,7 @@ class Model:
         if a.ndim != 1 or a.shape[0] != size:
             got = a.shape[0] if a.ndim == 1 else f"an array of shape {a.shape}"
             raise ValueError(f"expected {size} {what}, got {got}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"{what} contain non-finite values")
         return a
 
@@ -175,7 +175,7 @@ class Model:
         a = np.ascontiguousarray(fext, dtype=np.float64)
         if a.shape != (self.nb, 6):
             raise ValueError(f"expected external wrenches of shape ({self.nb}, 6), got {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError("external wrenches contain non-finite values")
         return a
 
