@@ -2,6 +2,17 @@
 Fiala models, vertical force, relaxation and a standstill-safe transient formulation.
 
 Axes ISO-W (contact point, x forward, y left, z up), SI units, radians (TYRES.md §3.7).
+
+    tyre = load_tyre("CityBus_Pac02Tire")            # a shipped file, or any path
+    r = steady_state(tyre, fz=35e3, kappa=-0.05, alpha=0.04, gamma=0.0, vx=20.0)
+    r["fx"], r["fy"], r["mz"]                         # combined slip, limit checks on
+    fiala = FialaTyre.from_mf(tyre)                   # same slopes at small slip
+    ts = TyreSet([tyre] * 4 + [fiala] * 2, sides=["left", "right"] * 3)
+    ts.steady_state_into(...)                         # all tyres, one compiled call
+    ts.transient_step(state, ...)                     # relaxation, standstill
+
+The kernels (:mod:`.kernel`, :mod:`.mf`, :mod:`.simple`, :mod:`.vertical`) work on flat
+parameter rows (:mod:`.params`); :mod:`.reference` is a slow NumPy copy used as test oracle.
 """
 
 from .model import (
