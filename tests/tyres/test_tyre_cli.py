@@ -38,6 +38,10 @@ def test_curves_writes_a_plot(tmp_path):
     assert r.exit_code == 0, r.output
     assert out.stat().st_size > 20000
     assert "20.00" in r.output and "40.00" in r.output
+    r = runner.invoke(app, ["tyre", "curves", "CityBus_Pac02Tire", "--fz", "20000", "--fz",
+                            "30000,40000"])
+    assert r.exit_code == 0, r.output
+    assert all(f"{v:.2f}" in r.output for v in (20.0, 30.0, 40.0))
     r = runner.invoke(app, ["tyre", "curves", "CityBus_Pac02Tire", "--fz", "-3"])
     assert r.exit_code == 2 and "--fz" in r.output
 

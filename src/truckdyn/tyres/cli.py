@@ -103,9 +103,10 @@ def check(file: Annotated[Path, typer.Argument(help=".tir file (or a shipped tyr
     typer.echo(summary(_load(file)))
 
 
-def _parse_loads(text: str | None, fz0: float) -> np.ndarray:
-    if text is None:
+def _parse_loads(given: list[str] | None, fz0: float) -> np.ndarray:
+    if not given:
         return np.array([0.5, 1.0, 1.5]) * fz0
+    text = ",".join(given)
     try:
         values = np.array([float(v) for v in text.split(",") if v.strip()])
     except ValueError:
@@ -141,8 +142,9 @@ def characteristic_curves(tyre: MagicFormulaTyre, loads: np.ndarray, *, gamma: f
 @tyre_app.command("curves")
 def curves(
     file: Annotated[Path, typer.Argument(help=".tir file (or a shipped tyre's name)")],
-    fz: Annotated[str | None, typer.Option(
-        help="loads in N, comma-separated (default 0.5, 1, 1.5 × FNOMIN)")] = None,
+    fz: Annotated[list[str] | None, typer.Option(
+        help="load in N; repeat, or separate by commas (default 0.5, 1, 1.5 × FNOMIN)")
+    ] = None,
     gamma: Annotated[float, typer.Option(help="inclination angle [rad]")] = 0.0,
     plot: Annotated[Path | None, typer.Option(help="write the four-panel plot here (PNG)")
                     ] = None,
