@@ -10,9 +10,11 @@ from pinocchio_twin import PinTwin
 from truckdyn.multibody import (
     aba,
     bias_forces,
+    energy,
     forward_kinematics,
     inverse_dynamics,
     mass_matrix,
+    momentum,
 )
 from truckdyn.multibody.examples import random_state, random_tree, tractor_semitrailer
 from truckdyn.multibody.joints import JOINT_KINDS
@@ -59,6 +61,13 @@ def compare(model, rng, n_states: int = 2) -> dict[str, float]:
                 aba(model, q, v, tau, fext), tw.v_back(pin.aba(tw.pm, tw.pd, qp, vp, tw.v(tau), fe))
             ),
         )
+        kinetic, _ = energy(model, q, v)
+        note("kinetic energy", rel_err(kinetic, pin.computeKineticEnergy(tw.pm, tw.pd, qp, vp)))
+        linear, angular = momentum(model, q, v)
+        h = pin.computeCentroidalMomentum(tw.pm, tw.pd, qp, vp)  # angular about the CoM
+        com = pin.centerOfMass(tw.pm, tw.pd, qp)
+        note("linear momentum", rel_err(linear, h.linear))
+        note("angular momentum", rel_err(angular, h.angular + np.cross(com, h.linear)))
         kin = forward_kinematics(model, q, v, a)
         pin.forwardKinematics(tw.pm, tw.pd, qp, vp, ap)
         for i in range(model.nb):
@@ -93,7 +102,7 @@ def test_random_trees_match_pinocchio() -> None:
             worst[key] = max(worst.get(key, 0.0), err)
     assert seen == set(JOINT_KINDS)
     assert roots > 3  # trees with several roots (vehicles) were among them
-    assert len(worst) == 8
+    assert len(worst) == 11
     assert np.all(np.array(list(worst.values())) <= RTOL), worst  # NaN fails too
 
 
@@ -102,3 +111,14 @@ def test_tractor_semitrailer_matches_pinocchio() -> None:
     assert model.nv == 44
     worst = compare(model, np.random.default_rng(7), n_states=5)
     assert np.all(np.array(list(worst.values())) <= RTOL), worst  # NaN fails too
+
+
+def test_gravity_potential_matches_pinocchio() -> None:
+    model = tractor_semitrailer(springs=False)  # no springs or bushings: gravity only
+    tw = PinTwin(model)
+    rng = np.random.default_rng(8)
+    for _ in range(3):
+        q, v, _ = random_state(model, rng)
+        ours = energy(model, q, v)[1]
+        ref = pin.computePotentialEnergy(tw.pm, tw.pd, tw.q(q))
+        assert abs(ours - ref) <= RTOL * abs(ref)
