@@ -101,7 +101,8 @@ def damaged(tmp_path_factory):
 
 @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data(), which=st.sampled_from(
-    ["tractor_semitrailer_4x2.yaml", "parts/tractor_4x2.yaml", "modules/drive_axle.yaml",
+    ["tractor_semitrailer_4x2.yaml", "parts/tractor_4x2.yaml",
+     "parts/semitrailer_curtainsider.yaml", "modules/drive_axle.yaml", "modules/sleeper_cab.yaml",
      "modules/driveline_325kw_amt12.yaml"]))
 def test_random_damage_gives_a_spec_error_or_a_valid_vehicle(damaged, data, which):
     original = (shipped_vehicle("flatbed").parent / which).read_text()
