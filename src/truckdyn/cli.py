@@ -15,6 +15,7 @@ import numpy as np
 import typer
 
 from truckdyn.io.results import write_atomic, write_json
+from truckdyn.spec.vehicle_cli import schema, vehicle_app
 
 app = typer.Typer(
     help=(
@@ -34,6 +35,8 @@ chassis_app = typer.Typer(
     no_args_is_help=True,
 )
 app.add_typer(chassis_app, name="chassis")
+app.add_typer(vehicle_app, name="vehicle")
+app.command("schema")(schema)
 
 
 def _fail(message: str, code: int) -> None:

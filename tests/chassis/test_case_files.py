@@ -42,8 +42,8 @@ def write(tmp_path: Path, text: str, name="case.yaml") -> Path:
 
 def test_the_issue_example_runs_and_reads_exponents_as_numbers(tmp_path):
     assert yaml.safe_load("a: 2.0e7")["a"] == "2.0e7"  # the YAML 1.1 pitfall we handle
-    assert read_yaml(write(tmp_path, "a: 2.0e7\nb: 1e6\nc: -3.5E-2\nd: 7\n")) == {
-        "a": 2.0e7, "b": 1e6, "c": -0.035, "d": 7}
+    assert read_yaml(write(tmp_path, "a: 2.0e7\nb: 1e6\nc: -3.5E-2\nd: 7\ne: yes\nf: true\n")) == {
+        "a": 2.0e7, "b": 1e6, "c": -0.035, "d": 7, "e": "yes", "f": True}  # YAML 1.2
     chassis, loads, options = load_case(write(tmp_path, GOOD))
     assert chassis.EI_vertical[0] == 2.0e7 and chassis.lengths.size == 200
     d = chassis.solve(loads, **options)

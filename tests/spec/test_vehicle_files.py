@@ -145,7 +145,7 @@ BAD = [
      "towing: trailer\n    towed: tractor",
      r"couplings\[0\]\.towed: tractor must come after trailer"),
     ("tractor_semitrailer_4x2.yaml", "lash_deg: 0.5", "lash_deg: yes",
-     r"couplings\[0\]\.lash_deg: .*valid number \(got True\)"),
+     r"couplings\[0\]\.lash_deg: .*valid number \(got 'yes'\)"),  # YAML 1.2: a string
     ("tractor_semitrailer_4x2.yaml", "{name: trailer, include", "{name: tractor, include",
      r"units\[1\]\.name: unit name 'tractor' is used twice"),
     ("parts/tractor_4x2.yaml", "mass: 2875.52", "mass: -2875.52",

@@ -7,7 +7,6 @@ stiffness may be the word ``rigid`` or a ``[[compression, force], ...]`` table.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -21,46 +20,28 @@ from truckdyn.chassis.beam import (
     Support,
     UniformLoad,
 )
-from truckdyn.spec.files import SpecError, StrictModel, load
-
-Number = float | int
-
-
-def _number(value: object) -> float | None:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        return None
-    return float(value) if math.isfinite(value) else None
-
-
-def _table(value: object, what: str) -> list[list[float]]:
-    if not isinstance(value, list) or not value:
-        raise ValueError(f"expected {what}")
-    rows = []
-    for row in value:
-        pair = [_number(v) for v in row] if isinstance(row, list) else []
-        if len(pair) != 2 or None in pair:
-            raise ValueError(f"expected {what}; the row {row!r} is not two finite numbers")
-        rows.append(pair)
-    return rows
-
-
-def _property(value: object) -> float | list[list[float]]:
-    v = _number(value)
-    if v is not None:
-        return v
-    return _table(value, "a finite number or a table [[x_from, value], ...]")
+from truckdyn.spec.files import (
+    Number,
+    Property,
+    SpecError,
+    StrictModel,
+    finite_number,
+    load,
+    pairs_table,
+)
 
 
 def _stiffness(value: object) -> float | str | list[list[float]]:
     if value == "rigid":
         return value
-    v = _number(value)
-    return v if v is not None else _table(
+    v = finite_number(value)
+    if v is not None:
+        return v
+    return pairs_table(
         value, "a finite number, the word rigid, or a table [[compression, force], ...]"
     )
 
 
-Property = Annotated[float | list[list[float]], BeforeValidator(_property)]
 Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffness)]
 
 

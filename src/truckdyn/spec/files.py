@@ -6,14 +6,49 @@ Every error is a :class:`SpecError` whose message names the file, the key path
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Annotated, Any, TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, ValidationError
 
 M = TypeVar("M", bound=BaseModel)
+
+Number = float | int
+
+
+def finite_number(value: object) -> float | None:
+    """``value`` as a float if it is a finite number (not a bool), else None."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    return float(value) if math.isfinite(value) else None
+
+
+def pairs_table(value: object, what: str) -> list[list[float]]:
+    """A non-empty ``[[a, b], ...]`` table of finite numbers, or a ValueError saying ``what``
+    was expected."""
+    if not isinstance(value, list) or not value:
+        raise ValueError(f"expected {what}")
+    rows = []
+    for row in value:
+        pair = [finite_number(v) for v in row] if isinstance(row, list) else []
+        if len(pair) != 2 or None in pair:
+            raise ValueError(f"expected {what}; the row {row!r} is not two finite numbers")
+        rows.append(pair)
+    return rows
+
+
+def _property(value: object) -> float | list[list[float]]:
+    v = finite_number(value)
+    if v is not None:
+        return v
+    return pairs_table(value, "a finite number or a table [[x_from, value], ...]")
+
+
+#: a property along a chassis: a number, or a piecewise-constant table [[x_from, value], ...]
+Property = Annotated[float | list[list[float]], BeforeValidator(_property)]
 
 
 class SpecError(ValueError):
@@ -27,8 +62,10 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
 
 
-class _Loader(yaml.SafeLoader):
-    """SafeLoader that reads ``2.0e7`` as a number (YAML 1.2) and rejects duplicate keys."""
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """Safe loader (LibYAML's parser where installed) that reads ``2.0e7`` as a number and
+    only true/false as booleans (YAML 1.2, not 1.1's yes/no/on/off), and rejects duplicate
+    keys."""
 
 
 _FLOAT_12 = re.compile(
@@ -39,11 +76,14 @@ _FLOAT_12 = re.compile(
     |\.(?:nan|NaN|NAN))$""",
     re.X,
 )
+_BOOL_12 = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
 _Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:float"]
+    k: [(tag, rx) for tag, rx in v
+        if tag not in ("tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")]
     for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
 _Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
+_Loader.add_implicit_resolver("tag:yaml.org,2002:bool", _BOOL_12, list("tTfF"))
 
 
 def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
@@ -88,7 +128,8 @@ def key_path(loc: tuple) -> str:
     return out or "(top level)"
 
 
-def _describe(error: dict) -> str:
+def describe_error(error: dict) -> str:
+    """One pydantic error in words (unknown key, missing key, the reason and the value)."""
     kind = error["type"]
     if kind == "extra_forbidden":
         return "unknown key"
@@ -111,16 +152,17 @@ def validate(model: type[M], data: Any, path: str | Path) -> M:
         seen = set()
         for e in err.errors():
             # a union reports once per alternative, under the alternative's type name
-            where = key_path(tuple(p for p in e["loc"] if not _is_union_tag(p)))
+            where = key_path(tuple(p for p in e["loc"] if not is_union_tag(p)))
             if where in seen:
                 continue
             seen.add(where)
-            lines.append(f"{where}: {_describe(e)}")
+            lines.append(f"{where}: {describe_error(e)}")
         body = lines[0] if len(lines) == 1 else "\n  " + "\n  ".join(lines)
         raise SpecError(f"{path}: {body}") from None
 
 
-def _is_union_tag(part: object) -> bool:
+def is_union_tag(part: object) -> bool:
+    """Whether a part of a pydantic error location names a union alternative, not a key."""
     return isinstance(part, str) and (
         any(ch in part for ch in "[](),'") or part in {"float", "int", "str", "bool"}
         or part.startswith("function-")

@@ -34,12 +34,12 @@ from pydantic import (
     model_validator,
 )
 
-from truckdyn.spec.chassis_case import Property
 from truckdyn.spec.files import (
+    Property,
     SpecError,
     StrictModel,
-    _describe,
-    _is_union_tag,
+    describe_error,
+    is_union_tag,
     key_path,
     read_yaml,
 )
@@ -688,7 +688,7 @@ def _data_loc(data: Any, loc: tuple) -> tuple:
     tagged = False  # a mapping's kind tag is skipped once
     for i, part in enumerate(loc):
         nxt = loc[i + 1] if i + 1 < len(loc) else None
-        if _is_union_tag(part) or (
+        if is_union_tag(part) or (
             not tagged and isinstance(data, dict) and part == data.get("kind")
             and (part not in data or nxt in data)
         ):
@@ -721,7 +721,7 @@ def _problems(err: ValidationError, data: Any) -> list[tuple[tuple, str]]:
         elif e["type"] == "value_error" and isinstance(e.get("input"), dict):
             reason = e["msg"].removeprefix("Value error, ")
         else:
-            reason = _describe(e)
+            reason = describe_error(e)
         if loc not in seen:
             seen.add(loc)
             out.append((loc, reason))
