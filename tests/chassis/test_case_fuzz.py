@@ -34,25 +34,16 @@ values = st.one_of(
 )
 
 
-def paths(node, prefix=()):
-    yield prefix
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from paths(v, (*prefix, k))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from paths(v, (*prefix, i))
-
-
-ALL_PATHS = [p for p in paths(BASE) if p]
 
 
 @pytest.mark.filterwarnings("error::RuntimeWarning")  # an overflow must be caught, not warned
 @settings(max_examples=150, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(st.lists(st.tuples(st.sampled_from(ALL_PATHS), values, st.booleans()), min_size=1,
-                max_size=3))
-def test_mutated_cases_fail_only_with_spec_errors(tmp_path_factory, mutations):
+@given(data=st.data())
+def test_mutated_cases_fail_only_with_spec_errors(tmp_path_factory, key_paths, data):
+    all_paths = [p for p in key_paths(BASE) if p]
+    mutations = data.draw(st.lists(st.tuples(st.sampled_from(all_paths), values, st.booleans()),
+                                   min_size=1, max_size=3))
     case = copy.deepcopy(BASE)
     for path, value, delete in mutations:
         node = case

@@ -74,16 +74,6 @@ def test_schema_writes_editor_schemas(tmp_path):
 # ------------------------------------------------------------- random damage
 
 
-def _paths(node, here=()):
-    yield here
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from _paths(v, (*here, k))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from _paths(v, (*here, i))
-
-
 VALUES = st.one_of(
     st.none(), st.booleans(), st.integers(-10**6, 10**6),
     st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=4),
@@ -104,10 +94,10 @@ def damaged(tmp_path_factory):
     ["tractor_semitrailer_4x2.yaml", "parts/tractor_4x2.yaml",
      "parts/semitrailer_curtainsider.yaml", "modules/drive_axle.yaml", "modules/sleeper_cab.yaml",
      "modules/driveline_325kw_amt12.yaml"]))
-def test_random_damage_gives_a_spec_error_or_a_valid_vehicle(damaged, data, which):
+def test_random_damage_gives_a_spec_error_or_a_valid_vehicle(damaged, key_paths, data, which):
     original = (shipped_vehicle("flatbed").parent / which).read_text()
     tree = yaml.safe_load(original)
-    paths = list(_paths(tree))[1:]
+    paths = list(key_paths(tree))[1:]
     where = data.draw(st.sampled_from(paths))
     parent = tree
     for part in where[:-1]:
