@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import typer
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from truckdyn.tyres import load_tyre, shipped_tyre_path, steady_state
+from truckdyn.tyres import TyreFileError, load_tyre, shipped_tyre_path, steady_state
 from truckdyn.tyres.cli import tyre_app
 
 app = typer.Typer()
@@ -91,3 +93,20 @@ def test_eval_with_pressure_and_bad_input(tmp_path):
     r = runner.invoke(app, ["tyre", "eval", "CityBus_Pac02Tire", "--input", str(bad),
                             "--output", str(dst)])
     assert r.exit_code == 2 and f"{bad}:3: column alpha: not a number" in r.output
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.text(alphabet="0123456789.,-e+xnaif \t\"", max_size=30), min_size=0,
+                max_size=5))
+def test_random_csv_raises_only_tyre_file_errors(tmp_path_factory, rows):
+    from truckdyn.tyres.cli import read_points
+
+    path = tmp_path_factory.mktemp("csv") / "in.csv"
+    path.write_text("fz,kappa,alpha,gamma,vx\n" + "\n".join(rows) + "\n")
+    try:
+        pts = read_points(path)
+    except TyreFileError as err:
+        assert str(err).startswith(f"{path}:")
+    else:
+        assert set(pts) == {"fz", "kappa", "alpha", "gamma", "vx"}
+        assert all(np.all(np.isfinite(v)) for v in pts.values())

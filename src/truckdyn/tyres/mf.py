@@ -270,9 +270,10 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     base = q[P.QSY1] + q[P.QSY2] * fx / fz0 + q[P.QSY3] * abs(vr) + q[P.QSY4] * (vr * vr) ** 2
     fzm = fz * fz / q[P.FZMIN] if (flags & LIMITS) and fz < q[P.FZMIN] else fz
     if v6:
-        my = -r0 * fz0 * q[P.LMY] * (base + (q[P.QSY5] + q[P.QSY6] * fzm / fz0) * g2) * (
-            (fzm / fz0) ** q[P.QSY7] * (p / q[P.NOMPRES]) ** q[P.QSY8]
-        )
+        powers = (fzm / fz0) ** q[P.QSY7] if q[P.QSY7] != 0.0 else 1.0
+        if q[P.QSY8] != 0.0 and p != q[P.NOMPRES]:
+            powers *= (p / q[P.NOMPRES]) ** q[P.QSY8]
+        my = -r0 * fz0 * q[P.LMY] * (base + (q[P.QSY5] + q[P.QSY6] * fzm / fz0) * g2) * powers
     else:
         my = -r0 * fzm * q[P.LMY] * base
     hi = q[P.VXLOW] / abs(vx) - 1.0 if vx != 0.0 else math.inf
