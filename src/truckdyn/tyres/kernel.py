@@ -17,6 +17,10 @@ with constant coefficients), so any step size is stable. Below VXLOW a damping t
 κ'' = κ' − τ·w·Vsx/σκ and tan α'' = tan α' + τ·w·Vsy/σα, with w = ½(1 + cos(π|Vx|/VXLOW)):
 a damper of coefficient τ times the contact stiffness, which stops a braked vehicle on a slope
 without oscillation; at rest du/dt = −Vsx, so it holds without creep.
+
+Numba's on-disk cache of these entry points is keyed on this file only: after editing
+``mf.py``, ``simple.py`` or ``vertical.py``, delete ``__pycache__/kernel.*.nb*`` (or touch this
+file), or the old compiled code keeps running. A fresh clone (CI) always compiles anew.
 """
 
 from __future__ import annotations
