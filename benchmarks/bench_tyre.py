@@ -28,7 +28,7 @@ SHARED = Path(__file__).resolve().parents[2] / "shared" / "data" / "tyres"
 MF61 = SHARED / "mfeval" / "MagicFormula61_Parameters.tir"
 
 
-@njit(cache=True)
+@njit(cache=False)  # not cached: a cached copy would not see edits to the kernels it calls
 def _repeat(reps, params, kind, version, flags, index, fz, kappa, alpha, gamma, vx, pressure,
             mu, out):
     total = 0.0
