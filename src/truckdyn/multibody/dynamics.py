@@ -202,13 +202,13 @@ def _wrench_at_origin(d: Data, fext: np.ndarray, i: int) -> tuple:
 @njit(cache=True, error_model="numpy", inline="always")
 def _cholesky(A: np.ndarray, n: int) -> None:
     """In place: the leading n×n block of the symmetric positive-definite A becomes its lower
-    Cholesky factor L (A = L Lᵀ)."""
+    Cholesky factor L (A = L Lᵀ), with 1/L_cc stored on the diagonal (no divisions in solves)."""
     for c in range(n):
         s = A[c, c]
         for k in range(c):
             s -= A[c, k] * A[c, k]
-        A[c, c] = np.sqrt(s)
-        inv = 1.0 / A[c, c]
+        inv = 1.0 / np.sqrt(s)
+        A[c, c] = inv
         for r in range(c + 1, n):
             s = A[r, c]
             for k in range(c):
@@ -223,12 +223,12 @@ def _cholesky_solve(L: np.ndarray, n: int, x: np.ndarray) -> None:
         s = x[r]
         for k in range(r):
             s -= L[r, k] * x[k]
-        x[r] = s / L[r, r]
+        x[r] = s * L[r, r]
     for r in range(n - 1, -1, -1):
         s = x[r]
         for k in range(r + 1, n):
             s -= L[k, r] * x[k]
-        x[r] = s / L[r, r]
+        x[r] = s * L[r, r]
 
 
 @njit(cache=True, inline="always")
