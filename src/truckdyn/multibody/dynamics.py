@@ -49,7 +49,8 @@ def _column(S: np.ndarray, i: int, c: int, s0: float, s1: float, s2: float, s3: 
 @njit(cache=True, error_model="numpy")
 def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
     """Pass 1: poses, motion subspaces, velocities, velocity-product accelerations; ``IA`` := body
-    inertia, ``pa`` := gyroscopic bias force ``v ×* I v``."""
+    inertia (upper triangle; :func:`_mirror` completes it for the kernels that need all of it),
+    ``pa`` := gyroscopic bias force ``v ×* I v``."""
     nb = m.parent.shape[0]
     for i in range(nb):
         lam = m.parent[i]
@@ -162,20 +163,17 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         c2sum = cx * cx + cy * cy + cz * cz
         mcx, mcy, mcz = M * cx, M * cy, M * cz
         IA[i, 0, 0], IA[i, 0, 1], IA[i, 0, 2] = M, 0.0, 0.0
-        IA[i, 1, 0], IA[i, 1, 1], IA[i, 1, 2] = 0.0, M, 0.0
-        IA[i, 2, 0], IA[i, 2, 1], IA[i, 2, 2] = 0.0, 0.0, M
-        # top right −m[c]×, bottom left m[c]×
+        IA[i, 1, 1], IA[i, 1, 2] = M, 0.0
+        IA[i, 2, 2] = M
+        # top right −m[c]× (the upper triangle only: see _mirror)
         IA[i, 0, 3], IA[i, 0, 4], IA[i, 0, 5] = 0.0, mcz, -mcy
         IA[i, 1, 3], IA[i, 1, 4], IA[i, 1, 5] = -mcz, 0.0, mcx
         IA[i, 2, 3], IA[i, 2, 4], IA[i, 2, 5] = mcy, -mcx, 0.0
-        IA[i, 3, 0], IA[i, 3, 1], IA[i, 3, 2] = 0.0, -mcz, mcy
-        IA[i, 4, 0], IA[i, 4, 1], IA[i, 4, 2] = mcz, 0.0, -mcx
-        IA[i, 5, 0], IA[i, 5, 1], IA[i, 5, 2] = -mcy, mcx, 0.0
         IA[i, 3, 3] = Ic[0] + M * (c2sum - cx * cx)
-        IA[i, 3, 4] = IA[i, 4, 3] = Ic[1] - mcx * cy
-        IA[i, 3, 5] = IA[i, 5, 3] = Ic[2] - mcx * cz
+        IA[i, 3, 4] = Ic[1] - mcx * cy
+        IA[i, 3, 5] = Ic[2] - mcx * cz
         IA[i, 4, 4] = Ic[4] + M * (c2sum - cy * cy)
-        IA[i, 4, 5] = IA[i, 5, 4] = Ic[5] - mcy * cz
+        IA[i, 4, 5] = Ic[5] - mcy * cz
         IA[i, 5, 5] = Ic[8] + M * (c2sum - cz * cz)
         # momentum h = I v, bias pa = v ×* h
         wc = cross(w0, w1, w2, cx, cy, cz)
@@ -188,6 +186,15 @@ def kinematics(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> None:
         e = cross(v0, v1, v2, h0, h1, h2)
         d.pa[i, 0], d.pa[i, 1], d.pa[i, 2] = f[0], f[1], f[2]
         d.pa[i, 3], d.pa[i, 4], d.pa[i, 5] = g[0] + e[0], g[1] + e[1], g[2] + e[2]
+
+
+@njit(cache=True, inline="always")
+def _mirror(d: Data, nb: int) -> None:
+    """Completes the body inertias' lower triangles after :func:`kinematics`."""
+    for i in range(nb):
+        for a in range(6):
+            for b in range(a + 1, 6):
+                d.IA[i, b, a] = d.IA[i, a, b]
 
 
 @njit(cache=True, inline="always")
@@ -473,6 +480,7 @@ def rnea_passes(
     accelerations ``qdd`` under gravity and external wrenches ``fext``. Leaves the spatial
     accelerations (gravity included as a fictitious upward acceleration) in ``acc``."""
     nb = m.parent.shape[0]
+    _mirror(d, nb)
     for i in range(nb):
         lam = m.parent[i]
         j = m.iv[i]
@@ -514,6 +522,7 @@ def crba_passes(m: ModelArrays, d: Data, M: np.ndarray) -> None:
     """Composite-rigid-body algorithm after :func:`kinematics`: the joint-space mass matrix
     ``M`` (nv × nv). Turns ``IA`` into composite inertias."""
     nb = m.parent.shape[0]
+    _mirror(d, nb)
     for i in range(nb - 1, -1, -1):
         lam = m.parent[i]
         if lam >= 0:
@@ -677,6 +686,7 @@ def forward_dynamics_kernel(
 def energy_kernel(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> tuple:
     """(kinetic, potential) energy [J] after :func:`kinematics`; potential = gravity (zero at
     the world origin's height) + joint springs + bushings."""
+    _mirror(d, m.parent.shape[0])
     kinetic = 0.0
     potential = 0.0
     for i in range(m.parent.shape[0]):
@@ -700,6 +710,7 @@ def energy_kernel(m: ModelArrays, d: Data, q: np.ndarray, v: np.ndarray) -> tupl
 def momentum_kernel(m: ModelArrays, d: Data, out: np.ndarray) -> None:
     """Total linear momentum [kg·m/s] and angular momentum about the world origin [kg·m²/s],
     world axes, into ``out[0:3]``, ``out[3:6]``, after :func:`kinematics`."""
+    _mirror(d, m.parent.shape[0])
     out[:] = 0.0
     for i in range(m.parent.shape[0]):
         for a in range(6):
