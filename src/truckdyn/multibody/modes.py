@@ -17,7 +17,9 @@ def linearise(model: Model, q: object, v: object | None = None, *, tau: object |
     """State matrix A (2nv × 2nv) of the dynamics linearised about (q, v): ẋ ≈ A x for
     x = (δ, v − v₀), where q = q₀ ⊕ δ (δ: velocity-space coordinates, see
     :func:`~.joints.integrate_q`). The dynamics columns are central differences of step ``eps``;
-    the kinematic block is exact."""
+    the kinematic block is exact. Meaningful for equilibria and for steady motions of 1-DOF
+    coordinates (spinning wheels); about a rotating free joint the attitude coordinates add
+    eigenvalues of the coordinates themselves (±i ω/2), not of the physics."""
     m, d = model.arrays, model.new_data()
     nv = model.nv
     q0 = model.check_q(q)
