@@ -16,6 +16,7 @@ import typer
 
 from truckdyn.io.results import write_atomic, write_json
 from truckdyn.spec.vehicle_cli import schema, vehicle_app
+from truckdyn.tyres.cli import tyre_app
 
 app = typer.Typer(
     help=(
@@ -36,6 +37,7 @@ chassis_app = typer.Typer(
 )
 app.add_typer(chassis_app, name="chassis")
 app.add_typer(vehicle_app, name="vehicle")
+app.add_typer(tyre_app, name="tyre")
 app.command("schema")(schema)
 
 
