@@ -160,3 +160,41 @@ def test_gyroscope_linearised_about_its_spin() -> None:
     # without spin both are √(k/A)
     still = modes(model, np.zeros(3))
     np.testing.assert_allclose(still.frequencies_hz, np.sqrt(k / A) / (2 * np.pi), rtol=1e-7)
+
+
+def test_a_controller_at_every_step_equals_the_joint_spring_it_imitates() -> None:
+    """Zero-order hold at every step of semi-implicit Euler (forces evaluated at the step's
+    start) makes a PD controller identical to the joint spring/damper with the same gains."""
+    k, c, target = 300.0, 4.0, 0.3
+
+    def pendulum(spring: bool):
+        b = TreeBuilder()
+        sd = {"stiffness": k, "damping": c, "q_rest": [target]} if spring else {}
+        b.add_body("arm", "world", "revolute", axis=(0.0, 1.0, 0.0), mass=2.0, com=(0, 0, -0.5),
+                   inertia=(0.01, 0.01, 0.01), **sd)  # fmt: skip
+        return b.build()
+
+    calls = []
+
+    def pd(t: float, q: np.ndarray, v: np.ndarray):
+        calls.append(t)
+        return -k * (q - target) - c * v, None
+
+    sprung = simulate(pendulum(True), [0.0], [0.0], 2.0, 1e-3, method="euler", every=10)
+    controlled = simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, method="euler", every=10,
+                          controller=pd, control_every=1)  # fmt: skip
+    assert len(calls) == 2000 and calls[1] == pytest.approx(1e-3)
+    np.testing.assert_allclose(controlled.q, sprung.q, rtol=0, atol=1e-12)
+    assert abs(sprung.q[-1, 0] - target) < 0.05  # it did swing over to the target
+    # a slower controller (every 10 ms) is a different, still stable, closed loop
+    slow = simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, method="euler", every=10,
+                    controller=pd, control_every=10)  # fmt: skip
+    assert 1e-6 < np.abs(slow.q - sprung.q).max() < 0.1
+    # control periods need not line up with the outputs, nor divide the run
+    odd = simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, method="euler", every=10,
+                   controller=pd, control_every=7)  # fmt: skip
+    assert odd.q.shape == sprung.q.shape and 1e-6 < np.abs(odd.q - sprung.q).max() < 0.1
+    with pytest.raises(ValueError, match="control_every must be a positive integer, got 0"):
+        simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, controller=pd, control_every=0)
+    with pytest.raises(ValueError, match="control_every needs a controller"):
+        simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, control_every=10)

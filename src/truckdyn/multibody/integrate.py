@@ -8,6 +8,7 @@ springs/dampers, bushings) act throughout.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,20 +38,21 @@ def _finite(x: np.ndarray) -> bool:
 
 @njit(cache=True, error_model="numpy")
 def run_loop(m: ModelArrays, d: Data, method: int, q: np.ndarray, v: np.ndarray, tau: np.ndarray,
-             fext: np.ndarray, dt: float, n_steps: int, every: int, bq: np.ndarray,
+             fext: np.ndarray, dt: float, step0: int, n_steps: int, every: int, bq: np.ndarray,
              bv: np.ndarray, q_out: np.ndarray, v_out: np.ndarray) -> int:  # fmt: skip
-    """Advances (q, v) in place by ``n_steps`` steps of ``dt`` [s] (method 0: RK4, 1:
-    semi-implicit Euler), storing every ``every``-th state (and the initial one) in
-    ``q_out``/``v_out``. ``bq`` (5, nq) and ``bv`` (5, nv) are work buffers. Returns -1, or the
-    step at which the state stopped being finite."""
-    q_out[0] = q
-    v_out[0] = v
+    """Advances (q, v) in place from step ``step0`` by ``n_steps`` steps of ``dt`` [s] (method
+    0: RK4, 1: semi-implicit Euler), storing the state of every step that is a multiple of
+    ``every`` in ``q_out``/``v_out`` (row step // every). ``bq`` (5, nq) and ``bv`` (5, nv) are
+    work buffers. Returns -1, or the step at which the state stopped being finite."""
+    if step0 == 0:
+        q_out[0] = q
+        v_out[0] = v
     nq, nv = q.shape[0], v.shape[0]
     kq0, kq1, kq2, kq3, qs = bq[0], bq[1], bq[2], bq[3], bq[4]
     kv0, kv1, kv2, kv3, vs = bv[0], bv[1], bv[2], bv[3], bv[4]
     h2 = 0.5 * dt
     h6 = dt / 6.0
-    for step in range(1, n_steps + 1):
+    for step in range(step0 + 1, step0 + n_steps + 1):
         if method == 0:
             _derivative(m, d, q, v, tau, fext, kq0, kv0)
             for a in range(nq):
@@ -104,12 +106,20 @@ class Trajectory:
         return self.v[:, self.model.v_slice(joint)]
 
 
+Controller = Callable[[float, np.ndarray, np.ndarray], tuple[object, object]]
+
+
 def simulate(model: Model, q0: object, v0: object, t_end: float, dt: float, *,
              method: str = "rk4", tau: object | None = None, fext: object | None = None,
-             every: int = 1, data: Data | None = None) -> Trajectory:  # fmt: skip
-    """Fixed-step simulation from (q0, v0) over [0, t_end] [s] with step ``dt`` [s], as one
-    compiled loop; keeps every ``every``-th step. ``method``: ``"rk4"`` (4 evaluations per
-    step) or ``"euler"`` (semi-implicit/symplectic Euler, 1 evaluation)."""
+             every: int = 1, controller: Controller | None = None,
+             control_every: int | None = None, data: Data | None = None) -> Trajectory:  # fmt: skip
+    """Fixed-step simulation from (q0, v0) over [0, t_end] [s] with step ``dt`` [s] as compiled
+    loops; keeps every ``every``-th step. ``method``: ``"rk4"`` (4 evaluations per step) or
+    ``"euler"`` (semi-implicit/symplectic Euler, 1 evaluation).
+
+    ``controller(t, q, v) -> (tau, fext)`` (either may be None), if given, is called from Python
+    every ``control_every`` steps; what it returns is added to ``tau``/``fext`` and held until
+    its next call (zero-order hold). Between calls the run stays in one compiled loop."""
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; known methods: {', '.join(METHODS)}")
     if not (np.isfinite(dt) and dt > 0.0):
@@ -123,19 +133,36 @@ def simulate(model: Model, q0: object, v0: object, t_end: float, dt: float, *,
         raise ValueError(f"t_end = {t_end} s is not a whole number of steps of {dt} s")
     if n_steps % every:
         raise ValueError(f"{n_steps} steps are not a whole number of outputs every {every} steps")
+    if controller is None:
+        if control_every is not None:
+            raise ValueError("control_every needs a controller")
+        period = max(n_steps, 1)
+    else:
+        if control_every is None or int(control_every) != control_every or control_every < 1:
+            raise ValueError(f"control_every must be a positive integer, got {control_every}")
+        period = int(control_every)
     q = model.check_q(q0).copy()
     v = model.check_v(v0).copy()
+    tau_a, fext_a = model.check_tau(tau), model.check_fext(fext)
     n_out = n_steps // every + 1
     q_out, v_out = np.empty((n_out, model.nq)), np.empty((n_out, model.nv))
-    status = run_loop(model.arrays, model.new_data() if data is None else data,
-                      METHODS.index(method), q, v, model.check_tau(tau), model.check_fext(fext),
-                      float(dt), n_steps, int(every), np.empty((5, model.nq)),
-                      np.empty((5, model.nv)), q_out, v_out)  # fmt: skip
-    if status >= 0:
-        raise FloatingPointError(
-            f"the state became non-finite at t = {status * dt:g} s ({method}, dt = {dt:g} s): "
-            "the step is too large for the model's stiffest mode, or the model is unstable"
-        )
+    d = model.new_data() if data is None else data
+    bq, bv = np.empty((5, model.nq)), np.empty((5, model.nv))
+    for start in range(0, max(n_steps, 1), period):
+        steps = min(period, n_steps - start)
+        tau_k, fext_k = tau_a, fext_a
+        if controller is not None:
+            ctau, cfext = controller(start * dt, q.copy(), v.copy())
+            tau_k = tau_a + model.check_tau(ctau)
+            fext_k = fext_a + model.check_fext(cfext)
+        status = run_loop(model.arrays, d, METHODS.index(method), q, v, tau_k, fext_k,
+                          float(dt), start, steps, int(every), bq, bv, q_out, v_out)  # fmt: skip
+        if status >= 0:
+            raise FloatingPointError(
+                f"the state became non-finite at t = {status * dt:g} s ({method}, "
+                f"dt = {dt:g} s): the step is too large for the model's stiffest mode, or the "
+                "model is unstable"
+            )
     return Trajectory(model, np.arange(n_out) * (dt * every), q_out, v_out)
 
 
