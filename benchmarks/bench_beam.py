@@ -73,7 +73,7 @@ def median_call_us(call, batch_seconds: float = BATCH_SECONDS) -> float:
     return float(np.median(times)) * 1e6
 
 
-@njit(cache=True)
+@njit(cache=False)  # not cached: a cached copy would not see edits to the kernel it calls
 def _solve_repeatedly(times: int, args) -> None:
     for _ in range(times):
         solve_supports(*args)

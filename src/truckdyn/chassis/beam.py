@@ -1020,7 +1020,8 @@ class BeamLoadCase:
         #: the arguments of ``core.beam.solve_supports``, built once: a compiled loop (a
         #: time simulation) calls the kernel with them directly
         self.kernel_args = (
-            c.lengths, c._inv[2], *lay.arrays(), *influence(c, lay), c._B, c._E,
+            c.lengths, c._inv[2], *lay.arrays(),
+            *(np.ascontiguousarray(G.T) for G in influence(c, lay)), c._B, c._E,
             c._row_dir, c._row_u, *lay.support_arrays(), c._tab_ptr, c._tab_comp,
             c._tab_force, c._base, c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query,
             lay.fb_query_idx, int(c._i_const[4]), *self._factors, float(tol),

@@ -272,15 +272,15 @@ def set_support_amplitudes(u, plane_of, item_of, u_of, coef_of, v_amp, l_amp, t_
             t_amp[item_of[k]] = a
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _accumulate(G, amp, acc):
-    """acc += Σ_i amp[i] G[i] (the response of a plane's items)."""
-    m = acc.shape[0]
-    for i in range(amp.shape[0]):
-        a = amp[i]
-        if a != 0.0:
-            for r in range(m):
-                acc[r] += a * G[i, r]
+    """acc[r] += Σ_i G[r, i] amp[i]: the response of a plane's items (``G`` holds one row per
+    output; fastmath lets the sums vectorise, deterministic for a given build)."""
+    for r in range(acc.shape[0]):
+        s = 0.0
+        for i in range(amp.shape[0]):
+            s += G[r, i] * amp[i]
+        acc[r] += s
 
 
 @njit(cache=True)
@@ -297,9 +297,9 @@ def solve_supports(
     Layout of ``u``: [Rz..., w0, θ0, Ry..., v0, λ0, M_roll..., φ0]. Support items (their
     amplitudes set from ``u`` by ``sup_*``) sit among the applied items with amplitude 0 here.
     Station values at the supports are ``B @ u + p``; ``p`` and the rear-end totals
-    (Vv, Mv, Vl, Ml, T) of the applied items are ``Σ amp_i G[i]`` over the items of each plane
-    (``Gv``, ``Gl``, ``Gt``: the influence of a unit item on the n_c station values and the
-    five totals, precomputed per load layout). The system
+    (Vv, Mv, Vl, Ml, T) of the applied items are ``Σ_i G[:, i] amp_i`` over the items of each
+    plane (``Gv``, ``Gl``, ``Gt``: the influence of a unit item on the n_c station values and
+    the five totals, one column per item, precomputed per load layout). The system
     has five equilibrium rows ``E @ u = −(Vv, Mv, Vl, Ml, T)(L)`` and one row per support
     direction: rigid ``s = base``, else the spring law ``R = F(δ)`` linearised about the last
     compression ``delta`` (δ = base − s; updated in place, so a caller can warm-start).
