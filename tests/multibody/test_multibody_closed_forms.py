@@ -196,5 +196,8 @@ def test_a_controller_at_every_step_equals_the_joint_spring_it_imitates() -> Non
     assert odd.q.shape == sprung.q.shape and 1e-6 < np.abs(odd.q - sprung.q).max() < 0.1
     with pytest.raises(ValueError, match="control_every must be a positive integer, got 0"):
         simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, controller=pd, control_every=0)
+    with pytest.raises(ValueError, match=r"the controller must return \(tau, fext\), got 1.0"):
+        simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, controller=lambda t, q, v: 1.0,
+                 control_every=10)  # fmt: skip
     with pytest.raises(ValueError, match="control_every needs a controller"):
         simulate(pendulum(False), [0.0], [0.0], 2.0, 1e-3, control_every=10)

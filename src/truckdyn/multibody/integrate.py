@@ -2,8 +2,9 @@
 adaptive reference through :func:`scipy.integrate.solve_ivp` for accuracy studies.
 
 Inputs ``tau`` (generalised forces) and ``fext`` (external wrenches, see
-:meth:`Model.check_fext`) are held constant over the run; the model's force elements (joint
-springs/dampers, bushings) act throughout.
+:meth:`Model.check_fext`) are held constant over the run, or between the calls of a Python
+controller at the control rate; the model's force elements (joint springs/dampers, bushings) act
+throughout.
 """
 
 from __future__ import annotations
@@ -152,7 +153,10 @@ def simulate(model: Model, q0: object, v0: object, t_end: float, dt: float, *,
         steps = min(period, n_steps - start)
         tau_k, fext_k = tau_a, fext_a
         if controller is not None:
-            ctau, cfext = controller(start * dt, q.copy(), v.copy())
+            out = controller(start * dt, q.copy(), v.copy())
+            if not (isinstance(out, tuple) and len(out) == 2):
+                raise ValueError(f"the controller must return (tau, fext), got {out!r}")
+            ctau, cfext = out
             tau_k = tau_a + model.check_tau(ctau)
             fext_k = fext_a + model.check_fext(cfext)
         status = run_loop(model.arrays, d, METHODS.index(method), q, v, tau_k, fext_k,
