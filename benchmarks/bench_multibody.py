@@ -23,14 +23,15 @@ from truckdyn.multibody.examples import random_state, random_tree, tractor_semit
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "multibody"))
 
 
-@njit(cache=True)
+# not cached: Numba's cache does not notice edits of the kernels these loops compile in
+@njit
 def _aba_loop(m, d, q, v, tau, fext, qdd, n: int) -> None:
     for _ in range(n):
         kinematics(m, d, q, v)
         aba_passes(m, d, tau, fext, qdd)
 
 
-@njit(cache=True)
+@njit
 def _fd_loop(m, d, q, v, tau, fext, qdd, n: int) -> None:
     for _ in range(n):  # as the integrators call it: with joint springs/dampers and bushings
         forward_dynamics_kernel(m, d, q, v, tau, fext, qdd)

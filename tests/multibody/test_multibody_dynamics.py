@@ -232,7 +232,7 @@ def test_far_from_the_world_origin_the_dynamics_is_unchanged() -> None:
     assert np.linalg.norm(M_far - M_near) <= 1e-12 * np.linalg.norm(M_near)
 
 
-@njit(cache=True)
+@njit  # not cached: it compiles in kernels of another module
 def _sensor(m, d, q, v, tau, fext, qdd, body, x, y, z):
     kinematics(m, d, q, v)
     aba_passes(m, d, tau, fext, qdd)

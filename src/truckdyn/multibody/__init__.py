@@ -23,6 +23,10 @@ energies, momentum), :mod:`.integrate`, :mod:`.equilibrium`, :mod:`.modes`, :mod
 later use :func:`.dynamics.body_point` and :func:`.dynamics.add_point_force` after
 :func:`.dynamics.kinematics`, then :func:`.dynamics.aba_passes`; sensors read
 :func:`.dynamics.body_point_acceleration` after it.
+
+Development note: Numba's disk cache (``cache=True``) checks only the source file of the function
+it caches, not the files of the kernels compiled into it. After editing a kernel module, delete
+``src/truckdyn/multibody/__pycache__`` (or point ``NUMBA_CACHE_DIR`` at a fresh directory).
 """
 
 from .dynamics import (
