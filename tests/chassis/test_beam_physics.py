@@ -214,7 +214,7 @@ def test_deformation_at_other_stations_is_the_same_solution():
 def test_influence_rows_equal_the_march():
     """The precomputed influence of each item at the supports (closed-form integrals) and
     the O(N) march of the same items agree: two computations of one response."""
-    from truckdyn.chassis.beam import influence
+    from truckdyn.chassis.layout import influence
 
     rng = np.random.default_rng(3)
     supports = [Support.of(0.93, kz=3e6, ky="rigid", k_roll=2e6),
