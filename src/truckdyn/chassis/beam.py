@@ -474,7 +474,6 @@ class BeamChassis:
             dtype=np.int64,
         )
         order = np.argsort([s.x for s in sup], kind="stable")
-        self._sup_order = order
         self._sup_query = locate(self.x_nodes, np.array([sup[k].x for k in order]))
         rank = np.empty(K, dtype=np.int64)
         rank[order] = np.arange(K)
@@ -780,9 +779,14 @@ class BeamLoadCase:
         # support compressions: Newton starts from the last solve's (warm start in time)
         self.delta = np.zeros(len(chassis._rows))
         n = chassis._n_unknowns
-        # the factorised support system, kept while no spring changes table piece
-        self._factors = (np.zeros((n, n)), np.zeros(n), np.zeros(n),
-                         np.zeros(n, dtype=np.int64), np.full(len(chassis._rows) + 1, -2))
+        n_c = len(chassis._rows)
+        n_fq = layout.fb_query_pos.size
+        # the factorised support system, kept while no spring changes table piece, and the
+        # kernel's scratch arrays: a re-solve allocates nothing
+        factors = (np.zeros((n, n)), np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.int64),
+                   np.full(n_c + 1, -2))
+        work = (np.zeros(n_c + 5), np.zeros(n_c + 5), np.zeros(n),
+                np.zeros(n_c, dtype=np.int64), np.zeros((n_fq, 2)), np.zeros(n_fq))
         self.iterations = {"newton": 0, "roll_feedback": 0}
         c = chassis
         lay = layout
@@ -793,7 +797,7 @@ class BeamLoadCase:
             *(np.ascontiguousarray(G.T) for G in influence(c, lay)), c._B, c._E,
             c._row_dir, c._row_u, *lay.support_arrays(), c._tab_ptr, c._tab_comp,
             c._tab_force, c._base, c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query,
-            lay.fb_query_idx, int(c._i_const[4]), *self._factors, float(tol),
+            lay.fb_query_idx, int(c._i_const[4]), *factors, work, float(tol),
             int(max_newton), int(max_feedback), self.u,
         )
 
@@ -814,7 +818,7 @@ class BeamLoadCase:
         lay = self.layout
         if lay.fb_item.size == 0:
             return
-        _, _, out_t, _ = other.chassis._deform(other.layout, other.u, lay.fb_query_pos)
+        _, _, out_t, _ = other.chassis._deform(other.layout, other.u, lay.fb_query)
         lay.amp[2][lay.fb_item] = lay.fb_coef * out_t[lay.fb_query_idx, 1]
 
     def residuals(self) -> tuple[float, float, float]:
@@ -824,14 +828,13 @@ class BeamLoadCase:
         force, moment = c._resultant(totals)
         s = c._station_values(out_v, out_l, out_t)
         mismatch = 0.0
-        for i, (k, d) in enumerate(c._rows):
-            spring = c.supports[k].springs()[d]
-            base = c._base[3 * k + d]
-            if spring.rigid:
+        for i, d in enumerate(c._row_dir):
+            base = c._base[d]
+            if c._rigid[d]:
                 mismatch = max(mismatch, abs(s[i] - base))
                 continue
-            comp = np.array(spring.compression)
-            f, k_t = kernel.spring_force(comp, np.array(spring.force), base - s[i])
+            lo, hi = c._tab_ptr[d], c._tab_ptr[d + 1]
+            f, k_t = kernel.spring_force(c._tab_comp[lo:hi], c._tab_force[lo:hi], base - s[i])
             R = self.u[c._row_u[i]]
             mismatch = max(mismatch, abs(R - f) / k_t if k_t > 0 else (math.inf if R != f else 0.0))
         return force, moment, mismatch

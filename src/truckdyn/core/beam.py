@@ -289,7 +289,7 @@ def solve_supports(
     sup_plane, sup_item, sup_u, sup_coef,
     tab_ptr, tab_comp, tab_force, base, rigid, delta,
     fb_item, fb_coef, fb_query, fb_query_idx, i_phi0,
-    lu, lu_rsc, lu_csc, lu_piv, lu_pieces,
+    lu, lu_rsc, lu_csc, lu_piv, lu_pieces, work,
     tol, max_newton, max_feedback, u,
 ):
     """Solve for the unknowns ``u``: support reactions and the rigid-motion constants.
@@ -307,6 +307,8 @@ def solve_supports(
     repeats until φ stops changing. Returns (status, Newton iterations, feedback iterations).
     The factorised system (``lu`` …) is kept between calls and refactored only when a
     spring changes table piece: ``lu_pieces`` = [-1 if valid else -2, piece per row].
+    ``work`` holds the scratch arrays (n_c + 5, n_c + 5, n, n_c ints, (n_fq, 2), n_fq), so
+    that a re-solve allocates nothing.
     """
     n = u.shape[0]
     n_c = B.shape[0]
@@ -317,15 +319,12 @@ def solve_supports(
     n_fb = fb_item.shape[0]
     for k in range(n_fb):
         t_amp[fb_item[k]] = 0.0
-    bending = np.zeros(n_c + 5)
+    bending, acc, rhs, piece, fb_out, phi_fb = work
+    n_fq = fb_query[0].shape[0]
+    bending[:] = 0.0
+    phi_fb[:] = 0.0
     _accumulate(Gv, v_amp, bending)
     _accumulate(Gl, l_amp, bending)
-    acc = np.empty(n_c + 5)
-    n_fq = fb_query[0].shape[0]
-    fb_out = np.empty((n_fq, 2))
-    phi_fb = np.zeros(n_fq)
-    rhs = np.empty(n)
-    piece = np.zeros(n_c, dtype=np.int64)
     newton = 0
     previous_change = np.inf
     for fb_iter in range(max_feedback + 1):
