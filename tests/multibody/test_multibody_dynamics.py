@@ -23,7 +23,7 @@ from truckdyn.multibody import (
     simulate_reference,
 )
 from truckdyn.multibody.dynamics import aba_passes, body_point_acceleration, kinematics
-from truckdyn.multibody.equilibrium import static_residual
+from truckdyn.multibody.equilibrium_kernel import static_residual
 from truckdyn.multibody.examples import random_state, random_tree, tractor_semitrailer
 from truckdyn.multibody.joints import integrate_q
 

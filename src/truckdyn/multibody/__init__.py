@@ -47,10 +47,12 @@ from .integrate import Trajectory, simulate, simulate_reference
 from .joints import JOINT_KINDS
 from .model import Data, Model, State, TreeBuilder
 from .modes import Modes, linearise, modes
+from .system import Dynamics, TreeDynamics
 
 __all__ = [
     "JOINT_KINDS",
     "Data",
+    "Dynamics",
     "Equilibrium",
     "Kinematics",
     "Model",
@@ -58,6 +60,7 @@ __all__ = [
     "State",
     "Trajectory",
     "TreeBuilder",
+    "TreeDynamics",
     "aba",
     "bias_forces",
     "element_wrenches",

@@ -7,24 +7,30 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dynamics import forward_dynamics_kernel, mass_matrix
+from .dynamics import mass_matrix
 from .joints import integrate_q
 from .model import Model
+from .system import Dynamics, TreeDynamics
 
 
 def linearise(model: Model, q: object, v: object | None = None, *, tau: object | None = None,
-              fext: object | None = None, eps: float = 1e-6) -> np.ndarray:  # fmt: skip
+              fext: object | None = None, eps: float = 1e-6,
+              system: Dynamics | None = None) -> np.ndarray:  # fmt: skip
     """State matrix A (2nv × 2nv) of the dynamics linearised about (q, v): ẋ ≈ A x for
     x = (δ, v − v₀), where q = q₀ ⊕ δ (δ: velocity-space coordinates, see
     :func:`~.joints.integrate_q`). The dynamics columns are central differences of step ``eps``;
     the kinematic block is exact. Meaningful for equilibria and for steady motions of 1-DOF
     coordinates (spinning wheels); about a rotating free joint the attitude coordinates add
-    eigenvalues of the coordinates themselves (±i ω/2), not of the physics."""
-    m, d = model.arrays, model.new_data()
+    eigenvalues of the coordinates themselves (±i ω/2), not of the physics. ``system``: as in
+    :func:`~.equilibrium.static_equilibrium`."""
+    if system is None:
+        system = TreeDynamics(model, tau, fext)
+    elif tau is not None or fext is not None:
+        raise ValueError("give tau and fext to the system, not beside it")
+    m = model.arrays
     nv = model.nv
     q0 = model.check_q(q)
     v0 = np.zeros(nv) if v is None else model.check_v(v)
-    tau_a, fext_a = model.check_tau(tau), model.check_fext(fext)
     A = np.zeros((2 * nv, 2 * nv))
     A[:nv, nv:] = np.eye(nv)
     for i, kind in enumerate(model.joint_kinds):
@@ -38,12 +44,12 @@ def linearise(model: Model, q: object, v: object | None = None, *, tau: object |
     for k in range(nv):
         e[k] = eps
         integrate_q(m.jtype, m.iq, m.iv, q0, e, 1.0, qt)
-        forward_dynamics_kernel(m, d, qt, v0, tau_a, fext_a, ap)
+        system.accelerations(qt, v0, ap)
         integrate_q(m.jtype, m.iq, m.iv, q0, e, -1.0, qt)
-        forward_dynamics_kernel(m, d, qt, v0, tau_a, fext_a, am)
+        system.accelerations(qt, v0, am)
         A[nv:, k] = (ap - am) / (2.0 * eps)
-        forward_dynamics_kernel(m, d, q0, v0 + e, tau_a, fext_a, ap)
-        forward_dynamics_kernel(m, d, q0, v0 - e, tau_a, fext_a, am)
+        system.accelerations(q0, v0 + e, ap)
+        system.accelerations(q0, v0 - e, am)
         A[nv:, nv + k] = (ap - am) / (2.0 * eps)
         e[k] = 0.0
     return A
@@ -84,11 +90,11 @@ class Modes:
 
 
 def modes(model: Model, q: object, v: object | None = None, *, tau: object | None = None,
-          fext: object | None = None) -> Modes:  # fmt: skip
+          fext: object | None = None, system: Dynamics | None = None) -> Modes:  # fmt: skip
     """Eigen-analysis of the dynamics linearised about (q, v) (see :func:`linearise`); q is
     normally a :func:`~.equilibrium.static_equilibrium`."""
     nv = model.nv
-    A = linearise(model, q, v, tau=tau, fext=fext)
+    A = linearise(model, q, v, tau=tau, fext=fext, system=system)
     lam, vec = np.linalg.eig(A)
     scale = max(1.0, float(np.abs(lam).max()))
     osc = lam.imag > 1e-9 * scale
