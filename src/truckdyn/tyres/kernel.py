@@ -34,7 +34,8 @@ from .params import KIND_FIALA, KIND_LINEAR, KIND_MF, P
 from .simple import simple_point
 from .vertical import pressure_ratio, relaxation_lengths
 
-__all__ = ["KIND_FIALA", "KIND_LINEAR", "KIND_MF", "steady", "transient_step"]
+__all__ = ["KIND_FIALA", "KIND_LINEAR", "KIND_MF", "relax", "state_forces", "steady",
+           "transient_step"]
 
 
 @njit(cache=True, inline="always")
@@ -54,6 +55,39 @@ def steady(params, kind, version, flags, tyre, fz, kappa, alpha, gamma, vx, pres
                vx[i], pressure[i], mu[i], out[i])
 
 
+@njit(cache=True, inline="always")
+def relax(q, kind, version, state, fz, vx, vsx, vsy, gamma, pressure, dt):
+    """Advance one tyre's deflection state ``state`` (2,) [m] by ``dt`` [s], exactly for
+    coefficients held over the step (see the module docstring)."""
+    dpi = pressure_ratio(q, version, pressure)
+    sx, sy = relaxation_lengths(q, kind, version, max(fz, 0.0), gamma, dpi)
+    speed = abs(vx)
+    for j, sigma, drive in ((0, sx, -vsx), (1, sy, vsy)):
+        a = speed / sigma
+        if a * dt > 1e-9:
+            e = math.exp(-a * dt)
+            state[j] = state[j] * e + drive * (1.0 - e) / a
+        else:
+            state[j] = state[j] * (1.0 - a * dt) + drive * dt
+
+
+@njit(cache=True, inline="always")
+def state_forces(q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
+                 tau_low, out):
+    """One tyre's forces and moments (``out``, :data:`truckdyn.tyres.mf.OUT_NAMES`) from its
+    deflection state ``state`` (2,) [m], with the low-speed damping term."""
+    dpi = pressure_ratio(q, version, pressure)
+    sx, sy = relaxation_lengths(q, kind, version, max(fz, 0.0), gamma, dpi)
+    speed = abs(vx)
+    w = 0.0
+    if speed < q[P.VXLOW]:
+        w = 0.5 * (1.0 + math.cos(math.pi * speed / q[P.VXLOW]))
+    damp = tau_low * w
+    kappa = (state[0] - damp * vsx) / sx
+    alpha = math.atan((state[1] + damp * vsy) / sy)
+    _point(q, kind, version, flags, fz, kappa, alpha, gamma, vx, pressure, mu, out)
+
+
 @njit(cache=True)
 def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
                    dt, tau_low, out):
@@ -65,22 +99,7 @@ def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma,
     end of the step.
     """
     for k in range(fz.shape[0]):
-        q = params[k]
-        dpi = pressure_ratio(q, version[k], pressure[k])
-        sx, sy = relaxation_lengths(q, kind[k], version[k], max(fz[k], 0.0), gamma[k], dpi)
-        speed = abs(vx[k])
-        for j, sigma, drive in ((0, sx, -vsx[k]), (1, sy, vsy[k])):
-            a = speed / sigma
-            if a * dt > 1e-9:
-                e = math.exp(-a * dt)
-                state[k, j] = state[k, j] * e + drive * (1.0 - e) / a
-            else:
-                state[k, j] = state[k, j] * (1.0 - a * dt) + drive * dt
-        w = 0.0
-        if speed < q[P.VXLOW]:
-            w = 0.5 * (1.0 + math.cos(math.pi * speed / q[P.VXLOW]))
-        damp = tau_low * w
-        kappa = (state[k, 0] - damp * vsx[k]) / sx
-        alpha = math.atan((state[k, 1] + damp * vsy[k]) / sy)
-        _point(q, kind[k], version[k], flags[k], fz[k], kappa, alpha, gamma[k], vx[k],
-               pressure[k], mu[k], out[k])
+        relax(params[k], kind[k], version[k], state[k], fz[k], vx[k], vsx[k], vsy[k], gamma[k],
+              pressure[k], dt)
+        state_forces(params[k], kind[k], version[k], flags[k], state[k], fz[k], vx[k], vsx[k],
+                     vsy[k], gamma[k], pressure[k], mu[k], tau_low, out[k])

@@ -138,6 +138,16 @@ def r_omega(q, omega: float) -> float:
     return r0 * (q[P.Q_RE0] + q[P.Q_V1] * w * w)
 
 
+@njit(cache=True, inline="always")
+def rolling_radius(q, omega: float, fz: float, dpi: float) -> float:
+    """Effective rolling radius Re [m] at wheel speed Ω [rad/s] and load ``fz`` [N]."""
+    fz0 = q[P.FNOMIN]
+    rho_fz0 = fz0 / (q[P.VERTICAL_STIFFNESS] * (1.0 + q[P.PFZ1] * dpi))
+    load = max(fz, 0.0) / fz0
+    return r_omega(q, omega) - rho_fz0 * (q[P.DREFF] * math.atan(q[P.BREFF] * load)
+                                          + q[P.FREFF] * load)
+
+
 @njit(cache=True)
 def relaxation_lengths(q, kind, version, fz, gamma, dpi):
     """(σκ, σα) [m] at load ``fz``: MF 5.2 PTX/PTY, MF 6.x |Kxκ/Cx|, |Kyα/Cy|, simple models
@@ -179,13 +189,9 @@ def vertical_state(params, kind, version, tabs, ntabs, tyre, fz, omega, fx, fy, 
         q = params[k]
         dpi = pressure_ratio(q, version[k], pressure[i])
         rho = deflection(q, version[k], tabs[k], ntabs[k], fz[i], omega[i], fx[i], fy[i], dpi)
-        ro = r_omega(q, omega[i])
-        fz0 = q[P.FNOMIN]
-        rho_fz0 = fz0 / (q[P.VERTICAL_STIFFNESS] * (1.0 + q[P.PFZ1] * dpi))
-        load = max(fz[i], 0.0) / fz0
         out[i, RHO] = rho
-        out[i, RL] = ro - rho
-        out[i, RE] = ro - rho_fz0 * (q[P.DREFF] * math.atan(q[P.BREFF] * load) + q[P.FREFF] * load)
+        out[i, RL] = r_omega(q, omega[i]) - rho
+        out[i, RE] = rolling_radius(q, omega[i], fz[i], dpi)
         sx, sy = relaxation_lengths(q, kind[k], version[k], max(fz[i], 0.0), gamma[i], dpi)
         out[i, SIGMA_X] = sx
         out[i, SIGMA_Y] = sy
