@@ -73,21 +73,30 @@ def _box(mass: float, size: list[float]) -> tuple[float, float, float]:
     return mass / 12 * (ly**2 + lz**2), mass / 12 * (lx**2 + lz**2), mass / 12 * (lx**2 + ly**2)
 
 
-def bodies(unit: Unit) -> list[Body]:
-    """Every mass of a unit: the frame (a line mass on the neutral axis, one body per
-    table row), equipment, payload, cabin, drive-line, and the axles (an axle's own
-    inertia: its roll inertia in roll and yaw, its wheels' spin inertia in pitch)."""
+def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
+    """The frame's line mass on the neutral axis (one body per table row, cut again at the
+    stations ``cuts``), the equipment and the payload: the masses fixed to the chassis."""
     c = unit.chassis
     rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
-    ends = [r[0] for r in rows[1:]] + [c.length]
+    starts = sorted({r[0] for r in rows} | {x for x in cuts if 0.0 < x < c.length})
+    ends = [*starts[1:], c.length]
     out = []
-    for (x0, q), end in zip(rows, ends, strict=True):
+    for x0, end in zip(starts, ends, strict=True):
+        q = next(r[1] for r in reversed(rows) if r[0] <= x0)
         m, span = q * (end - x0), end - x0
         out.append(Body(m, (0.5 * (x0 + end), 0.0, c.neutral_axis_height),
                         (0.0, m * span**2 / 12, m * span**2 / 12)))
     for item in (*unit.masses, *unit.payload):
         own = item.inertia if item.inertia is not None else _box(item.mass, item.box)
         out.append(Body(item.mass, tuple(item.cg), tuple(own)))
+    return [b for b in out if b.mass > 0.0]
+
+
+def bodies(unit: Unit) -> list[Body]:
+    """Every mass of a unit: :func:`frame_bodies`, cabin, drive-line, and the axles (an
+    axle's own inertia: its roll inertia in roll and yaw, its wheels' spin inertia in
+    pitch)."""
+    out = frame_bodies(unit)
     for module in (unit.cabin, unit.driveline):
         if module is not None:
             at = tuple(p + q for p, q in zip(module.mount, module.cg, strict=True))
@@ -96,7 +105,7 @@ def bodies(unit: Unit) -> list[Body]:
         spin = (4 if a.tyres == "twin" else 2) * a.wheel_spin_inertia
         out.append(Body(a.unsprung_mass, (a.x, 0.0, a.z), (a.roll_inertia, spin, a.roll_inertia),
                         sprung=False))
-    return [b for b in out if b.mass > 0.0]
+    return out
 
 
 @dataclass(frozen=True)
@@ -110,7 +119,11 @@ class MassProperties:
 
 def mass_properties(unit: Unit, sprung_only: bool = False) -> MassProperties:
     """The rigid-body mass properties of a unit (or of its sprung part: without axles)."""
-    parts = [b for b in bodies(unit) if b.sprung or not sprung_only]
+    return combine([b for b in bodies(unit) if b.sprung or not sprung_only])
+
+
+def combine(parts: list[Body]) -> MassProperties:
+    """Mass, CG and inertia about the CG (unit axes) of rigidly joined bodies."""
     pos = np.array([b.at for b in parts])
     m = np.array([b.mass for b in parts])
     total = float(m.sum())
