@@ -14,7 +14,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import find_peaks
 
 #: standard gravity (m/s²), for accelerations in g
 G = 9.80665
@@ -149,11 +148,11 @@ def roll_coupled_group_acceleration(ay_units: Sequence[np.ndarray], masses: Sequ
     """Lateral acceleration of a roll-coupled group of units: Σ m_i h_i a_y,i / Σ m_i h_i
     (PBS, STANDARDS.md), m_i the units' masses (kg), h_i their CG heights above ground (m)."""
     a = np.asarray(ay_units, dtype=float)
-    w = np.asarray(masses, dtype=float) * np.asarray(cg_heights, dtype=float)
-    if a.ndim != 2 or w.shape != (a.shape[0],):
+    if a.ndim != 2 or not len(masses) == len(cg_heights) == a.shape[0]:
         raise MetricError(f"expected one acceleration history per unit and one mass and CG "
                           f"height each: {a.shape[0] if a.ndim == 2 else a.shape} histories, "
                           f"{len(masses)} masses, {len(cg_heights)} heights")
+    w = np.asarray(masses, dtype=float) * np.asarray(cg_heights, dtype=float)
     if np.any(w <= 0.0):
         raise MetricError("masses and CG heights must be positive")
     return w @ a / w.sum()
@@ -314,30 +313,39 @@ def oscillation_peaks(time: np.ndarray, x: np.ndarray, t_start: float | None = N
                       min_fraction: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
     """Successive extrema (alternating in sign) of a decaying oscillation about zero.
 
-    From ``t_start`` (default: where |x| is largest, that peak first) on; extrema smaller
-    than ``min_fraction`` of the largest |x| from there are noise and left out, neighbours
-    of one sign keep the larger; each is refined by a parabola through its sample and its
-    two neighbours (times in s, values signed).
+    From ``t_start`` (default: where |x| is largest, that peak first) on, the largest |x| of
+    each lobe (run of one sign); those below ``min_fraction`` of the largest are noise and
+    left out, neighbours of one sign keep the larger; each is refined by a least-squares
+    parabola through the samples within ±1/6 of the median half-period around it (at least
+    its two neighbours), which averages noise out and, every peak of a damped sinusoid
+    having the same shape scaled, keeps the peak ratios exact (times in s, values signed).
     """
     t, x = _series(time, x)
     start = int(np.nanargmax(np.abs(x))) if t_start is None else int(np.searchsorted(t, t_start))
-    a = np.abs(x[start:])
-    idx, _ = find_peaks(a, height=min_fraction * np.nanmax(a))
-    idx = idx + start
-    if t_start is None and 0 < start < len(x) - 1:
-        idx = np.concatenate([[start], idx])
+    floor = min_fraction * np.nanmax(np.abs(x[start:]))
+    # one candidate per lobe (a run of one sign): its largest |x|
+    cuts = start + 1 + np.flatnonzero(np.diff(np.signbit(x[start:])))
+    idx = []
+    for lo, hi in zip([start, *cuts], [*cuts, x.size], strict=True):
+        i = lo + int(np.nanargmax(np.abs(x[lo:hi])))
+        if abs(x[i]) < floor or i == 0 or i == x.size - 1 or (i == start and t_start is not None):
+            continue
+        if idx and np.signbit(x[i]) == np.signbit(x[idx[-1]]):
+            if abs(x[i]) > abs(x[idx[-1]]):
+                idx[-1] = i
+            continue
+        idx.append(i)
+    half = float(np.median(np.diff(t[idx]))) / 6.0 if len(idx) > 1 else 0.0
     times, values = [], []
     for i in idx:
-        tt, vv = t[i - 1:i + 2] - t[i], x[i - 1:i + 2]
-        c2, c1, c0 = np.polyfit(tt, vv, 2)
+        near = slice(int(np.searchsorted(t, t[i] - half)),
+                     int(np.searchsorted(t, t[i] + half, "right")))
+        if near.stop - near.start < 3:
+            near = slice(i - 1, i + 2)
+        c2, c1, c0 = np.polyfit(t[near] - t[i], x[near], 2)
         tp = -c1 / (2.0 * c2) if c2 != 0.0 else 0.0
-        vp = c0 + c1 * tp + c2 * tp**2
-        if values and math.copysign(1.0, vp) == math.copysign(1.0, values[-1]):
-            if abs(vp) > abs(values[-1]):
-                times[-1], values[-1] = t[i] + tp, vp
-            continue
         times.append(t[i] + tp)
-        values.append(vp)
+        values.append(c0 + c1 * tp + c2 * tp**2)
     return np.array(times), np.array(values)
 
 
