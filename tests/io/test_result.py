@@ -78,7 +78,7 @@ def test_constructor_checks():
         Result(t, {"a.b": t}, {"a.b": "m", "a.c": "m"})
     with pytest.raises(ResultError, match="non-empty"):
         Result(t, {"a.b": t}, {"a.b": " "})
-    with pytest.raises(ResultError, match="increase strictly: sample 3"):
+    with pytest.raises(ResultError, match=r"increase strictly: sample 3 \(2\.0 s\) follows 2\.0 s"):
         Result([0.0, 1.0, 2.0, 2.0, 3.0], {"a.b": t}, {"a.b": "m"})
     with pytest.raises(ResultError, match=r"bad channel name 'A\.b'"):
         Result(t, {"A.b": t}, {"A.b": "m"})

@@ -148,7 +148,7 @@ def read_measurement(path: str | Path, known: Iterable[str] | None = None) -> Me
     if np.any(steps <= 0.0):
         i = int(np.argmax(steps <= 0.0)) + 1
         raise ComparisonError(f"{path}:{rows[i][0]}: time must increase strictly: "
-                              f"{time[i]!r} s follows {time[i - 1]!r} s")
+                              f"{float(time[i])!r} s follows {float(time[i - 1])!r} s")
     return Measurement(path, time, {n: data[:, k + 1] for k, n in enumerate(names)}, units)
 
 
@@ -208,7 +208,11 @@ class Comparison:
 def time_shift(time: np.ndarray, simulated: np.ndarray, measured: np.ndarray,
                max_shift_s: float | None = None) -> float:
     """Delay (s) of ``simulated`` behind ``measured`` (uniform ``time``) at the peak of their
-    cross-correlation (mean removed), refined by a parabola through the peak's neighbours."""
+    cross-correlation (mean removed), refined by a parabola through the peak's neighbours.
+
+    Meaningful for transients that return to where they started (a pulse, a lane change);
+    for a step that stays, the shrinking overlap of the shifted records pulls it towards 0.
+    """
     dt = (time[-1] - time[0]) / (time.size - 1)
     s, m = simulated - simulated.mean(), measured - measured.mean()
     corr = signal.correlate(s, m, mode="full")

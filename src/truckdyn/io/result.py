@@ -173,7 +173,7 @@ class Result:
         if np.any(steps <= 0.0):
             i = int(np.argmax(steps <= 0.0))
             raise ResultError(f"time must increase strictly: sample {i + 1} "
-                              f"({self.time[i + 1]!r} s) follows {self.time[i]!r} s")
+                              f"({float(self.time[i + 1])!r} s) follows {float(self.time[i])!r} s")
         extra = sorted(set(units) - set(channels))
         if extra:
             raise ResultError(f"units given for unknown channel(s): {', '.join(extra)}")
