@@ -327,7 +327,8 @@ def plot_comparison(comparison: Comparison, channels: Sequence[str] | None = Non
         ax.plot(t, comparison.simulated[n], color="tab:red", lw=1.4, ls="--",
                 label="simulated")
         ax.set_title(n, loc="left", fontsize=9)
-        ax.set_ylabel(f"[{comparison.metrics[n].unit}]")
+        norm = "normalised " if n in comparison.normalised else ""
+        ax.set_ylabel(f"{norm}[{comparison.metrics[n].unit}]")
         ax.grid(True, alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")

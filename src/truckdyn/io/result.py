@@ -145,7 +145,11 @@ class RunInfo:
 
 
 def _frozen(values: Any, n: int | None, what: str) -> np.ndarray:
-    a = np.array(values, dtype=np.float64)
+    """A read-only float64 copy of ``values`` (a read-only float64 array is shared, so that
+    derived results do not copy every channel)."""
+    shared = isinstance(values, np.ndarray) and values.dtype == np.float64 \
+        and not values.flags.writeable
+    a = values if shared else np.array(values, dtype=np.float64)
     if a.ndim != 1:
         raise ResultError(f"{what}: expected a 1-D array, got shape {a.shape}")
     if n is not None and a.size != n:
