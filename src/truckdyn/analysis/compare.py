@@ -18,6 +18,11 @@ with the same zero-phase Butterworth low-pass (45 Hz by default) and reports, pe
 * ``correlation``: Pearson's r of s and m (NaN if either is constant);
 * ``time_shift`` (s): the lag maximising the cross-correlation of the mean-free signals,
   refined by a parabola, within ±``max_shift_s``; positive when the simulation lags.
+
+The simulation is interpolated onto the measured samples before the filter, so content of
+the simulated signal above the measurement's Nyquist frequency would alias; at the usual
+rates (simulation 1 kHz, measurement 200 Hz or more) it is negligible, and otherwise low-pass
+the result first (:func:`~truckdyn.analysis.filters.lowpass_result`).
 """
 
 from __future__ import annotations
@@ -195,11 +200,12 @@ class Comparison:
 
     def table(self) -> str:
         """The metrics as a fixed-width text table, one channel a line."""
-        head = (f"{'channel':<40} {'unit':>7} {'rms err':>10} {'peak meas':>10} "
-                f"{'peak sim':>10} {'peak err':>9} {'r':>6} {'shift s':>8}")
+        w = max([len("channel"), *map(len, self.metrics)])
+        head = (f"{'channel':<{w}} {'unit':>7} {'rms err':>10} {'peak meas':>10} "
+                f"{'peak sim':>10} {'rel peak':>9} {'r':>6} {'shift s':>8}")
         lines = [head]
         for n, c in self.metrics.items():
-            lines.append(f"{n:<40} {c.unit:>7} {c.rms_error:10.4g} {c.peak_measured:10.4g} "
+            lines.append(f"{n:<{w}} {c.unit:>7} {c.rms_error:10.4g} {c.peak_measured:10.4g} "
                          f"{c.peak_simulated:10.4g} {c.relative_peak_error:9.1%} "
                          f"{c.correlation:6.3f} {c.time_shift:8.3f}")
         return "\n".join(lines)
