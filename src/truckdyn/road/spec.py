@@ -1,0 +1,205 @@
+"""Road specs: a straight road along world x with per-track height profiles, grade, crossfall
+and friction (the ``road:`` key of a manoeuvre file, or a road file of its own).
+
+World frame ISO 8855 (x forward along the road, y left, z up). Two tracks run at
+y = +track_y (left) and y = -track_y (right). Every quantity is SI; grade and crossfall are
+fractions (0.10 is a 10 % grade), not percent.
+
+* ``grade`` = dz/dx: positive means the road rises in +x (uphill when driving forward).
+* ``crossfall`` = dz/dy: positive means the left side is higher (the vehicle on it rolls
+  right side down, positive ISO roll).
+* ``profiles``: heights added to the tracks, each ``table``, ``trapezium`` or ``iso8608``,
+  under ``side`` left, right or both.
+* ``friction``: the friction scale under each track, a number or a table [[x, mu], ...]
+  over x (linear between rows; a repeated x makes a step). It multiplies the tyre model's
+  friction (1.0 = the surface the tyre file describes).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, BeforeValidator, Field, ValidationError, model_validator
+
+from truckdyn.road.iso8608 import ISO8608_CLASSES
+from truckdyn.spec.files import SpecError, finite_number, pairs_table, read_yaml
+from truckdyn.spec.vehicle import Spec, _problems, _Sources, kinds
+
+Number = float  # strict: an int is taken, a bool or a string is not
+Positive = Annotated[Number, Field(gt=0)]
+NonNegative = Annotated[Number, Field(ge=0)]
+Side = Literal["left", "right", "both"]
+
+
+def _ordered(rows: list[list[float]], strict: bool) -> list[list[float]]:
+    for i in range(1, len(rows)):
+        a, b = rows[i - 1][0], rows[i][0]
+        if b < a or (strict and b == a):
+            rule = "increase strictly" if strict else "not decrease"
+            raise ValueError(f"the first column must {rule}; row {i} ({b:g}) follows "
+                             f"row {i - 1} ({a:g})")
+    return rows
+
+
+def _table(value: object) -> list[list[float]]:
+    return pairs_table(value, "a table [[x, value], ...] of finite numbers")
+
+
+Table = Annotated[list[list[float]], BeforeValidator(_table),
+                  AfterValidator(lambda rows: _ordered(rows, strict=True))]
+"""[[a, b], ...]: one or more rows of two finite numbers, the first column strictly
+increasing; linear between rows, the end rows' values held outside."""
+
+StepTable = Annotated[list[list[float]], BeforeValidator(_table),
+                      AfterValidator(lambda rows: _ordered(rows, strict=False))]
+"""As :data:`Table`, but a repeated first-column value is allowed: a step there."""
+
+
+def _number_or_step_table(value: object) -> list[list[float]]:
+    v = finite_number(value)
+    return [[0.0, v]] if v is not None else _table(value)
+
+
+def _positive_values(rows: list[list[float]]) -> list[list[float]]:
+    _ordered(rows, strict=False)
+    for i, (_, mu) in enumerate(rows):
+        if mu <= 0:
+            raise ValueError(f"friction must be positive; row {i} has {mu:g}")
+    return rows
+
+
+MuTrack = Annotated[list[list[float]], BeforeValidator(_number_or_step_table),
+                    AfterValidator(_positive_values)]
+
+
+class TableProfile(Spec):
+    """Heights ``points: [[x, z], ...]`` (m, m) along the road, linear between points, the end
+    heights held beyond the ends."""
+
+    kind: Literal["table"]
+    side: Side
+    points: Table
+
+
+class Trapezium(Spec):
+    """A trapezium bump (``height`` > 0) or dip (< 0): from ``x_start`` it rises over
+    ``ramp_up`` to ``height``, stays over ``plateau``, returns to zero over ``ramp_down``
+    (all m)."""
+
+    kind: Literal["trapezium"]
+    side: Side
+    x_start: Number
+    ramp_up: Positive
+    plateau: NonNegative
+    ramp_down: Positive
+    height: Number
+
+    def points(self) -> list[list[float]]:
+        """The bump as a height table [[x, z], ...]."""
+        x1 = self.x_start + self.ramp_up
+        x2 = x1 + self.plateau
+        x3 = x2 + self.ramp_down
+        rows = [[self.x_start, 0.0], [x1, self.height], [x2, self.height], [x3, 0.0]]
+        return [r for i, r in enumerate(rows) if i == 0 or r[0] > rows[i - 1][0]]
+
+
+class ISO8608Profile(Spec):
+    """A random profile with the ISO 8608 displacement PSD Gd(n) = Gd(n0) (n / n0)^-w,
+    n0 = 0.1 cycles/m, over ``band`` [n_min, n_max] (cycles/m), sampled every ``spacing`` m
+    from ``x_start`` over ``length`` m. Give ``road_class`` (A–H) or ``gd_n0`` (m³). The same
+    ``seed`` gives the same road; ``tracks``: the left and right profiles are drawn
+    independently or are identical."""
+
+    kind: Literal["iso8608"]
+    side: Side = "both"
+    road_class: Literal[tuple(ISO8608_CLASSES)] | None = None
+    gd_n0: Positive | None = Field(None, description="m³")
+    waviness: Positive = 2.0
+    band: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
+        default_factory=lambda: [0.011, 2.83], description="cycles/m")
+    spacing: Positive = 0.05
+    x_start: Number = 0.0
+    length: Positive
+    seed: Annotated[int, Field(ge=0)]
+    tracks: Literal["independent", "identical"] = "independent"
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ISO8608Profile:
+        if (self.road_class is None) == (self.gd_n0 is None):
+            raise ValueError("give exactly one of road_class (A to H) or gd_n0 (m³)")
+        n_min, n_max = self.band
+        if n_min >= n_max:
+            raise ValueError(f"band: n_min {n_min:g} must be below n_max {n_max:g} cycles/m")
+        if n_max > 0.5 / self.spacing:
+            raise ValueError(f"spacing {self.spacing:g} m cannot carry n_max {n_max:g} "
+                             f"cycles/m (at most 1 / (2 n_max) = {0.5 / n_max:g} m)")
+        if self.length * n_min < 1.0:
+            raise ValueError(f"length {self.length:g} m is shorter than the longest wave "
+                             f"1 / n_min = {1 / n_min:g} m")
+        return self
+
+    @property
+    def psd_n0(self) -> float:
+        """Gd(n0) [m³]."""
+        return self.gd_n0 if self.gd_n0 is not None else ISO8608_CLASSES[self.road_class]
+
+
+PROFILES, Profile = kinds(TableProfile, Trapezium, ISO8608Profile)
+
+
+class Friction(Spec):
+    """Friction scale per track: a number or a table [[x, mu], ...] each."""
+
+    left: MuTrack
+    right: MuTrack
+
+
+def _friction(value: object) -> object:
+    if finite_number(value) is not None:
+        return {"left": value, "right": value}
+    return value
+
+
+class Road(Spec):
+    """A straight road along world x (see the module docstring for signs and units)."""
+
+    name: str = ""
+    description: str = ""
+    track_y: Positive = Field(1.0, description="m, lateral position of each track's centre")
+    grade: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dx, fraction")
+    crossfall: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dy, fraction")
+    profiles: list[Profile] = Field(default_factory=list)
+    friction: Annotated[Friction, BeforeValidator(_friction)] = Friction(left=1.0, right=1.0)
+
+    @model_validator(mode="after")
+    def _one_random_profile(self) -> Road:
+        random = [i for i, p in enumerate(self.profiles) if p.kind == "iso8608"]
+        if len(random) > 1:
+            raise ValueError(f"at most one iso8608 profile per road; profiles {random} are")
+        return self
+
+
+class RoadFile(Road):
+    """A road in a file of its own."""
+
+    schema_version: Literal[1]
+
+
+def validate_tree(model: type[Spec], path: Path) -> Spec:
+    """Read ``path`` with its ``include:`` files and validate it as ``model``; errors name the
+    file each key was written in and its key path."""
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise SpecError(f"{path}: expected a mapping of keys at the top level")
+    sources = _Sources(path)
+    data = sources.resolve(data, path, (), (), (path.resolve(),))
+    try:
+        return model.model_validate(data)
+    except ValidationError as err:
+        raise sources.error(_problems(err, data)) from None
+
+
+def load_road(path: str | Path) -> RoadFile:
+    """Read and validate a road file (``schema_version: 1`` and the keys of :class:`Road`)."""
+    return validate_tree(RoadFile, Path(path))
