@@ -17,6 +17,8 @@ def test_peaks():
     p = m.peaks(t, 2.0 * np.sin(2 * np.pi * t) - 0.5)
     assert (p.max, p.t_max, p.min, p.t_min) == pytest.approx((1.5, 0.25, -2.5, 0.75))
     assert p.abs_max == pytest.approx(2.5) and p.t_abs_max == pytest.approx(0.75)
+    stopped = m.peaks([0.0, 1.0, 2.0, 3.0], [1.0, -2.0, np.inf, np.nan])   # a diverged run
+    assert (stopped.max, stopped.min, stopped.t_abs_max) == (1.0, -2.0, 1.0)
     with pytest.raises(m.MetricError, match="no finite"):
         m.peaks(t[:2], [np.nan, np.nan])
 

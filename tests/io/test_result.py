@@ -109,6 +109,15 @@ def test_parquet_round_trip_is_bit_exact(tmp_path):
     assert b"truckdyn.result" in schema.metadata
 
 
+def test_solver_settings_as_numpy_values_or_unserialisable(tmp_path):
+    r = make_result(n=20, solver={"dt": np.float64(1e-3), "gains": np.array([1.0, 2.0])})
+    back = Result.read_parquet(r.write_parquet(tmp_path / "a.parquet"))
+    assert back.info.solver == {"dt": 1e-3, "gains": [1.0, 2.0]}
+    with pytest.raises(ResultError, match="JSON-serialisable: object"):
+        make_result(n=20, solver={"callback": object()}).write_parquet(tmp_path / "b.parquet")
+    assert not (tmp_path / "b.parquet").exists()
+
+
 def test_input_hash_follows_contents_not_names(tmp_path):
     a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
     a.write_text("x: 1\n")

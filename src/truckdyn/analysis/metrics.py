@@ -69,6 +69,7 @@ def _series(time: np.ndarray, x: np.ndarray, what: str = "signal") -> tuple[np.n
 def peaks(time: np.ndarray, x: np.ndarray) -> Peaks:
     """Maximum and minimum of ``x`` with their times (non-finite samples ignored)."""
     t, x = _series(time, x)
+    x = np.where(np.isfinite(x), x, np.nan)
     i, j = int(np.nanargmax(x)), int(np.nanargmin(x))
     return Peaks(float(x[i]), float(t[i]), float(x[j]), float(t[j]))
 

@@ -285,7 +285,11 @@ class Result:
         fields += [pa.field(n, pa.float64(), nullable=False,
                             metadata={b"unit": u.encode()}) for n, u in self._units.items()]
         meta = {"format": FORMAT, "units": self._units, "info": self.info.to_dict()}
-        schema = pa.schema(fields, metadata={METADATA_KEY: json.dumps(meta).encode()})
+        try:
+            text = json.dumps(meta, default=_plain)
+        except TypeError as err:
+            raise ResultError(f"run metadata must be JSON-serialisable: {err}") from None
+        schema = pa.schema(fields, metadata={METADATA_KEY: text.encode()})
         table = pa.Table.from_arrays([self.time, *self._data.values()], schema=schema)
         return write_atomic(path, lambda tmp: pq.write_table(table, tmp))
 
@@ -332,6 +336,13 @@ class Result:
         df = pd.DataFrame({"time [s]": self.time,
                            **{f"{n} [{self._units[n]}]": self._data[n] for n in names}})
         return write_atomic(path, lambda tmp: df.to_csv(tmp, index=False, na_rep="nan"))
+
+
+def _plain(value: Any) -> Any:
+    """NumPy scalars and arrays as plain JSON types (for solver settings)."""
+    if isinstance(value, np.generic | np.ndarray):
+        return value.tolist()
+    raise TypeError(f"{type(value).__name__} {value!r} is not JSON-serialisable")
 
 
 def save_figure(fig, path: str | Path, dpi: int = 130) -> Path:
