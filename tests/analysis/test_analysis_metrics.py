@@ -110,6 +110,10 @@ def test_swept_width_of_a_straight_rectangle():
                         for dx, y in ((0.0, 1.25), (-4.0, -1.25), (-9.0, 0.3)))
     sp = m.swept_path_width([left, right, mid])
     assert sp.width == pytest.approx(2.5, abs=1e-12)
+    parked = np.vstack([np.repeat(left[:1], 5, axis=0), left])     # starts from standstill
+    assert m.swept_path_width([parked, right]).width == pytest.approx(2.5, abs=1e-12)
+    with pytest.raises(m.MetricError, match="does not move"):
+        m.swept_path_width([left[:1].repeat(3, axis=0), right])
 
 
 def turn(radius, n: int = 1801, straight: float = 18.0) -> np.ndarray:

@@ -237,17 +237,18 @@ def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
     path's normal: the spread between the outermost and innermost crossing of that normal
     with the paths (for each path, its crossing nearest the reference point and within
     ``max_width``; the reference point itself counts). The result is the largest width.
+    Standstill samples (a point repeated) are dropped from the reference path.
     """
     pts = [np.asarray(p, dtype=float) for p in paths]
     for i, p in enumerate(pts):
         if p.ndim != 2 or p.shape[1] != 2 or len(p) < 2:
             raise MetricError(f"path {i}: expected an array of shape (n >= 2, 2), got {p.shape}")
     ref = pts[reference]
+    ref = ref[np.concatenate([[True], np.any(np.diff(ref, axis=0) != 0.0, axis=1)])]
+    if len(ref) < 2:
+        raise MetricError("the reference path does not move")
     tangent = np.gradient(ref, axis=0)
-    norm = np.hypot(tangent[:, 0], tangent[:, 1])
-    if np.any(norm == 0.0):
-        raise MetricError("the reference path repeats a point: drop standstill samples first")
-    tangent /= norm[:, None]
+    tangent /= np.hypot(tangent[:, 0], tangent[:, 1])[:, None]
     normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
     lo = np.zeros(len(ref))
     hi = np.zeros(len(ref))
