@@ -1,0 +1,839 @@
+"""Steady-state turning of a whole combination: the static vehicle model of MODEL.md §5.
+
+The model is the static laden state of the vehicle file (every spring at its design
+position, tyre and spring loads those of :func:`truckdyn.spec.statics.static_axle_loads`,
+equal shares within axle groups) plus the increments a steady lateral acceleration ``a_y``
+(m/s², ISO y: positive = left turn, the vehicle rolls right side down) causes. Small angles;
+SI units; roll positive right side down (MODEL.md conventions).
+
+Per unit, one chassis of the kind its file gives:
+
+- ``rigid``: one body (heave, pitch, roll);
+- ``lumped``: rigid in bending, bodies split at ``chassis.lumped`` stations, joined by torsion
+  springs ``1 / ∫ dx/GJ`` between the bodies' reference stations (the mean station of the
+  axles and couplings on a body, else its middle);
+- ``beam``: the beam of :mod:`truckdyn.chassis.beam`, condensed onto its mount stations
+  (axles, couplings): the reactions on rigid mounts are affine in the mount displacements,
+  so unit base displacements give the exact stiffness, roll feedback included.
+
+Per axle: heave and roll of a rigid beam axle on its tyres (the vertical law of the ``.tir``
+file, no tension: lift-off), two springs at ``±spring_spacing/2`` (linear or table, with the
+bump and rebound stops) and the anti-roll stiffness between chassis and axle roll.
+
+Lateral forces: each unit's lateral inertia is carried by its axles and couplings as the
+vertical load is (force and yaw balance, equal shares within groups; every coupling passes a
+lateral force, none a yaw moment). The force from an axle acts on the chassis at the axle's
+roll centre, a coupling's at its height. Roll feedback (MODEL.md §2.4) about the *roll
+axis*: the line through the roll centres and the coupling point a unit is towed by (constant
+beyond the end ones); a mass at height z at station x adds ``m g (z − h_r(x)) φ`` to the
+chassis, the load a pivot carries adds ``W h_r φ_axle`` to its axle, or acts at the coupling
+height on the towing unit. The feedback is linear and enters the system as a negative
+stiffness. Couplings: vertical link (and pitch for a turntable) as a stiff penalty; roll
+through the fifth wheel's stiffness with its lash (``lash_deg`` total free play, half each
+way), a turntable rigid in roll, a drawbar free in roll unless it has a ``roll_stiffness``.
+
+Not modelled: the cabin and the drive-line on their mounts (rigid on the chassis here), the
+articulation angle (a large-radius turn: axles square to the chassis), tyre lateral
+compliance, and spring geometry beyond the roll centre.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
+from truckdyn.core import beam as kernel
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.statics import G, StaticLoads, bodies, static_axle_loads
+from truckdyn.spec.vehicle import CHASSIS_KINDS, Axle, Combination, Unit
+from truckdyn.tyres import load_tyre, radii, vertical_force
+
+PENALTY = 1.0e12
+"""N/m, N m/rad: the stiffness that stands for a rigid link in a coupling."""
+
+
+class SteadyStateError(RuntimeError):
+    """No stable equilibrium at the requested lateral acceleration (the vehicle rolls over,
+    or the Newton iteration could not settle); the message says which."""
+
+
+# ------------------------------------------------------------------------------ laws
+
+
+@dataclass(frozen=True)
+class Law:
+    """A piecewise-linear force law, extrapolated with its end slopes: ``force`` at
+    ``compression`` (m or rad); total force, static preload included."""
+
+    comp: np.ndarray
+    force: np.ndarray
+
+    def __call__(self, delta: float) -> tuple[float, float]:
+        """(force, slope) at ``delta``."""
+        f, k = kernel.spring_force(self.comp, self.force, float(delta))
+        return float(f), float(k)
+
+    def energy(self, delta: float) -> float:
+        """∫ force from 0 to ``delta`` (J): the element's potential energy."""
+        return self._integral(delta) - self._integral(0.0)
+
+    def _integral(self, delta: float) -> float:
+        c, f = self.comp, self.force
+        j = int(kernel.spring_branch(c, float(delta)))
+        cum = np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(c))))
+        slope = (f[j + 1] - f[j]) / (c[j + 1] - c[j])
+        d = delta - c[j]
+        return float(cum[j] + f[j] * d + 0.5 * slope * d * d)
+
+
+def _suspension_law(axle: Axle, preload: float) -> Law:
+    """One side's spring: ``preload`` plus the spring law (linear or table) plus the stops."""
+    s = axle.suspension
+    stops = s.bump_stops
+    pts = {-stops.rebound - 1.0, -stops.rebound, 0.0, stops.bump, stops.bump + 1.0}
+    if s.spring.kind == "table":
+        table = np.array(s.spring.table)
+        pts |= set(table[:, 0].tolist())
+    d = np.array(sorted(pts))
+    if s.spring.kind == "linear":
+        f = s.spring.rate * d
+    else:
+        f, _ = np.array([kernel.spring_force(table[:, 0], table[:, 1], v) for v in d]).T
+    f = preload + f + stops.rate * (np.maximum(d - stops.bump, 0.0)
+                                    + np.minimum(d + stops.rebound, 0.0))
+    return Law(d, f)
+
+
+def _tyre_law(axle: Axle, load: float, cache: dict) -> Law:
+    """A tyre's vertical force against its compression from the static load ``load`` (N):
+    the ``.tir`` file's law, zero once the tyre leaves the ground."""
+    path = axle.tyre.path
+    if path not in cache:
+        cache[path] = load_tyre(path)
+    tyre = cache[path]
+    rho0 = float(radii(tyre, load)["rho"][0])
+    rho = rho0 * np.linspace(0.0, 3.0, 31)
+    f = vertical_force(tyre, rho)
+    d = np.concatenate(([-rho0 - 1.0], rho - rho0))
+    return Law(d, np.concatenate(([0.0], f)))
+
+
+def _lash_law(stiffness: float, lash: float) -> Law:
+    """Roll moment through a coupling with ``lash`` (rad) of total free play."""
+    h = 0.5 * lash
+    if h == 0.0:
+        return Law(np.array([-1.0, 1.0]), np.array([-stiffness, stiffness]))
+    return Law(np.array([-h - 1.0, -h, h, h + 1.0]),
+               np.array([-stiffness, 0.0, 0.0, stiffness]))
+
+
+# ----------------------------------------------------------------------------- loads
+
+
+@dataclass(frozen=True)
+class Item:
+    """A load on a chassis: ``fz`` (N, +z) at (``x``, ``y``, ``z``) whose roll feedback acts
+    about the roll axis at ``h_fb`` below ``z`` (feedback arm ``z − h_r``), and ``fy`` (N)
+    at height ``z``, at station ``x``, or spread uniformly over [``x0``, ``x1``]."""
+
+    x0: float
+    x1: float
+    y: float
+    z: float
+    fz: float = 0.0
+    fy: float = 0.0
+    arm: float = 0.0
+
+    @property
+    def x(self) -> float:
+        return 0.5 * (self.x0 + self.x1)
+
+
+def _with_kind(unit: Unit, kind: str) -> Unit:
+    missing = [k for k in CHASSIS_KINDS[kind] if getattr(unit.chassis, k) is None]
+    if missing:
+        raise SpecError(f"unit {unit.name}: chassis kind {kind} needs {', '.join(missing)} "
+                        "in its chassis")
+    return unit.model_copy(update={"chassis": unit.chassis.model_copy(update={"kind": kind})})
+
+
+def with_chassis(c: Combination, kinds: dict[str, str]) -> Combination:
+    """The combination with the chassis kind of some units replaced (``{unit: kind}``)."""
+    for name, kind in kinds.items():
+        c.unit(name)
+        if kind not in CHASSIS_KINDS:
+            raise SpecError(f"unit {name}: unknown chassis kind {kind!r}; kinds are: "
+                            f"{', '.join(CHASSIS_KINDS)}")
+    units = [_with_kind(u, kinds[u.name]) if u.name in kinds else u for u in c.units]
+    out = c.model_copy(update={"units": units})
+    out._source = c._source
+    return out
+
+
+def _support_groups(unit: Unit) -> list[list[int]]:
+    index = {a.name: i for i, a in enumerate(unit.axles)}
+    groups = [[index[n] for n in g.axles] for g in unit.axle_groups]
+    grouped = {i for g in groups for i in g}
+    return groups + [[i] for i in range(len(unit.axles)) if i not in grouped]
+
+
+def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
+    """Tyre lateral force of every axle (per unit, N, +y) and each coupling's lateral force
+    on its towed unit, for a_y = 1 m/s²: force and yaw balance of each unit with its whole
+    mass, equal shares within axle groups, every coupling passing a force and no moment."""
+    order = {u.name: i for i, u in enumerate(c.units)}
+    n_eq = 2 * len(c.units)
+    cols, rhs, supports = [], np.zeros(n_eq), []
+    for i, u in enumerate(c.units):
+        for b in bodies(u):
+            rhs[2 * i] += b.mass
+            rhs[2 * i + 1] += b.mass * b.at[0]
+        for group in _support_groups(u):
+            col = np.zeros(n_eq)
+            col[2 * i] = 1.0
+            col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))
+            cols.append(col)
+            supports.append((i, group))
+    for cp in c.couplings:
+        a, b = order[cp.towing], order[cp.towed]
+        col = np.zeros(n_eq)
+        col[[2 * b, 2 * b + 1, 2 * a, 2 * a + 1]] = (1.0, cp.x_towed, -1.0, -cp.x_towing)
+        cols.append(col)
+    matrix = np.array(cols).T
+    if len(cols) != n_eq or np.linalg.matrix_rank(matrix) < n_eq:
+        raise SpecError(f"{c.source}: the lateral load shares of the steady turn are not "
+                        f"determined ({len(cols)} axle groups and couplings for {n_eq} "
+                        "balance equations): group the axles that share load")
+    sol = np.linalg.solve(matrix, rhs)
+    per_axle = [np.zeros(len(u.axles)) for u in c.units]
+    for s, (i, group) in enumerate(supports):
+        per_axle[i][group] = sol[s] / len(group)
+    return per_axle, sol[len(supports):]
+
+
+# --------------------------------------------------------------------------- chassis
+
+
+class _Chassis:
+    """One unit's chassis in the global system: its DOFs ``dofs`` (indices into q), the
+    rows mapping q to vertical displacement and roll at a station, its stiffness and its
+    generalized loads (gravity case at G and lateral case per m/s²)."""
+
+    def __init__(self, unit: Unit, mounts: np.ndarray, grav: list[Item], lat: list[Item],
+                 mount_preload: np.ndarray, start: int):
+        self.unit = unit
+        self.mounts = mounts
+        self.start = start
+        self.length = unit.chassis.length
+        self.z_na = unit.chassis.neutral_axis_height
+        self.grav, self.lat = grav, lat
+        self.mount_preload = mount_preload
+        self.n_total = 0  # set by the model once every DOF is counted
+
+    def embed(self, local: np.ndarray) -> np.ndarray:
+        """A row over this chassis's DOFs as a row over the model's q."""
+        out = np.zeros(self.n_total)
+        out[self.start:self.start + self.n] = local
+        return out
+
+
+class _Bodies(_Chassis):
+    """Rigid (one body) or lumped (bodies split in roll) chassis: heave and pitch of the
+    whole unit, one roll angle per body."""
+
+    def __init__(self, unit, mounts, grav, lat, mount_preload, start):
+        super().__init__(unit, mounts, grav, lat, mount_preload, start)
+        c = unit.chassis
+        self.splits = lumped_splits(unit)
+        nb = len(self.splits) + 1
+        self.x_ref = 0.5 * c.length
+        self.n = 2 + nb
+        edges = np.concatenate(([0.0], self.splits, [c.length]))
+        K_el = np.zeros((self.n, self.n))
+        for j in range(nb - 1):
+            ref = [self._reference(edges[k], edges[k + 1]) for k in (j, j + 1)]
+            k = 1.0 / _compliance(c.GJ, ref[0], ref[1])
+            K_el[np.ix_([2 + j, 3 + j], [2 + j, 3 + j])] += k * np.array([[1, -1], [-1, 1]])
+        self.K_el = K_el
+        self.K_geo = np.zeros((self.n, self.n))
+        self.F_grav = np.zeros(self.n)
+        self.F_lat = np.zeros(self.n)
+        for items, F, geo in ((grav, self.F_grav, True), (lat, self.F_lat, False)):
+            for it in items:
+                b = self.body(it.x)
+                F[0] += it.fz
+                F[1] += it.fz * (it.x - self.x_ref)
+                F[2 + b] += it.y * it.fz - (it.z - self.z_na) * it.fy
+                if geo:
+                    self.K_geo[2 + b, 2 + b] += it.arm * it.fz
+
+    def _reference(self, lo: float, hi: float) -> float:
+        inside = [x for x in self.mounts if lo <= x <= hi]
+        return float(np.mean(inside)) if inside else 0.5 * (lo + hi)
+
+    def body(self, x: float) -> int:
+        return int(np.searchsorted(self.splits, x, side="right"))
+
+    def rows(self, x: float) -> tuple[np.ndarray, np.ndarray]:
+        w, phi = np.zeros(self.n), np.zeros(self.n)
+        w[0], w[1] = 1.0, x - self.x_ref
+        phi[2 + self.body(x)] = 1.0
+        return w, phi
+
+    def slope_row(self) -> np.ndarray:
+        r = np.zeros(self.n)
+        r[1] = 1.0
+        return r
+
+    def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
+        qc = q[self.start:self.start + self.n]
+        w = qc[0] + qc[1] * (stations - self.x_ref)
+        roll = qc[2 + np.searchsorted(self.splits, stations, side="right")]
+        return {"vertical": w, "roll": roll}
+
+
+def lumped_splits(unit: Unit) -> np.ndarray:
+    """Stations (m) where a lumped chassis is split into bodies (none for other kinds)."""
+    c = unit.chassis
+    if c.kind != "lumped":
+        return np.zeros(0)
+    if c.lumped.split_stations is not None:
+        return np.array(c.lumped.split_stations, dtype=float)
+    return np.linspace(0.0, c.length, c.lumped.bodies + 1)[1:-1]
+
+
+def _compliance(gj, a: float, b: float) -> float:
+    """∫ dx / GJ from station a to b (GJ a number or a piecewise-constant table)."""
+    a, b = min(a, b), max(a, b)
+    rows = gj if isinstance(gj, list) else [[0.0, gj]]
+    xs = [r[0] for r in rows] + [math.inf]
+    total = 0.0
+    for (x0, v), x1 in zip(rows, xs[1:], strict=True):
+        lo, hi = max(a, x0), min(b, x1)
+        if hi > lo:
+            total += (hi - lo) / v
+    return total
+
+
+class _Beam(_Chassis):
+    """Beam chassis condensed onto its mounts: DOFs (w, φ) at each mount station."""
+
+    def __init__(self, unit, mounts, grav, lat, mount_preload, start):
+        super().__init__(unit, mounts, grav, lat, mount_preload, start)
+        if len(mounts) < 2:
+            raise SpecError(f"unit {unit.name}: a beam chassis needs axles or couplings at two "
+                            "stations at least")
+        self.n = 2 * len(mounts)
+        r0_g = self._reactions(np.zeros(self.n), gravity=1.0)
+        r0_0 = self._reactions(np.zeros(self.n), gravity=0.0)
+        K_full = np.zeros((self.n, self.n))
+        self.K_el = np.zeros((self.n, self.n))
+        for j in range(self.n):
+            e = np.zeros(self.n)
+            e[j] = 1.0
+            K_full[:, j] = self._reactions(e, gravity=1.0) - r0_g
+            self.K_el[:, j] = self._reactions(e, gravity=0.0) - r0_0
+        self.K_geo = K_full - self.K_el
+        # statically determinate vertical mount forces of the design state, the beam's own
+        # roll reactions (asymmetric loads) and the lateral case
+        self.F_grav = -r0_g
+        self.F_grav[0::2] = -mount_preload
+        self.F_lat = -self._reactions(np.zeros(self.n), gravity=0.0, lateral=1.0)
+
+    def _chassis(self, u: np.ndarray) -> BeamChassis:
+        c = self.unit.chassis
+        supports = [Support.of(x, kz="rigid", ky="rigid", k_roll="rigid", base_z=u[2 * m],
+                               base_roll=u[2 * m + 1]) for m, x in enumerate(self.mounts)]
+        return BeamChassis.from_properties(
+            c.length, c.beam.segments, c.EI_vertical, c.EI_lateral, c.GJ, supports,
+            neutral_axis_height=c.neutral_axis_height)
+
+    def loads(self, gravity: float, lateral: float) -> list:
+        out = []
+        for it in self.grav:
+            if gravity:
+                out.append(_beam_load(it, it.fz * gravity, 0.0, self.z_na + it.arm))
+        for it in self.lat:
+            if lateral:
+                out.append(_beam_load(it, 0.0, it.fy * lateral, it.z))
+        return out
+
+    def _solve(self, u, gravity, lateral):
+        return self._chassis(u).solve(self.loads(gravity, lateral))
+
+    def _reactions(self, u, gravity: float, lateral: float = 0.0) -> np.ndarray:
+        d = self._solve(u, gravity, lateral)
+        out = np.empty(self.n)
+        out[0::2] = [r.fz for r in d.support_reactions]
+        out[1::2] = [r.mx for r in d.support_reactions]
+        return out
+
+    def rows(self, x: float) -> tuple[np.ndarray, np.ndarray]:
+        m = int(np.argmin(np.abs(self.mounts - x)))
+        w, phi = np.zeros(self.n), np.zeros(self.n)
+        w[2 * m], phi[2 * m + 1] = 1.0, 1.0
+        return w, phi
+
+    def slope_row(self) -> np.ndarray:
+        r = np.zeros(self.n)
+        span = self.mounts[-1] - self.mounts[0]
+        r[0], r[-2] = -1.0 / span, 1.0 / span
+        return r
+
+    def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
+        u = q[self.start:self.start + self.n]
+        d = self._chassis(u).solve(self.loads(gv / G, ay), stations=stations)
+        return {"vertical": d.vertical_deflection, "roll": d.twist, "deformation": d}
+
+
+def _beam_load(it: Item, fz: float, fy: float, z: float):
+    span = it.x1 - it.x0
+    if span > 0.0:
+        return UniformLoad(it.x0, it.x1, qz=fz / span, qy=fy / span, y=it.y, z=z)
+    return PointLoad(it.x, fz=fz, fy=fy, y=it.y, z=z)
+
+
+# ------------------------------------------------------------------------------ model
+
+
+@dataclass(frozen=True)
+class Element:
+    """A non-linear element: compression δ = a·q, force law f(δ); generalized force −a f."""
+
+    a: np.ndarray
+    law: Law
+
+
+@dataclass
+class AxleRef:
+    """Where an axle's DOFs, tyres and springs are in the model."""
+
+    unit: int
+    index: int
+    axle: Axle
+    z_dof: int
+    roll_dof: int
+    tyres: list[int]  # element indices
+    tyre_y: np.ndarray
+    springs: list[int]
+
+
+class SteadyModel:
+    """The assembled static model of a combination (see the module docstring).
+
+    ``solve(ay, gv)`` returns the equilibrium DOFs; ``gv`` is the vertical gravity (m/s²,
+    G for a steady turn, G cos θ on a tilt table)."""
+
+    def __init__(self, c: Combination):
+        self.combination = c
+        self.static: StaticLoads = static_axle_loads(c)
+        self.lat_axles, self.lat_couplings = lateral_shares(c)
+        order = {u.name: i for i, u in enumerate(c.units)}
+        towed_by = {order[cp.towed]: j for j, cp in enumerate(c.couplings)}
+        static_axles = {(a.unit, a.axle): a for a in self.static.axles}
+        # pivots of each unit's roll axis
+        pivots: list[list[tuple[float, float]]] = []
+        for i, u in enumerate(c.units):
+            p = [(a.x, a.suspension.roll_centre_height) for a in u.axles]
+            if i in towed_by:
+                cp = c.couplings[towed_by[i]]
+                p.append((cp.x_towed, cp.height))
+            pivots.append(sorted(p))
+        self.pivots = pivots
+
+        def h_r(i: int, x: float) -> float:
+            xs, hs = zip(*pivots[i], strict=True)
+            return float(np.interp(x, xs, hs))
+
+        self.roll_axis = h_r
+        grav: list[list[Item]] = [[] for _ in c.units]
+        lat: list[list[Item]] = [[] for _ in c.units]
+        for i, u in enumerate(c.units):
+            cuts = np.concatenate(([p[0] for p in pivots[i]], lumped_splits(u)))
+            for x0, x1, m, y, z in _sprung_masses(u, cuts):
+                arm = z - h_r(i, 0.5 * (x0 + x1))
+                grav[i].append(Item(x0, x1, y, z, fz=-m * G, arm=arm))
+                lat[i].append(Item(x0, x1, y, z, fy=-m))
+            for k, a in enumerate(u.axles):
+                s = self.lat_axles[i][k] - a.unsprung_mass
+                lat[i].append(Item(a.x, a.x, 0.0, a.suspension.roll_centre_height, fy=s))
+        for j, cp in enumerate(c.couplings):
+            a, b = order[cp.towing], order[cp.towed]
+            wc, sc = self.static.couplings[j], self.lat_couplings[j]
+            arm = cp.height - h_r(a, cp.x_towing)
+            xa, xb = cp.x_towing, cp.x_towed
+            grav[a].append(Item(xa, xa, 0.0, cp.height, fz=-wc, arm=arm))
+            grav[b].append(Item(xb, xb, 0.0, cp.height, fz=wc, arm=0.0))
+            lat[a].append(Item(xa, xa, 0.0, cp.height, fy=-sc))
+            lat[b].append(Item(xb, xb, 0.0, cp.height, fy=sc))
+        # chassis DOFs
+        self.chassis: list[_Chassis] = []
+        start = 0
+        for i, u in enumerate(c.units):
+            xs = [a.x for a in u.axles]
+            xs += [cp.x_towing for cp in c.couplings if cp.towing == u.name]
+            xs += [cp.x_towed for cp in c.couplings if cp.towed == u.name]
+            mounts = np.unique(np.round(np.array(xs), 12))
+            pre = np.zeros(len(mounts))
+            for a in u.axles:
+                sa = static_axles[(u.name, a.name)]
+                m = int(np.argmin(np.abs(mounts - a.x)))
+                pre[m] += sa.fz_left + sa.fz_right - a.unsprung_mass * G
+            kind = _Beam if u.chassis.kind == "beam" else _Bodies
+            ch = kind(u, mounts, grav[i], lat[i], pre, start)
+            self.chassis.append(ch)
+            start += ch.n
+        # axle DOFs and elements
+        self.axles: list[AxleRef] = []
+        self.elements: list[Element] = []
+        n_axle = sum(len(u.axles) for u in c.units)
+        self.n = start + 2 * n_axle
+        n = self.n
+        for ch in self.chassis:
+            ch.n_total = n
+        K_el = np.zeros((n, n))
+        K_geo = np.zeros((n, n))
+        F_grav = np.zeros(n)
+        F_lat = np.zeros(n)
+        for ch in self.chassis:
+            sl = slice(ch.start, ch.start + ch.n)
+            K_el[sl, sl] += ch.K_el
+            K_geo[sl, sl] += ch.K_geo
+            F_grav[sl] += ch.F_grav
+            F_lat[sl] += ch.F_lat
+        tyre_cache: dict = {}
+        dof = start
+        for i, u in enumerate(c.units):
+            ch = self.chassis[i]
+            for k, a in enumerate(u.axles):
+                zd, rd = dof, dof + 1
+                dof += 2
+                sa = static_axles[(u.name, a.name)]
+                w_row, phi_row = self._rows(ch, a.x)
+                ref = AxleRef(i, k, a, zd, rd, [], np.zeros(0), [])
+                # tyres
+                ys = [0.5 * a.track, -0.5 * a.track]
+                if a.tyres == "twin":
+                    d = 0.5 * a.twin_spacing
+                    ys = [0.5 * a.track + d, 0.5 * a.track - d,
+                          -0.5 * a.track + d, -0.5 * a.track - d]
+                per_tyre = sa.fz_left / (len(ys) // 2)
+                for y in ys:
+                    e = np.zeros(n)
+                    e[zd], e[rd] = -1.0, -y
+                    ref.tyres.append(len(self.elements))
+                    self.elements.append(Element(e, _tyre_law(a, per_tyre, tyre_cache)))
+                ref.tyre_y = np.array(ys)
+                # springs
+                preload = sa.fz_left - 0.5 * a.unsprung_mass * G
+                for y in (0.5 * a.suspension.spring_spacing, -0.5 * a.suspension.spring_spacing):
+                    e = -(w_row + y * phi_row)
+                    e[zd] += 1.0
+                    e[rd] += y
+                    ref.springs.append(len(self.elements))
+                    self.elements.append(Element(e, _suspension_law(a, preload)))
+                # anti-roll stiffness between chassis and axle roll
+                e = phi_row.copy()
+                e[rd] -= 1.0
+                K_el += a.suspension.anti_roll_stiffness * np.outer(e, e)
+                # the axle's own loads and the feedback of what it carries
+                h = a.suspension.roll_centre_height
+                F_grav[zd] += -a.unsprung_mass * G
+                F_lat[rd] += (self.lat_axles[i][k] - a.unsprung_mass) * h + a.unsprung_mass * a.z
+                K_geo[rd, rd] -= (2.0 * sa.fz_left - a.unsprung_mass * G) * h \
+                    + a.unsprung_mass * G * a.z
+                self.axles.append(ref)
+        for cp in c.couplings:
+            ca, cb = self.chassis[order[cp.towing]], self.chassis[order[cp.towed]]
+            wa, pa = self._rows(ca, cp.x_towing)
+            wb, pb = self._rows(cb, cp.x_towed)
+            dw, dphi = wb - wa, pb - pa
+            if cp.kind != "drawbar" or not cp.hinged_at_towed:
+                K_el += PENALTY * np.outer(dw, dw)
+            if cp.kind == "turntable":
+                ds = self._slope(cb) - self._slope(ca)
+                K_el += PENALTY * np.outer(ds, ds)
+                K_el += PENALTY * np.outer(dphi, dphi)
+            elif cp.kind == "fifth_wheel":
+                self.elements.append(Element(dphi, _lash_law(cp.roll_stiffness,
+                                                             math.radians(cp.lash_deg))))
+            elif cp.roll_stiffness is not None:
+                K_el += cp.roll_stiffness * np.outer(dphi, dphi)
+        # symmetric (reciprocity; the feedback is conservative): the model has an energy
+        self.K_el, self.K_geo = 0.5 * (K_el + K_el.T), 0.5 * (K_geo + K_geo.T)
+        self.F_grav, self.F_lat = F_grav, F_lat
+        self.A = np.array([e.a for e in self.elements])
+        self.weight = self.static.weight
+
+    def _rows(self, ch: _Chassis, x: float) -> tuple[np.ndarray, np.ndarray]:
+        w, phi = ch.rows(x)
+        return ch.embed(w), ch.embed(phi)
+
+    def _slope(self, ch: _Chassis) -> np.ndarray:
+        return ch.embed(ch.slope_row())
+
+    # -- solving
+
+    def forces(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Element forces and slopes at q."""
+        delta = self.A @ q
+        out = np.array([e.law(d) for e, d in zip(self.elements, delta, strict=True)])
+        return out[:, 0], out[:, 1]
+
+    def residual(self, q: np.ndarray, ay: float, gv: float = G) -> np.ndarray:
+        f, _ = self.forces(q)
+        K = self.K_el + (gv / G) * self.K_geo
+        F = (gv / G) * self.F_grav + ay * self.F_lat
+        return F - K @ q - self.A.T @ f
+
+    def solve(self, ay: float, gv: float = G, q0: np.ndarray | None = None,
+              max_iter: int = 300) -> np.ndarray:
+        """The stable equilibrium at lateral acceleration ``ay`` (m/s²) and vertical gravity
+        ``gv`` (m/s²), by Newton's method from ``q0``; :class:`SteadyStateError` if there
+        is none (rollover) or the iteration does not settle."""
+        K = self.K_el + (gv / G) * self.K_geo
+        F = (gv / G) * self.F_grav + ay * self.F_lat
+        tol = 1e-9 * self.weight
+        if ay == 0.0 and gv == G and np.max(np.abs(F - self.A.T @ self.forces(
+                np.zeros(self.n))[0])) <= tol:
+            # the design state itself (a top-heavy unit in coupling lash may hold it only
+            # as an unstable equilibrium, leaning either way at the slightest a_y)
+            return np.zeros(self.n)
+        q = np.zeros(self.n) if q0 is None else q0.copy()
+        for _ in range(max_iter):
+            f, k = self.forces(q)
+            r = F - K @ q - self.A.T @ f
+            J = K + self.A.T @ (k[:, None] * self.A)
+            lam, V = np.linalg.eigh(J)
+            if np.max(np.abs(r)) <= tol and lam[0] > 0.0:
+                return q
+            # Newton where the tangent is convex; where it is not, descend the energy with
+            # the curvature's magnitude (saddle-free Newton)
+            dq = V @ ((V.T @ r) / np.maximum(np.abs(lam), 1.0))
+            dq *= min(1.0, MAX_STEP / max(np.max(np.abs(dq)), 1e-300))
+            q = self._descend(q, dq, r, ay, gv)
+            if not np.all(np.isfinite(q)) or np.max(np.abs(q)) > 1.0:
+                break
+        raise SteadyStateError(
+            f"no stable equilibrium at a_y = {ay / G:.4f} g (g_z = {gv:.3f} m/s²): "
+            "the combination rolls over (its roll stiffness is exhausted)")
+
+    def energy(self, q: np.ndarray, ay: float, gv: float = G) -> float:
+        """Total potential (J) whose minimum is the stable equilibrium: −r is its gradient."""
+        K = self.K_el + (gv / G) * self.K_geo
+        F = (gv / G) * self.F_grav + ay * self.F_lat
+        delta = self.A @ q
+        springs = sum(e.law.energy(d) for e, d in zip(self.elements, delta, strict=True))
+        return float(0.5 * q @ K @ q - F @ q + springs)
+
+    def _descend(self, q, dq, r, ay, gv):
+        """Backtrack along ``dq`` until the energy falls enough (Armijo)."""
+        e0 = self.energy(q, ay, gv)
+        slope = -float(r @ dq)
+        t = 1.0
+        for _ in range(30):
+            qn = q + t * dq
+            if self.energy(qn, ay, gv) <= e0 + 1e-4 * t * slope:
+                return qn
+            t *= 0.5
+        return q + t * dq
+
+
+MAX_STEP = 0.01
+"""m or rad: the largest change of any DOF in one Newton step (a trust region: the lash of
+a coupling or a lifted wheel can make the tangent system nearly singular)."""
+
+
+PIECE = 0.5
+"""m, the longest piece a distributed mass is cut into (its roll-axis arm is taken at the
+piece's centre)."""
+
+
+def _pieces(x0: float, x1: float, cuts: np.ndarray) -> np.ndarray:
+    """Edges cutting [x0, x1] at ``cuts`` and into pieces no longer than :data:`PIECE`."""
+    inner = cuts[(cuts > x0) & (cuts < x1)]
+    edges = np.unique(np.concatenate(([x0, x1], inner)))
+    out = [edges[:1]]
+    for a, b in itertools.pairwise(edges):
+        out.append(np.linspace(a, b, math.ceil((b - a) / PIECE) + 1)[1:])
+    return np.concatenate(out)
+
+
+def _sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float, float, float]]:
+    """The sprung mass of a unit as (x0, x1, kg, y, z): the frame's line mass, and every
+    mass item of :func:`bodies` after the frame rows (equipment, payload, cabin, drive-line);
+    an item given as a ``box`` is spread over its length (about its CG, within the chassis),
+    one given by its inertia is a point (x0 = x1)."""
+    c = u.chassis
+    rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
+    ends = [r[0] for r in rows[1:]] + [c.length]
+    out = []
+    n_frame = 0
+    for (x0, q), x1 in zip(rows, ends, strict=True):
+        if q * (x1 - x0) > 0.0:
+            n_frame += 1
+            e = _pieces(x0, x1, cuts)
+            out += [(a, b, q * (b - a), 0.0, c.neutral_axis_height)
+                    for a, b in itertools.pairwise(e)]
+    boxes = {i.name: i.box for i in (*u.masses, *u.payload)}
+    items = [i.name for i in (*u.masses, *u.payload) if i.mass > 0.0]
+    for k, b in enumerate(bodies(u)[n_frame:]):
+        if not b.sprung:
+            continue
+        x, y, z = b.at
+        box = boxes.get(items[k]) if k < len(items) else None
+        half = 0.0 if box is None else min(0.5 * box[0], x, c.length - x)
+        if half <= 0.0:
+            out.append((x, x, b.mass, y, z))
+            continue
+        e = np.clip(_pieces(x - half, x + half, cuts), 0.0, c.length)
+        out += [(a, bb, b.mass * (bb - a) / (2 * half), y, z)
+                for a, bb in itertools.pairwise(e)]
+    return out
+
+
+# ---------------------------------------------------------------------------- results
+
+
+@dataclass
+class UnitResult:
+    """Roll (rad) and vertical displacement (m, from the static laden state for rigid and
+    lumped chassis; the beam's deflection on its mounts) at ``stations`` (m from the
+    chassis front end)."""
+
+    name: str
+    kind: str
+    stations: np.ndarray
+    roll: np.ndarray
+    vertical: np.ndarray
+    suspension_x: np.ndarray
+    suspension_roll: np.ndarray  # chassis roll at each axle (rad)
+    axle_roll: np.ndarray  # each axle's roll on its tyres (rad)
+
+    @property
+    def twist(self) -> float:
+        """Front roll − rear roll (rad)."""
+        return float(self.roll[0] - self.roll[-1])
+
+
+@dataclass
+class AxleResult:
+    unit: str
+    axle: str
+    fz_left: float
+    fz_right: float
+
+    @property
+    def ltr(self) -> float:
+        """Load transfer ratio (right − left) / (right + left) (STANDARDS.md)."""
+        return (self.fz_right - self.fz_left) / (self.fz_right + self.fz_left)
+
+
+@dataclass
+class SteadyResult:
+    """The equilibrium of a steady turn: per unit roll along its chassis, per axle the tyre
+    loads. ``roll(unit, stations)`` and ``axle_loads()`` give plain arrays (for comparing
+    with other solvers)."""
+
+    ay: float
+    gv: float
+    units: list[UnitResult]
+    axles: list[AxleResult]
+    q: np.ndarray = field(repr=False)
+    model: SteadyModel = field(repr=False)
+
+    def unit(self, name: str) -> UnitResult:
+        for u in self.units:
+            if u.name == name:
+                return u
+        raise KeyError(f"unknown unit {name!r}; units are: "
+                       f"{', '.join(u.name for u in self.units)}")
+
+    def roll(self, unit: str, stations) -> np.ndarray:
+        """Roll (rad) of ``unit``'s chassis at ``stations`` (m from its front end)."""
+        i = [u.name for u in self.units].index(self.unit(unit).name)
+        ch = self.model.chassis[i]
+        st = np.asarray(stations, dtype=float)
+        return np.asarray(ch.fields(self.q, st, self.gv, self.ay)["roll"], dtype=float)
+
+    def axle_loads(self) -> np.ndarray:
+        """(n_axles, 2) array of [fz_left, fz_right] (N), axles in unit order, front to rear."""
+        return np.array([[a.fz_left, a.fz_right] for a in self.axles])
+
+    def ltr(self) -> np.ndarray:
+        return np.array([a.ltr for a in self.axles])
+
+    def to_dict(self) -> dict:
+        """The JSON form of ``truckdyn steady``."""
+        return {
+            "ay_g": self.ay / G,
+            "units": [{"name": u.name, "stations": u.stations.tolist(),
+                       "roll_deg": np.degrees(u.roll).tolist(),
+                       "twist_deg": math.degrees(u.twist)} for u in self.units],
+            "axles": [{"unit": a.unit, "axle": a.axle, "fz_left": a.fz_left,
+                       "fz_right": a.fz_right, "ltr": a.ltr} for a in self.axles],
+        }
+
+
+def stations_of(unit: Unit, step: float = 0.5) -> np.ndarray:
+    """Report stations: every ``step`` m from the front end to the rear end, inclusive."""
+    n = max(2, math.ceil(unit.chassis.length / step) + 1)
+    return np.linspace(0.0, unit.chassis.length, n)
+
+
+def result_of(model: SteadyModel, q: np.ndarray, ay: float, gv: float = G,
+              fields: bool = True) -> SteadyResult:
+    """The equilibrium ``q`` in engineering terms (``fields``: roll along every chassis)."""
+    f, _ = model.forces(q)
+    axles = []
+    for ref in model.axles:
+        ft = f[ref.tyres]
+        u = model.combination.units[ref.unit]
+        axles.append(AxleResult(u.name, ref.axle.name, float(ft[ref.tyre_y > 0].sum()),
+                                float(ft[ref.tyre_y < 0].sum())))
+    units = []
+    for i, (u, ch) in enumerate(zip(model.combination.units, model.chassis, strict=True)):
+        st = stations_of(u) if fields else np.array([0.0, u.chassis.length])
+        fl = ch.fields(q, st, gv, ay)
+        refs = [r for r in model.axles if r.unit == i]
+        xs = np.array([r.axle.x for r in refs])
+        units.append(UnitResult(
+            u.name, u.chassis.kind, st, np.asarray(fl["roll"], float),
+            np.asarray(fl["vertical"], float), xs,
+            np.asarray(ch.fields(q, xs, gv, ay)["roll"], float),
+            np.array([q[r.roll_dof] for r in refs])))
+    return SteadyResult(ay, gv, units, axles, q, model)
+
+
+def steady_state(c: Combination, ay: float | None = None, *, radius: float | None = None,
+                 speed: float | None = None, model: SteadyModel | None = None) -> SteadyResult:
+    """Equilibrium of ``c`` in a steady turn at lateral acceleration ``ay`` (m/s², positive
+    left), or at ``speed`` (m/s) on ``radius`` (m, positive left): a_y = v²/R."""
+    if (ay is None) == (radius is None or speed is None):
+        raise ValueError("give either ay, or radius and speed")
+    if ay is None:
+        if radius == 0.0:
+            raise ValueError("radius: must not be zero")
+        ay = speed**2 / radius
+    if not math.isfinite(ay):
+        raise ValueError(f"ay: must be finite, got {ay}")
+    model = model or SteadyModel(c)
+    return result_of(model, ramp(model, ay), ay)
+
+
+RAMP_STEP = 0.05 * G
+"""m/s², the a_y step of the continuation that reaches a steady state from the static one."""
+
+
+def ramp(model: SteadyModel, ay: float, gv: float = G) -> np.ndarray:
+    """The equilibrium at ``ay``, reached from the static state in steps of
+    :data:`RAMP_STEP` (each Newton solve starts from the last equilibrium)."""
+    q = np.zeros(model.n)
+    n = max(1, math.ceil(abs(ay) / RAMP_STEP))
+    for a in np.linspace(0.0, ay, n + 1)[1:]:
+        q = model.solve(float(a), gv, q)
+    return q
