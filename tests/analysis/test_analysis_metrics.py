@@ -129,15 +129,18 @@ def turn(radius, n: int = 1801, straight: float = 18.0) -> np.ndarray:
 
 def test_swept_width_of_concentric_turns_and_a_corner_cut():
     outer = turn(12.5)
-    # (polyline chords of the arcs: within their sagitta, r dφ² / 8 < 1e-6 m)
-    assert m.swept_path_width([outer, turn(7.0)]).width == pytest.approx(5.5, abs=1e-6)
-    assert m.swept_path_width([turn(7.0), outer]).width == pytest.approx(5.5, abs=1e-6)
+    # (chords of 5 cm on the arcs: within their sagitta, ds² / (8 r) < 1e-4 m)
+    assert m.swept_path_width([outer, turn(7.0)]).width == pytest.approx(5.5, abs=1e-4)
+    assert m.swept_path_width([turn(7.0), outer]).width == pytest.approx(5.5, abs=1e-4)
     b = 0.9                                 # the inner path cuts 0.9 m deeper mid-turn
     cut = turn(lambda phi: 7.0 - b * np.sin(2 * phi))
     sp = m.swept_path_width([outer, cut, turn(9.0)])
-    assert sp.width == pytest.approx(5.5 + b, abs=1e-6)
-    assert sp.at == pytest.approx((12.5 * math.sqrt(0.5), -12.5 * math.sqrt(0.5)), abs=1e-3)
-    assert sp.widths[0] == pytest.approx(5.5, abs=1e-6)
+    assert sp.width == pytest.approx(5.5 + b, abs=1e-4)
+    assert sp.at == pytest.approx((12.5 * math.sqrt(0.5), -12.5 * math.sqrt(0.5)), abs=0.05)
+    assert sp.widths[0] == pytest.approx(5.5, abs=1e-9)
+    # sampled 20 times more finely (a 1 kHz run), the same answer
+    fine = m.swept_path_width([turn(12.5, n=36_001), cut, turn(9.0)])
+    assert fine.width == pytest.approx(sp.width, abs=1e-4)
 
 
 def damped(t, zeta, f=0.5, phase=0.4):
@@ -173,3 +176,51 @@ def test_pbs_levels():
     assert m.pbs_level("hsto", 1.3) is None
     assert m.pbs_level("lssp", 7.4) == 1
     assert m.pbs_level("tasp", 3.05) == 3
+
+
+def tractor_semitrailer_turn(turn_deg: float, r1=12.5, l1=3.8, c=0.5, l2=7.5, track=2.5,
+                             steps=3000):
+    """Wheel paths of a kinematic (no tyre slip) tractor–semitrailer whose steer-axle centre
+    drives a circle of radius r1 about the origin, starting straight: the outer (right)
+    steer wheel and the inner (left) semitrailer wheel. Headings by RK4 over the turn angle:
+    dψ1 = dF·n1 / l1 (rear axle rolls along its heading), dψ2 = dK·n2 / l2 (kingpin K at c
+    ahead of the tractor's rear axle)."""
+    def e(p):
+        return np.array([math.cos(p), math.sin(p)])
+
+    def n(p):
+        return np.array([-math.sin(p), math.cos(p)])
+
+    def rates(th, psi):
+        d_front = r1 * e(th)
+        d1 = d_front @ n(psi[0]) / l1
+        d_kingpin = d_front - (l1 - c) * d1 * n(psi[0])
+        return np.array([d1, d_kingpin @ n(psi[1]) / l2])
+
+    h = math.radians(turn_deg) / steps
+    psi, outer, inner = np.zeros(2), [], []
+    for k in range(steps + 1):
+        th = k * h
+        front = r1 * np.array([math.sin(th), -math.cos(th)])
+        axle = front - (l1 - c) * e(psi[0]) - l2 * e(psi[1])
+        outer.append(front - track / 2 * n(psi[0]))
+        inner.append(axle + track / 2 * n(psi[1]))
+        k1 = rates(th, psi)
+        k2 = rates(th + h / 2, psi + h / 2 * k1)
+        k3 = rates(th + h / 2, psi + h / 2 * k2)
+        k4 = rates(th + h, psi + h * k3)
+        psi = psi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    # steady state (STANDARDS.md): rear axle on √(r1² − l1²), semitrailer axle on
+    # √(r1² − l1² + c² − l2²); the outer steer wheel at (l1, −track/2) from the rear axle
+    rear = math.sqrt(r1**2 - l1**2)
+    steady = math.hypot(l1, rear + track / 2) - (math.sqrt(rear**2 + c**2 - l2**2) - track / 2)
+    return np.array(outer), np.array(inner), steady
+
+
+def test_swept_width_of_a_tractor_semitrailer_reaches_the_steady_closed_form():
+    outer, inner, steady = tractor_semitrailer_turn(340.0)
+    assert steady == pytest.approx(5.6827, abs=1e-4)
+    assert m.swept_path_width([outer, inner]).width == pytest.approx(steady, rel=2e-3)
+    # a 90° turn ends before the semitrailer settles: narrower than the steady sweep
+    outer, inner, steady = tractor_semitrailer_turn(90.0, steps=1000)
+    assert 0.7 * steady < m.swept_path_width([outer, inner]).width < 0.9 * steady

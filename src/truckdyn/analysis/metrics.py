@@ -220,31 +220,48 @@ def high_speed_transient_offtracking(y_steer: np.ndarray, y_last: np.ndarray) ->
 @dataclass(frozen=True)
 class SweptPath:
     """Largest swept width (m), the reference-path point where it occurs (x, y in m), and
-    the width at every reference point (NaN where no other path crosses its normal)."""
+    the width at every (resampled) reference point (NaN where no other path crosses its
+    normal)."""
 
     width: float
     at: tuple[float, float]
     widths: np.ndarray
 
 
+def _by_arc_length(path: np.ndarray, ds: float) -> np.ndarray:
+    """The polyline ``path`` resampled at equal steps of about ``ds`` along its length (its
+    standstill samples dropped); a single point if it does not move."""
+    step = np.hypot(*np.diff(path, axis=0).T)
+    path = path[np.concatenate([[True], step > 0.0])]
+    s = np.concatenate([[0.0], np.cumsum(step[step > 0.0])])
+    if s[-1] == 0.0:
+        return path[:1]
+    at = np.linspace(0.0, s[-1], max(2, math.ceil(s[-1] / ds) + 1))
+    return np.column_stack([np.interp(at, s, path[:, 0]), np.interp(at, s, path[:, 1])])
+
+
 def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
-                     max_width: float = 30.0, block: int = 512) -> SweptPath:
+                     max_width: float = 30.0, ds: float = 0.05,
+                     block: int = 256) -> SweptPath:
     """Low-speed swept path width (PBS LSSP, STANDARDS.md) from point paths in world x, y.
 
     ``paths`` are the trajectories (arrays of shape (n, 2), m) of the points that bound the
     swept path: outer and inner wheels, body corners. At each point of the reference path
     (``paths[reference]``, e.g. the outer steer wheel's) the width is measured along the
     path's normal: the spread between the outermost and innermost crossing of that normal
-    with the paths (for each path, its crossing nearest the reference point and within
-    ``max_width``; the reference point itself counts). The result is the largest width.
-    Standstill samples (a point repeated) are dropped from the reference path.
+    with the paths (for each path, its crossing nearest the reference point, within
+    ``max_width`` and moving the same way as the reference, which leaves out the far side
+    of a turn; the reference point itself counts). The result is the largest width.
+    Every path is first resampled every ``ds`` (m) along its length, so the cost does not
+    grow with the sampling rate and standstill samples drop out; a chord of length ds on
+    a radius R lies within ds² / (8 R) of the arc (25 µm at 5 cm on 12.5 m).
     """
     pts = [np.asarray(p, dtype=float) for p in paths]
     for i, p in enumerate(pts):
         if p.ndim != 2 or p.shape[1] != 2 or len(p) < 2:
             raise MetricError(f"path {i}: expected an array of shape (n >= 2, 2), got {p.shape}")
+    pts = [_by_arc_length(p, ds) for p in pts]
     ref = pts[reference]
-    ref = ref[np.concatenate([[True], np.any(np.diff(ref, axis=0) != 0.0, axis=1)])]
     if len(ref) < 2:
         raise MetricError("the reference path does not move")
     tangent = np.gradient(ref, axis=0)
@@ -262,7 +279,7 @@ def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
             along = np.einsum("jmk,jk->jm", rel, tangent[sl])
             side = np.einsum("jmk,jk->jm", rel, normal[sl])
             a0, a1 = along[:, :-1], along[:, 1:]
-            hit = (a0 * a1 <= 0.0) & (a0 != a1)
+            hit = (a0 <= 0.0) & (a1 >= 0.0) & (a1 > a0)    # crossing forwards
             with np.errstate(divide="ignore", invalid="ignore"):
                 f = np.where(hit, a0 / (a0 - a1), 0.0)
             c = side[:, :-1] + f * (side[:, 1:] - side[:, :-1])
