@@ -77,17 +77,23 @@ class Law:
         f, k = kernel.spring_force(self.comp, self.force, float(delta))
         return float(f), float(k)
 
+    def __post_init__(self) -> None:
+        c, f = self.comp, self.force
+        cum = np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(c))))
+        object.__setattr__(self, "_cum", cum)
+        object.__setattr__(self, "_zero", 0.0)
+        object.__setattr__(self, "_zero", self._integral(0.0))
+
     def energy(self, delta: float) -> float:
         """∫ force from 0 to ``delta`` (J): the element's potential energy."""
-        return self._integral(delta) - self._integral(0.0)
+        return self._integral(delta) - self._zero
 
     def _integral(self, delta: float) -> float:
         c, f = self.comp, self.force
         j = int(kernel.spring_branch(c, float(delta)))
-        cum = np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(c))))
         slope = (f[j + 1] - f[j]) / (c[j + 1] - c[j])
         d = delta - c[j]
-        return float(cum[j] + f[j] * d + 0.5 * slope * d * d)
+        return float(self._cum[j] + f[j] * d + 0.5 * slope * d * d)
 
 
 def _suspension_law(axle: Axle, preload: float) -> Law:
@@ -608,12 +614,17 @@ class SteadyModel:
             f, k = self.forces(q)
             r = F - K @ q - self.A.T @ f
             J = K + self.A.T @ (k[:, None] * self.A)
-            lam, V = np.linalg.eigh(J)
-            if np.max(np.abs(r)) <= tol and lam[0] > 0.0:
-                return q
-            # Newton where the tangent is convex; where it is not, descend the energy with
-            # the curvature's magnitude (saddle-free Newton)
-            dq = V @ ((V.T @ r) / np.maximum(np.abs(lam), 1.0))
+            try:
+                L = np.linalg.cholesky(J)
+            except np.linalg.LinAlgError:
+                L = None
+            if L is not None:
+                if np.max(np.abs(r)) <= tol:
+                    return q
+                dq = np.linalg.solve(L.T, np.linalg.solve(L, r))
+            else:  # not convex here: descend the energy with the curvature's magnitude
+                lam, V = np.linalg.eigh(J)
+                dq = V @ ((V.T @ r) / np.maximum(np.abs(lam), 1.0))
             dq *= min(1.0, MAX_STEP / max(np.max(np.abs(dq)), 1e-300))
             q = self._descend(q, dq, r, ay, gv)
             if not np.all(np.isfinite(q)) or np.max(np.abs(q)) > 1.0:
