@@ -63,8 +63,8 @@ def channels(
 def compare(
     results: Annotated[Path, typer.Argument(help="results file (Parquet) written by truckdyn")],
     measured: Annotated[Path, typer.Argument(
-        help="measurement CSV: first column time (s), the others named like result channels "
-             "(optionally 'name [unit]')")],
+        help="measurement CSV: first column time (s), the others named like result channels, "
+             "optionally followed by the unit in brackets")],
     cutoff_hz: Annotated[float, typer.Option(
         help="zero-phase 2nd-order Butterworth low-pass on both signals (Hz); 0 = no filter"
     )] = DEFAULT_CUTOFF_HZ,
@@ -85,8 +85,7 @@ def compare(
         help="four channels FL,FR,RL,RR to plot in a 2x2 grid instead of stacked panels")
     ] = None,
 ) -> None:
-    """Compare simulated with measured signals, both filtered the same way: rms and peak
-    errors, correlation and time shift per channel."""
+    """Compare simulated with measured signals, both filtered alike: errors per channel."""
     corner_names = _names(corners, "--corners")
     if corner_names is not None and len(corner_names) != 4:
         _fail(f"--corners: expected four channels FL,FR,RL,RR, got {len(corner_names)}")
