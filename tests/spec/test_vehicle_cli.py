@@ -27,7 +27,7 @@ def test_check_prints_units_masses_and_static_axle_loads():
     result = runner.invoke(app, ["vehicle", "check", "tractor_semitrailer_4x2"])
     assert result.exit_code == 0, result.output
     out = result.output
-    assert ("tractor        tractor       chassis lumped     7700.0 kg  CG x  2.636 z 1.062 m  "
+    assert ("tractor        tractor       chassis lumped     7700.0 kg  CG x  2.636 z 1.066 m  "
             "axles: 2") in out
     assert "total mass 40000.0 kg; axles: 5; couplings: 1" in out
     assert "    7152.5" in out and "   10181.8" in out and out.count("    7555.2") == 3

@@ -16,7 +16,10 @@ from rest without a singularity. The equations are integrated exactly over a ste
 with constant coefficients), so any step size is stable. Below VXLOW a damping term is added,
 κ'' = κ' − τ·w·Vsx/σκ and tan α'' = tan α' + τ·w·Vsy/σα, with w = ½(1 + cos(π|Vx|/VXLOW)):
 a damper of coefficient τ times the contact stiffness, which stops a braked vehicle on a slope
-without oscillation; at rest du/dt = −Vsx, so it holds without creep.
+without oscillation; at rest du/dt = −Vsx, so it holds without creep. Below VXLOW, too, the
+forces and moments at zero slip (ply-steer, conicity, rolling resistance: effects of rolling)
+fade out with the same weight w, F = F(κ'', α'') − w·F(0, 0), so a tyre at rest is a spring
+and damper about its undeflected state and a parked vehicle stands still.
 
 Numba's on-disk cache of these entry points is keyed on this file only: after editing
 ``mf.py``, ``simple.py`` or ``vertical.py``, delete ``__pycache__/kernel.*.nb*`` (or touch this
@@ -27,9 +30,10 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
-from .mf import mf_point
+from .mf import FX, FY, MX, MY, MZ, N_OUT, mf_point
 from .params import KIND_FIALA, KIND_LINEAR, KIND_MF, P
 from .simple import simple_point
 from .vertical import pressure_ratio, relaxation_lengths
@@ -71,11 +75,12 @@ def relax(q, kind, version, state, fz, vx, vsx, vsy, gamma, pressure, dt):
             state[j] = state[j] * (1.0 - a * dt) + drive * dt
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def state_forces(q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
-                 tau_low, out):
+                 tau_low, out, rest):
     """One tyre's forces and moments (``out``, :data:`truckdyn.tyres.mf.OUT_NAMES`) from its
-    deflection state ``state`` (2,) [m], with the low-speed damping term."""
+    deflection state ``state`` (2,) [m], with the low-speed terms; ``rest`` (N_OUT,) is
+    scratch."""
     dpi = pressure_ratio(q, version, pressure)
     sx, sy = relaxation_lengths(q, kind, version, max(fz, 0.0), gamma, dpi)
     speed = abs(vx)
@@ -86,6 +91,10 @@ def state_forces(q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressu
     kappa = (state[0] - damp * vsx) / sx
     alpha = math.atan((state[1] + damp * vsy) / sy)
     _point(q, kind, version, flags, fz, kappa, alpha, gamma, vx, pressure, mu, out)
+    if w > 0.0:
+        _point(q, kind, version, flags, fz, 0.0, 0.0, gamma, vx, pressure, mu, rest)
+        for j in (FX, FY, MZ, MX, MY):
+            out[j] -= w * rest[j]
 
 
 @njit(cache=True)
@@ -98,8 +107,9 @@ def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma,
     [rad]; ``tau_low`` [s] the low-speed damping time constant. The forces are those at the
     end of the step.
     """
+    rest = np.empty(N_OUT)
     for k in range(fz.shape[0]):
         relax(params[k], kind[k], version[k], state[k], fz[k], vx[k], vsx[k], vsy[k], gamma[k],
               pressure[k], dt)
         state_forces(params[k], kind[k], version[k], flags[k], state[k], fz[k], vx[k], vsx[k],
-                     vsy[k], gamma[k], pressure[k], mu[k], tau_low, out[k])
+                     vsy[k], gamma[k], pressure[k], mu[k], tau_low, out[k], rest)

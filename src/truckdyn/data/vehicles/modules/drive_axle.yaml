@@ -3,7 +3,7 @@
 # confidence on each line (found / derived / guess). Station x and name: where it is mounted.
 schema_version: 1
 kind: drive
-z: 0.50                 # static loaded radius (derived, §1.4)
+z: 0.523                # loaded radius of the shipped tyre file at 25.0 kN per tyre (derived here, truckdyn.tyres.radii)
 track: 1.82             # between twin-pair centres (derived, §1.1 from LHV)
 tyres: twin
 twin_spacing: 0.35      # twin tyres centre to centre (guess, §1.1)

@@ -4,7 +4,7 @@
 # guess = typical value. The axle's station x and name are given where it is mounted.
 schema_version: 1
 kind: steer
-z: 0.50                 # static loaded radius R0 - Fz/kz (derived, §1.4)
+z: 0.513                # loaded radius of the shipped tyre file at 35.1 kN (derived here, truckdyn.tyres.radii)
 track: 2.05             # wheel centres (guess, §1.1)
 tyres: single
 tyre: {file: CityBus_Pac02Tire.tir}   # 315/80 R22.5, the sheet's fitment (guess, §1.4; TIR)

@@ -3,7 +3,7 @@
 # each line (found / derived / guess). Station x and name: where it is mounted.
 schema_version: 1
 kind: trailer
-z: 0.50                 # static loaded radius (derived, §1.9)
+z: 0.452                # loaded radius of the shipped tyre file at 37.1 kN (derived here, truckdyn.tyres.radii)
 track: 2.065            # (found, CHK)
 tyres: single
 # The sheet's 385/65 R22.5 (guess, §1.9) is not shipped; the closest shipped truck tyre:

@@ -1,0 +1,122 @@
+"""A unit's chassis as bodies of the tree, by kind (MODEL.md §3).
+
+* ``rigid``: one body carrying the frame, the equipment and the payload.
+* ``lumped``: one body per span between ``lumped.split_stations`` (or ``lumped.bodies``
+  equal spans), joined by torsion joints (revolute about x on the neutral axis). The joint
+  between spans i and i+1 has the stiffness of the frame between the spans' midpoints,
+  k = 1 / ∫ dx / GJ(x) over [c_i, c_{i+1}]: the relative roll of the two spans' mean sections
+  of a uniformly twisted beam. A mass item spread along x is shared between the spans it
+  covers (:func:`split_item`).
+* ``beam``: one floating-frame body as for ``rigid``; the beam's deformation relative to it
+  is the deformable chassis' (MODEL.md §2.6).
+
+Every module attaches to the body of the span holding its mount station (:func:`body_at`).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.statics import Body, combine, frame_bodies
+from truckdyn.spec.vehicle import Unit
+
+from .builder import VehicleBuilder
+
+
+@dataclass(frozen=True)
+class ChassisBodies:
+    """The bodies of one unit's chassis, front to rear, with the stations where they end."""
+
+    unit: str
+    kind: str
+    names: tuple[str, ...]
+    ends: tuple[float, ...]
+
+    def body_at(self, station: float) -> str:
+        """The chassis body carrying the station [m]."""
+        for name, end in zip(self.names, self.ends, strict=True):
+            if station < end:
+                return name
+        return self.names[-1]
+
+
+def spans(unit: Unit) -> list[float]:
+    """The stations where the chassis is cut into bodies (none unless lumped)."""
+    c = unit.chassis
+    if c.kind != "lumped":
+        return []
+    if c.lumped.split_stations is not None:
+        return list(c.lumped.split_stations)
+    return [c.length * k / c.lumped.bodies for k in range(1, c.lumped.bodies)]
+
+
+def split_item(item: Body, cuts: list[float]) -> list[Body]:
+    """An item as pieces cut at ``cuts``: its mass spread along x as a uniform bar of the
+    length l = √(12 Σ m x² / m) that has its second moment along x (Σ m x² = (Iyy + Izz −
+    Ixx) / 2, exact for a box), the moments across x shared by mass. The pieces' combined
+    mass, CG and inertia are the item's."""
+    m, (s, y, z), (ixx, iyy, izz) = item.mass, item.at, item.inertia
+    sxx = max(0.5 * (iyy + izz - ixx), 0.0)
+    syy, szz = 0.5 * (ixx + izz - iyy), 0.5 * (ixx + iyy - izz)
+    half = 0.5 * np.sqrt(12.0 * sxx / m)
+    edges = [s - half, *[c for c in cuts if s - half < c < s + half], s + half]
+    if len(edges) == 2:
+        return [item]
+    out = []
+    for a, b in itertools.pairwise(edges):
+        f = (b - a) / (2.0 * half)
+        bar = f * m * (b - a) ** 2 / 12.0
+        out.append(Body(f * m, (0.5 * (a + b), y, z), (f * (syy + szz), f * szz + bar,
+                                                       f * syy + bar)))
+    return out
+
+
+def torsion_stiffness(gj, a: float, b: float) -> float:
+    """1 / ∫_a^b dx / GJ(x) [N m/rad] for GJ a number or a table [[x_from, GJ], ...]."""
+    rows = gj if isinstance(gj, list) else [[0.0, gj]]
+    starts = [r[0] for r in rows] + [np.inf]
+    compliance = 0.0
+    for (x0, value), x1 in zip(rows, starts[1:], strict=True):
+        lo, hi = max(a, x0), min(b, x1)
+        if hi > lo:
+            compliance += (hi - lo) / value
+    return 1.0 / compliance
+
+
+def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.ndarray,
+                removed: list[Body], **joint_options) -> ChassisBodies:  # fmt: skip
+    """Adds the chassis bodies of ``unit``; the first on ``joint`` to ``parent`` with its
+    frame origin at the world point ``at``. ``removed``: masses counted in the unit's file
+    but carried by other bodies (a fifth-wheel plate), given as negative masses here."""
+    c = unit.chassis
+    cuts = spans(unit)
+    ends = [*cuts, c.length]
+    parts = [piece for item in frame_bodies(unit, tuple(cuts)) for piece in split_item(item, cuts)]
+    parts += [Body(-b.mass, b.at, b.inertia) for b in removed]
+    names = [f"{unit.name}.frame"] if not cuts else [
+        f"{unit.name}.frame_{k + 1}" for k in range(len(ends))]
+    starts = [0.0, *cuts]
+    for k, (name, s0, s1) in enumerate(zip(names, starts, ends, strict=True)):
+        mine = [b for b in parts if s0 <= b.at[0] < s1 or (k == len(ends) - 1 and b.at[0] >= s1)
+                or (k == 0 and b.at[0] < s0)]  # fmt: skip
+        mp = combine(mine) if mine else None
+        if mp is None or mp.mass <= 0.0 or min(mp.inertia) <= 0.0:
+            raise SpecError(
+                f"{unit.name}.chassis: the span {s0:g}–{s1:g} m carries no mass with a "
+                "positive inertia; give mass_per_length or masses there, or move split_stations"
+            )
+        cg = vb.world(unit.name, *mp.cg)
+        if k == 0:
+            vb.add_body(name, parent, joint, at, mass=mp.mass, cg=cg, inertia=mp.inertia,
+                        unit=unit.name, **joint_options)
+        else:
+            centre = 0.5 * (starts[k - 1] + ends[k - 1]), 0.5 * (s0 + s1)
+            vb.add_body(name, names[k - 1], "revolute",
+                        vb.world(unit.name, s0, 0.0, c.neutral_axis_height), mass=mp.mass,
+                        cg=cg, inertia=mp.inertia, unit=unit.name, axis=(1.0, 0.0, 0.0),
+                        stiffness=torsion_stiffness(c.GJ, *centre))  # fmt: skip
+    return ChassisBodies(unit.name, c.kind, tuple(names), tuple(ends))

@@ -1,0 +1,79 @@
+"""The compiled vehicle: tree dynamics plus the vehicle's force elements, one call each for
+the joint accelerations and for the static imbalance. ``x`` below is the vehicle's
+:class:`Work` (force-element states, inputs and outputs), kept apart from the tree's q and v.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from truckdyn.multibody.dynamics import aba_passes, element_forces, kinematics, rnea_passes
+from truckdyn.multibody.model import Data, ModelArrays
+from truckdyn.tyres.mf import N_OUT
+
+from .elements import (
+    N_STRUT_OUT,
+    N_TYRE_OUT,
+    ElementArrays,
+    lash_forces,
+    strut_forces,
+    tyre_forces,
+)
+
+
+class Work(NamedTuple):
+    """Per-run vehicle arrays: states (``level`` [N] per strut, ``tyre_state`` (nt, 2) [m]),
+    inputs (``steer`` per tyre [rad], generalised forces ``tau`` (nv), wrenches ``fext``
+    (nb, 6)) and outputs of the last force evaluation (``struts`` (ns, 3), ``tyres``
+    (nt, 15)); ``scratch`` is the tyre kernel's."""
+
+    level: np.ndarray
+    tyre_state: np.ndarray
+    steer: np.ndarray
+    tau: np.ndarray
+    fext: np.ndarray
+    struts: np.ndarray
+    tyres: np.ndarray
+    scratch: np.ndarray  # (2, N_OUT)
+
+
+def new_work(nb: int, nv: int, ns: int, nt: int) -> Work:
+    """A zeroed :class:`Work` for a vehicle of these sizes."""
+    return Work(np.zeros(ns), np.zeros((nt, 2)), np.zeros(nt), np.zeros(nv), np.zeros((nb, 6)),
+                np.zeros((ns, N_STRUT_OUT)), np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: np.ndarray,
+                   x: Work) -> None:  # fmt: skip
+    """After kinematics: the inputs and every force element into ``d.tau`` and ``d.fext``."""
+    d.tau[:] = x.tau
+    d.fext[:, :] = x.fext
+    element_forces(m, d, q, v, d.tau, d.fext)
+    lash_forces(ea, q, v, d.tau)
+    strut_forces(ea, d, x.level, d.fext, x.struts)
+    tyre_forces(ea, d, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0], x.scratch[1])
+
+
+@njit(cache=True, error_model="numpy")
+def accelerations(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: np.ndarray,
+                  x: Work, qdd: np.ndarray) -> None:  # fmt: skip
+    """Joint accelerations ``qdd`` of the vehicle."""
+    kinematics(m, d, q, v)
+    vehicle_forces(m, ea, d, q, v, x)
+    aba_passes(m, d, d.tau, d.fext, qdd)
+
+
+@njit(cache=True, error_model="numpy")
+def static_residual(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, x: Work,
+                    out: np.ndarray) -> None:  # fmt: skip
+    """Generalised-force imbalance at rest [N, N m] (zero at an equilibrium)."""
+    d.qdd[:] = 0.0
+    kinematics(m, d, q, d.qdd)
+    vehicle_forces(m, ea, d, q, d.qdd, x)
+    rnea_passes(m, d, d.qdd, d.fext, out)
+    for a in range(out.shape[0]):
+        out[a] -= d.tau[a]

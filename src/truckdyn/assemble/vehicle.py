@@ -1,0 +1,213 @@
+"""A vehicle file assembled into one compiled model: the tree, its force elements, and the
+names that say what is what; its static equilibrium and natural frequencies.
+
+    vm = build_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    eq = vm.equilibrium()                    # preloaded start: q, element states, tyre loads
+    info = vehicle_info(vm)                  # dof, masses, static axle loads, modes
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from truckdyn.multibody import Model, modes, static_equilibrium
+from truckdyn.multibody.model import Data
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.statics import G, StaticLoads, static_axle_loads
+from truckdyn.spec.vehicle import Combination, load_vehicle
+from truckdyn.tyres import load_tyre, radii
+
+from . import kernel
+from .builder import VehicleBuilder
+from .chassis import ChassisBodies, add_chassis
+from .couplings import add_towed, removed_masses
+from .elements import TY_FZ, ElementArrays
+from .modules import add_axle, add_cabin, add_driveline, unsprung_check
+
+
+@dataclass(frozen=True)
+class AxleTyres:
+    """Which tyres (indices into the model's tyres) stand under an axle's left and right."""
+
+    unit: str
+    axle: str
+    left: tuple[int, ...]
+    right: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class UnitInfo:
+    """A unit's name, whole mass [kg] (axles and modules included), chassis kind and bodies."""
+
+    name: str
+    mass: float
+    chassis: ChassisBodies
+
+
+@dataclass(frozen=True, eq=False)
+class VehicleModel:
+    """The compiled vehicle: ``model`` (the tree), ``elements`` (force-element arrays),
+    element and tyre names, the units and axles, and the hand-calculated static loads."""
+
+    combination: Combination
+    model: Model
+    elements: ElementArrays
+    strut_names: tuple[str, ...]
+    tyre_names: tuple[str, ...]
+    units: tuple[UnitInfo, ...]
+    axles: tuple[AxleTyres, ...]
+    static_loads: StaticLoads
+
+    @property
+    def dof(self) -> int:
+        """Degrees of freedom."""
+        return self.model.nv
+
+    @property
+    def total_mass(self) -> float:
+        """kg."""
+        return float(self.model.arrays.mass.sum())
+
+    def new_work(self) -> kernel.Work:
+        """Fresh force-element states and inputs (levelling offsets, tyre deflections 0)."""
+        return kernel.new_work(self.model.nb, self.model.nv, len(self.strut_names),
+                               len(self.tyre_names))
+
+    def system(self, work: kernel.Work | None = None) -> VehicleDynamics:
+        """The vehicle as a :class:`truckdyn.multibody.Dynamics` (for equilibrium, modes)."""
+        return VehicleDynamics(self, self.new_work() if work is None else work)
+
+    def start_pose(self) -> np.ndarray:
+        """The design pose with every axle where its tyres carry their static loads: an
+        axle whose file height ``z`` is not its tyres' loaded radius there starts moved by
+        the difference (the equilibrium then lifts the chassis to meet it)."""
+        q = self.model.rest_q()
+        by_axle = {(a.unit, a.axle): a for a in self.static_loads.axles}
+        units = {u.name: u for u in self.combination.units}
+        for a in self.axles:
+            spec = next(x for x in units[a.unit].axles if x.name == a.axle)
+            per_tyre = by_axle[(a.unit, a.axle)].fz_left / len(a.left)
+            rl = float(radii(load_tyre(spec.tyre.path), per_tyre)["rl"][0])
+            q[self.model.q_slice(f"{a.unit}.{a.axle}").start] = rl - spec.z
+        return q
+
+    def equilibrium(self, tol: float = 1e-9) -> Equilibrium:
+        """The static equilibrium from :meth:`start_pose`, with the tyre loads there."""
+        system = self.system()
+        eq = static_equilibrium(self.model, self.start_pose(), tol=tol, system=system)
+        system.accelerations(eq.q, np.zeros(self.dof), np.empty(self.dof))
+        return Equilibrium(eq.q, system.work, eq.max_acceleration, eq.iterations)
+
+
+@dataclass(frozen=True, eq=False)
+class Equilibrium:
+    """Static equilibrium: coordinates ``q``, force-element ``work`` evaluated there (tyre
+    loads in ``work.tyres[:, TY_FZ]``), the largest joint acceleration left and iterations."""
+
+    q: np.ndarray
+    work: kernel.Work
+    max_acceleration: float
+    iterations: int
+
+    def tyre_loads(self) -> np.ndarray:
+        """Vertical tyre forces [N], in the model's tyre order."""
+        return self.work.tyres[:, TY_FZ].copy()
+
+
+class VehicleDynamics:
+    """The compiled vehicle as accelerations and static imbalance of the tree's q, v."""
+
+    def __init__(self, vm: VehicleModel, work: kernel.Work) -> None:
+        self.model = vm.model
+        self.vehicle = vm
+        self.work = work
+        self._m, self._ea = vm.model.arrays, vm.elements
+        self._d: Data = vm.model.new_data()
+
+    def accelerations(self, q: np.ndarray, v: np.ndarray, out: np.ndarray) -> None:
+        kernel.accelerations(self._m, self._ea, self._d, q, v, self.work, out)
+
+    def residual(self, q: np.ndarray, out: np.ndarray) -> None:
+        kernel.static_residual(self._m, self._ea, self._d, q, self.work, out)
+
+
+def build_vehicle(source: str | Path | Combination) -> VehicleModel:
+    """Assembles a vehicle file (or a loaded :class:`Combination`) into a :class:`VehicleModel`.
+    Raises :class:`SpecError` naming the file and the key when it cannot be built."""
+    c = source if isinstance(source, Combination) else load_vehicle(source)
+    loads = static_axle_loads(c)
+    by_axle = {(a.unit, a.axle): a for a in loads.axles}
+    units = {u.name: u for u in c.units}
+    removed: dict[str, list] = {u.name: [] for u in c.units}
+    for cp in c.couplings:
+        for name, bodies in removed_masses(cp, units[cp.towing], units[cp.towed]).items():
+            removed[name].extend(bodies)
+    towed_by = {cp.towed: cp for cp in c.couplings}
+    vb = VehicleBuilder()
+    chassis: dict[str, ChassisBodies] = {}
+    axles = []
+    for u in c.units:
+        start = len(vb.bodies)
+        if u.name in towed_by:
+            cp = towed_by[u.name]
+            chassis[u.name] = add_towed(vb, cp, chassis[cp.towing], u, removed[u.name])
+        else:
+            vb.unit_x[u.name] = 0.0
+            at = vb.world(u.name, 0.0, 0.0, u.chassis.neutral_axis_height)
+            chassis[u.name] = add_chassis(vb, u, "world", "free", at, removed[u.name])
+        ch = chassis[u.name]
+        if u.cabin is not None:
+            add_cabin(vb, u.name, u.cabin, ch.body_at(u.cabin.mount[0]))
+        if u.driveline is not None:
+            add_driveline(vb, u.name, u.driveline, ch.body_at(u.driveline.mount[0]))
+        group_of = {n: g.name for g in u.axle_groups for n in g.axles}
+        for a in u.axles:
+            load = by_axle[(u.name, a.name)]
+            unsprung_check(a, load, u.name)
+            first = len(vb.tyres)
+            add_axle(vb, u.name, a, ch.body_at(a.x), load, group_of.get(a.name))
+            sides = [t.side for t in vb.tyres[first:]]
+            axles.append(AxleTyres(u.name, a.name,
+                                   tuple(first + i for i, s in enumerate(sides) if s == "left"),
+                                   tuple(first + i for i, s in enumerate(sides) if s == "right")))
+        chassis[u.name] = ch
+        vb.body_unit.update({b: u.name for b in vb.bodies[start:]})
+    model, ea = vb.build()
+    masses = model.arrays.mass
+    unit_mass = {u.name: 0.0 for u in c.units}
+    for i, b in enumerate(vb.bodies):
+        unit_mass[vb.body_unit[b]] += masses[i]
+    weight = float(masses.sum()) * G
+    if abs(weight - loads.weight) > 1e-9 * loads.weight:
+        raise SpecError(f"{c.source}: assembled weight {weight:.6g} N differs from the file's "
+                        f"{loads.weight:.6g} N (an assembly defect)")
+    return VehicleModel(
+        combination=c, model=model, elements=ea,
+        strut_names=tuple(s.name for s in vb.struts),
+        tyre_names=tuple(t.name for t in vb.tyres),
+        units=tuple(UnitInfo(u.name, unit_mass[u.name], chassis[u.name]) for u in c.units),
+        axles=tuple(axles), static_loads=loads,
+    )  # fmt: skip
+
+
+def vehicle_info(vm: VehicleModel, eq: Equilibrium | None = None) -> dict:
+    """DOF, masses, static axle loads (tyre forces at the equilibrium, N) and natural
+    frequencies about it, lowest first (keys of ``truckdyn vehicle info --json``)."""
+    eq = vm.equilibrium() if eq is None else eq
+    fz = eq.tyre_loads()
+    res = modes(vm.model, eq.q, system=vm.system(eq.work))
+    return {
+        "dof": vm.dof,
+        "total_mass": vm.total_mass,
+        "units": [{"name": u.name, "mass": u.mass, "chassis": u.chassis.kind} for u in vm.units],
+        "static_axle_loads": [
+            {"unit": a.unit, "axle": a.axle, "fz_left": float(fz[list(a.left)].sum()),
+             "fz_right": float(fz[list(a.right)].sum())} for a in vm.axles],
+        "modes": [
+            {"frequency_hz": float(f), "damping_ratio": float(z), "label": label}
+            for f, z, label in zip(res.frequencies_hz, res.damping_ratios, res.labels,
+                                   strict=True)],
+    }  # fmt: skip
