@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from truckdyn.analysis.compare import (
     ComparisonError,
@@ -195,3 +197,26 @@ def test_figures_stacked_and_corners(tmp_path):
         plot_comparison(c, corners=[AY, ROLL])
     with pytest.raises(ComparisonError, match="was not compared"):
         plot_comparison(c, ["tractor.chassis.cg.ay"])
+
+
+GOOD = (f"time,{AY} [m/s^2],{ROLL}\n0.0,0.1,0.01\n0.005,0.2,0.02\n0.01,0.3,0.01\n"
+        f"0.015,0.2,0.0\n")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, len(GOOD) - 1),
+                          st.text(alphabet="0123456789.,-e+xnaif []\"\n\t\ufeff", max_size=3)),
+                min_size=1, max_size=4))
+def test_damaged_measurement_files_raise_only_comparison_errors(tmp_path_factory, edits):
+    text = GOOD
+    for at, insert in edits:                       # replace one character by a few others
+        text = text[:at] + insert + text[at + 1:]
+    path = tmp_path_factory.mktemp("damaged") / "m.csv"
+    path.write_text(text, encoding="utf-8")
+    try:
+        meas = read_measurement(path, UNITS)
+    except ComparisonError as err:
+        assert str(err).startswith(str(path))
+    else:
+        assert np.all(np.diff(meas.time) > 0) and set(meas.signals) <= set(UNITS)
+        assert all(np.isfinite(v).all() for v in meas.signals.values())
