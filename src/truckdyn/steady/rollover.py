@@ -2,15 +2,17 @@
 
 SRT (STANDARDS.md, PBS): the steady lateral acceleration (in g) at which the combination
 loses its stable equilibrium — the roll stiffness left once the inner wheels have lifted is
-exhausted, the load transfer ratio of the unit that rolls over at 1. Found by raising a_y
-from the static state (each step a steady-state solve, :mod:`truckdyn.steady.model`) and
-halving the step whenever no stable equilibrium exists, down to ``tol_g``. An axle's
-lift-off is the a_y at which its inner wheels (left, in the left turn) carry no load, found
-by bisection to the same tolerance.
+exhausted, the load transfer ratio of the unit that rolls over at 1. Every force law of the
+model (:mod:`truckdyn.steady.model`) is piecewise linear and its loads are linear in a_y, so
+the equilibrium path is piecewise linear: it is followed exactly from the static state, kink
+to kink (a wheel lifting, a bump stop or a coupling's lash taken up), until the tangent
+stiffness is no longer positive definite. An axle's lift-off is the kink at which its
+inner wheels (left, in the left turn) leave the ground. A small snap-through (a top-heavy
+unit taking up its coupling's lash) is followed by one Newton solve.
 
-Tilt table (SAE J2180, ISO 16333): the same with gravity tilted by θ — g sin θ along the
-vehicle's −y, g cos θ vertical — raised until equilibrium is lost; SRT ≈ tan θ (valid
-below about 0.5 g).
+Tilt table (SAE J2180, ISO 16333): gravity tilted by θ — g sin θ along the vehicle's −y,
+g cos θ vertical — raised until no stable equilibrium exists (steady-state solves, the step
+halved at each failure down to the tolerance); SRT ≈ tan θ (valid below about 0.5 g).
 """
 
 from __future__ import annotations
@@ -21,18 +23,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from truckdyn.core import beam as kernel
 from truckdyn.spec.statics import G
 from truckdyn.spec.vehicle import Combination
-from truckdyn.steady.model import SteadyModel, SteadyResult, SteadyStateError, result_of
+from truckdyn.steady.model import (
+    SteadyModel,
+    SteadyResult,
+    SteadyStateError,
+    result_of,
+)
 
 
 @dataclass
 class RampPoint:
-    """One stable equilibrium of a ramp: the ramp parameter and its result (roll at the
-    chassis ends, tyre loads)."""
+    """One stable equilibrium of a ramp: the ramp parameter and the model's DOFs."""
 
     s: float
-    result: SteadyResult
+    q: np.ndarray
 
 
 @dataclass
@@ -65,7 +72,7 @@ def ramp_to_rollover(model: SteadyModel, loads: Callable[[float], tuple[float, f
 
     s, q = 0.0, np.zeros(model.n)
     lift: list[float | None] = [None] * len(model.axles)
-    points = [RampPoint(0.0, result_of(model, q, *loads(0.0), fields=False))]
+    points = [RampPoint(0.0, q)]
     while step >= tol and s + step <= s_max:
         q_new = solve(s + step, q)
         if q_new is None:
@@ -85,8 +92,87 @@ def ramp_to_rollover(model: SteadyModel, loads: Callable[[float], tuple[float, f
                     hi = mid
             lift[k] = hi
         s, q = s + step, q_new
-        points.append(RampPoint(s, result_of(model, q, *loads(s), fields=False)))
+        points.append(RampPoint(s, q))
     return Ramp(s, lift, points)
+
+
+SNAP = 0.05
+"""m or rad: the largest change of any DOF accepted as a snap-through onto another stable
+branch; a larger jump (or none) is the loss of equilibrium."""
+
+
+def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) -> Ramp:
+    """Follow the steady turn's equilibrium exactly in s = a_y / g from the static state
+    to the loss of stability (or ``s_max``); see the module docstring."""
+    K = model.K_el + model.K_geo
+    rhs = G * model.F_lat
+    laws = [e.law for e in model.elements]
+    A = model.A
+    q, s = np.zeros(model.n), 0.0
+    delta = A @ q
+    branch = np.array([kernel.spring_branch(w.comp, d) for w, d in zip(laws, delta, strict=True)])
+    last = np.array([w.comp.size - 2 for w in laws])
+    lo = np.array([w.comp[j] for w, j in zip(laws, branch, strict=True)])
+    lift: list[float | None] = [None] * len(model.axles)
+    points = [RampPoint(0.0, q)]
+    for _ in range(max_kinks):
+        for _fix in range(len(laws) + 1):  # at a breakpoint, take the piece ahead
+            k = np.array([(w.force[j + 1] - w.force[j]) / (w.comp[j + 1] - w.comp[j])
+                          for w, j in zip(laws, branch, strict=True)])
+            J = K + A.T @ (k[:, None] * A)
+            stable = _cholesky_ok(J)
+            if not stable:
+                break
+            rate = A @ np.linalg.solve(J, rhs)
+            edge = [(w.comp[j], w.comp[j + 1]) for w, j in zip(laws, branch, strict=True)]
+            lo = np.array([e[0] for e in edge])
+            hi = np.array([e[1] for e in edge])
+            tol = 1e-12 * (1.0 + np.abs(delta))
+            down = (rate < 0) & (delta <= lo + tol) & (branch > 0)
+            up = (rate > 0) & (delta >= hi - tol) & (branch < last)
+            if not (down.any() or up.any()):
+                break
+            branch = branch - down + up
+        if not stable:
+            try:
+                q_new = model.solve((s + 1e-4) * G, G, q)
+            except SteadyStateError:
+                break
+            if np.max(np.abs(q_new - q)) > SNAP:
+                break
+            q, s = q_new, s + 1e-4
+            delta = A @ q
+            branch = np.array([kernel.spring_branch(w.comp, d)
+                               for w, d in zip(laws, delta, strict=True)])
+        else:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                room = np.where(rate > 0, (hi - delta) / rate,
+                                np.where(rate < 0, (lo - delta) / rate, np.inf))
+            room[((rate > 0) & (branch == last)) | ((rate < 0) & (branch == 0))] = np.inf
+            room = np.maximum(room, 0.0)
+            ds = min(float(room.min()), s_max - s)
+            v = np.linalg.solve(J, rhs)
+            q, s = q + ds * v, s + ds
+            delta = A @ q
+            hit = room <= ds * (1.0 + 1e-9) + 1e-15
+            branch = branch + np.where(hit, np.sign(rate).astype(int), 0)
+            branch = np.clip(branch, 0, last)
+        points.append(RampPoint(s, q))
+        for i, ref in enumerate(model.axles):
+            inner = [t for t, y in zip(ref.tyres, ref.tyre_y, strict=True) if y > 0]
+            if lift[i] is None and all(branch[t] == 0 for t in inner):
+                lift[i] = s
+        if s >= s_max:
+            break
+    return Ramp(s, lift, points)
+
+
+def _cholesky_ok(J: np.ndarray) -> bool:
+    try:
+        np.linalg.cholesky(J)
+    except np.linalg.LinAlgError:
+        return False
+    return True
 
 
 @dataclass
@@ -99,6 +185,12 @@ class RolloverResult:
     tilt_table_deg: float | None
     ramp: Ramp
     model: SteadyModel
+
+    def results(self, n: int = 40) -> list[SteadyResult]:
+        """Steady results along the turn's ramp (every kink, thinned to about ``n``)."""
+        pts = self.ramp.points
+        keep = [*pts[::max(1, len(pts) // n)], pts[-1]]
+        return [result_of(self.model, p.q, p.s * G) for p in keep]
 
     def to_dict(self) -> dict:
         """The JSON form of ``truckdyn srt``."""
@@ -117,7 +209,7 @@ def rollover_threshold(c: Combination, *, tilt_table: bool = True, step_g: float
     if not (step_g > 0.0 and tol_g > 0.0):
         raise ValueError("step_g and tol_g must be positive")
     model = model or SteadyModel(c)
-    turn = ramp_to_rollover(model, lambda s: (s * G, G), step_g, tol_g, s_max=2.0)
+    turn = trace_turn(model)
     names = [(c.units[ref.unit].name, ref.axle.name) for ref in model.axles]
     tilt = None
     if tilt_table:
