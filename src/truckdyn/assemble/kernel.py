@@ -5,20 +5,29 @@ the joint accelerations and for the static imbalance. ``x`` below is the vehicle
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from truckdyn.multibody.dynamics import aba_passes, element_forces, kinematics, rnea_passes
+from truckdyn.multibody.joints import integrate_q
 from truckdyn.multibody.model import Data, ModelArrays
+from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
 from .elements import (
     N_STRUT_OUT,
     N_TYRE_OUT,
+    TY_FZ,
+    TY_GAMMA,
+    TY_VSX,
+    TY_VSY,
+    TY_VX,
     ElementArrays,
     lash_forces,
+    levelling_step,
     strut_forces,
     tyre_forces,
 )
@@ -77,3 +86,41 @@ def static_residual(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, x
     rnea_passes(m, d, d.qdd, d.fext, out)
     for a in range(out.shape[0]):
         out[a] -= d.tau[a]
+
+
+@njit(cache=True, error_model="numpy")
+def relax_tyres(ea: ElementArrays, x: Work, dt: float) -> None:
+    """Advances every tyre's contact deflection by ``dt`` [s] from the last evaluation."""
+    for t in range(ea.ty_body.shape[0]):
+        o = x.tyres[t]
+        relax(ea.ty_params[t], ea.ty_kind[t], ea.ty_version[t], x.tyre_state[t], o[TY_FZ],
+              o[TY_VX], o[TY_VSX], o[TY_VSY], o[TY_GAMMA], math.nan, dt)
+
+
+@njit(cache=True, error_model="numpy")
+def run_loop(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: np.ndarray, x: Work,
+             dt: float, n_steps: int, every: int, q_out: np.ndarray, v_out: np.ndarray,
+             strut_out: np.ndarray, qdd: np.ndarray) -> int:  # fmt: skip
+    """Semi-implicit Euler over ``n_steps`` steps of ``dt`` [s] from (q, v) in place (tyre
+    deflections and levelling advanced each step), keeping every ``every``-th state and the
+    struts' outputs in row step // every. Returns -1, or the step where the state stopped
+    being finite."""
+    q_out[0] = q
+    v_out[0] = v
+    accelerations(m, ea, d, q, v, x, qdd)
+    strut_out[0] = x.struts
+    for step in range(1, n_steps + 1):
+        accelerations(m, ea, d, q, v, x, qdd)
+        for a in range(v.shape[0]):
+            v[a] += dt * qdd[a]
+        integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)
+        relax_tyres(ea, x, dt)
+        levelling_step(ea, x.struts, x.level, dt)
+        for a in range(v.shape[0]):
+            if not np.isfinite(v[a]):
+                return step
+        if step % every == 0:
+            q_out[step // every] = q
+            v_out[step // every] = v
+            strut_out[step // every] = x.struts
+    return -1

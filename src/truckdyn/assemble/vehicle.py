@@ -103,6 +103,39 @@ class VehicleModel:
 
 
 @dataclass(frozen=True, eq=False)
+class Run:
+    """A fixed-step run: times ``t`` [s], states ``q``, ``v`` and the struts' outputs
+    ``struts`` (n, ns, 4) (:mod:`.elements`); ``failed_at`` the time the state stopped being
+    finite (None: it ran to the end; the arrays hold what was computed)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    struts: np.ndarray
+    failed_at: float | None
+
+
+def run(vm: VehicleModel, eq: Equilibrium, t_end: float, dt: float = 1e-3, every: int = 10,
+        fext: np.ndarray | None = None) -> Run:  # fmt: skip
+    """Runs the vehicle from the equilibrium ``eq`` (its states copied) with constant
+    external wrenches ``fext`` (nb, 6) [N, N m at each body's origin, world axes]: one
+    compiled semi-implicit Euler loop (:func:`.kernel.run_loop`)."""
+    n = int(round(t_end / dt))
+    rows = n // every + 1
+    x = kernel.Work(*(a.copy() for a in eq.work))
+    if fext is not None:
+        x.fext[:, :] = vm.model.check_fext(fext)
+    q, v = eq.q.copy(), np.zeros(vm.dof)
+    q_out, v_out = np.zeros((rows, vm.model.nq)), np.zeros((rows, vm.dof))
+    s_out = np.zeros((rows, *x.struts.shape))
+    failed = kernel.run_loop(vm.model.arrays, vm.elements, vm.model.new_data(), q, v, x, dt, n,
+                             every, q_out, v_out, s_out, np.empty(vm.dof))
+    keep = rows if failed < 0 else failed // every + 1
+    return Run(np.arange(keep) * every * dt, q_out[:keep], v_out[:keep], s_out[:keep],
+               None if failed < 0 else failed * dt)
+
+
+@dataclass(frozen=True, eq=False)
 class Equilibrium:
     """Static equilibrium: coordinates ``q``, force-element ``work`` evaluated there (tyre
     loads in ``work.tyres[:, TY_FZ]``), the largest joint acceleration left and iterations."""
@@ -150,7 +183,6 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
     chassis: dict[str, ChassisBodies] = {}
     axles = []
     for u in c.units:
-        start = len(vb.bodies)
         if u.name in towed_by:
             cp = towed_by[u.name]
             chassis[u.name] = add_towed(vb, cp, chassis[cp.towing], u, removed[u.name])
@@ -173,8 +205,6 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
             axles.append(AxleTyres(u.name, a.name,
                                    tuple(first + i for i, s in enumerate(sides) if s == "left"),
                                    tuple(first + i for i, s in enumerate(sides) if s == "right")))
-        chassis[u.name] = ch
-        vb.body_unit.update({b: u.name for b in vb.bodies[start:]})
     model, ea = vb.build()
     masses = model.arrays.mass
     unit_mass = {u.name: 0.0 for u in c.units}
@@ -193,9 +223,16 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
     )  # fmt: skip
 
 
+MIN_MODE_HZ = 0.01
+"""Hz: slower 'modes' are rigid-body motions the linearisation resolves as tiny numbers."""
+
+
 def vehicle_info(vm: VehicleModel, eq: Equilibrium | None = None) -> dict:
-    """DOF, masses, static axle loads (tyre forces at the equilibrium, N) and natural
-    frequencies about it, lowest first (keys of ``truckdyn vehicle info --json``)."""
+    """DOF, masses, static axle loads (tyre forces at the equilibrium, N) and the natural
+    frequencies about it above :data:`MIN_MODE_HZ`, lowest first (the keys of ``truckdyn
+    vehicle info --json``). At rest the tyres pass no horizontal stiffness, so the
+    vehicle's motions in the road plane are free (no modes); the rest are ride, roll,
+    pitch, cabin, engine, axle and chassis-torsion modes."""
     eq = vm.equilibrium() if eq is None else eq
     fz = eq.tyre_loads()
     res = modes(vm.model, eq.q, system=vm.system(eq.work))
@@ -209,5 +246,5 @@ def vehicle_info(vm: VehicleModel, eq: Equilibrium | None = None) -> dict:
         "modes": [
             {"frequency_hz": float(f), "damping_ratio": float(z), "label": label}
             for f, z, label in zip(res.frequencies_hz, res.damping_ratios, res.labels,
-                                   strict=True)],
+                                   strict=True) if f > MIN_MODE_HZ],
     }  # fmt: skip

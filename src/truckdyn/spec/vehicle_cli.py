@@ -69,17 +69,70 @@ def check(
     """Validate a vehicle file and print its units, masses and static axle loads."""
     from truckdyn.spec.files import SpecError
     from truckdyn.spec.statics import static_axle_loads
-    from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
+    from truckdyn.spec.vehicle import load_vehicle
 
-    path = Path(file)
-    if not path.exists() and shipped_vehicle(file).is_file():
-        path = shipped_vehicle(file)
     try:
-        combination = load_vehicle(path)
+        combination = load_vehicle(_vehicle_path(file))
         loads = static_axle_loads(combination)
     except SpecError as err:
         _fail(str(err))
     typer.echo(describe(combination, loads))
+
+
+def _vehicle_path(file: str) -> Path:
+    """A path, or the path of the shipped vehicle of that name."""
+    from truckdyn.spec.vehicle import shipped_vehicle
+
+    path = Path(file)
+    if not path.exists() and shipped_vehicle(file).is_file():
+        path = shipped_vehicle(file)
+    return path
+
+
+def info_text(info: dict) -> str:
+    """What ``vehicle info`` prints of :func:`truckdyn.assemble.vehicle_info`'s result."""
+    from truckdyn.spec.statics import G
+
+    lines = [f"degrees of freedom: {info['dof']}", f"total mass: {info['total_mass']:.1f} kg",
+             "units:"]
+    lines += [f"  {u['name']:<14} {u['mass']:9.1f} kg  chassis {u['chassis']}"
+              for u in info["units"]]
+    lines.append("static axle loads at the equilibrium (kN left / right, kg):")
+    lines += [f"  {a['unit']:<14} {a['axle']:<8} {a['fz_left'] / 1e3:8.2f} "
+              f"{a['fz_right'] / 1e3:8.2f}  {(a['fz_left'] + a['fz_right']) / G:9.1f}"
+              for a in info["static_axle_loads"]]
+    lines.append("natural frequencies at rest (Hz, damping ratio, dominant bodies):")
+    lines += [f"  {m['frequency_hz']:8.3f}  {m['damping_ratio']:6.3f}  {m['label']}"
+              for m in info["modes"]]
+    return "\n".join(lines)
+
+
+@vehicle_app.command("info")
+def info(
+    file: Annotated[
+        str, typer.Argument(help="vehicle file (YAML), or the name of a shipped vehicle")
+    ],
+    json_out: Annotated[
+        Path | None, typer.Option("--json", help="write the figures as JSON to this file")
+    ] = None,
+) -> None:
+    """Assemble a vehicle, find its static equilibrium and print DOF, masses, static axle
+    loads and natural frequencies (modes with a frequency above 0.01 Hz, lowest first)."""
+    from truckdyn.assemble import build_vehicle, vehicle_info
+    from truckdyn.io.results import write_json
+    from truckdyn.spec.files import SpecError
+
+    try:
+        figures = vehicle_info(build_vehicle(_vehicle_path(file)))
+    except SpecError as err:
+        _fail(str(err))
+    except RuntimeError as err:
+        typer.echo(f"error: {err}", err=True)
+        raise typer.Exit(1) from None
+    typer.echo(info_text(figures))
+    if json_out is not None:
+        write_json(json_out, figures)
+        typer.echo(f"wrote {json_out}")
 
 
 def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
