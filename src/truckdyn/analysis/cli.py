@@ -10,7 +10,6 @@ from typing import Annotated
 
 import typer
 
-from truckdyn.analysis.compare import ComparisonError, compare_files, plot_comparison
 from truckdyn.analysis.filters import DEFAULT_CUTOFF_HZ
 from truckdyn.io.result import Result, ResultError
 from truckdyn.io.results import write_json
@@ -86,6 +85,8 @@ def compare(
     ] = None,
 ) -> None:
     """Compare simulated with measured signals, both filtered alike: errors per channel."""
+    from truckdyn.analysis.compare import ComparisonError, compare_files, plot_comparison
+
     corner_names = _names(corners, "--corners")
     if corner_names is not None and len(corner_names) != 4:
         _fail(f"--corners: expected four channels FL,FR,RL,RR, got {len(corner_names)}")

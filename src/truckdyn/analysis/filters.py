@@ -17,7 +17,6 @@ cutoff) and is −6.02 dB (×0.5) at the cutoff itself, not −3.01 dB.
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal
 
 DEFAULT_CUTOFF_HZ = 45.0
 
@@ -57,6 +56,8 @@ def butterworth_lowpass(cutoff_hz: float, fs: float, order: int = 2) -> np.ndarr
                           f"frequency {0.5 * fs:g} Hz (sampling at {fs:g} Hz)")
     if order < 1:
         raise FilterError(f"filter order must be 1 or more, got {order}")
+    from scipy import signal  # here, not at import: scipy.signal takes a second to load
+
     return signal.butter(order, cutoff_hz, btype="low", output="sos", fs=fs)
 
 
@@ -82,6 +83,8 @@ def zero_phase_lowpass(time: np.ndarray, x: np.ndarray, cutoff_hz: float = DEFAU
     padlen = 3 * (2 * len(sos) + 1)
     if n <= padlen:
         raise FilterError(f"signal too short to filter: {n} samples, need more than {padlen}")
+    from scipy import signal
+
     return signal.sosfiltfilt(sos, x, axis=-1, padlen=padlen)
 
 
