@@ -14,6 +14,7 @@ from typing import Annotated
 import numpy as np
 import typer
 
+from truckdyn.analysis.cli import channels, compare
 from truckdyn.io.results import write_atomic, write_json
 from truckdyn.spec.vehicle_cli import schema, vehicle_app
 from truckdyn.tyres.cli import tyre_app
@@ -39,6 +40,8 @@ app.add_typer(chassis_app, name="chassis")
 app.add_typer(vehicle_app, name="vehicle")
 app.add_typer(tyre_app, name="tyre")
 app.command("schema")(schema)
+app.command("channels")(channels)
+app.command("compare")(compare)
 
 
 def _fail(message: str, code: int) -> None:
