@@ -1,0 +1,203 @@
+"""Driver specs (the ``driver:`` key of a manoeuvre file): steering, pedals, gear and clutch.
+
+Time tables are ``[[t, value], ...]`` with t in s from the start of the run, linear between
+rows (the gear stepwise), the end rows' values held outside. World frame ISO 8855: a positive
+steering-wheel angle turns left; paths are (x, y) in m, y to the left.
+
+* ``steering``: ``table`` (``angle_deg``: steering-wheel angle in degrees over time) or
+  ``path_follower`` (closed loop on a ``path``, see :mod:`truckdyn.driver.kernel`).
+* ``steering_cutoff_hz``: the first-order low-pass on the steering-wheel angle (MODEL.md §1).
+* ``pedals``: ``tables`` (throttle and brake 0..1 over time) or ``speed_controller`` (PI on
+  the forward speed, a target-speed table in m/s).
+* ``gear``: ``auto`` (the drive-line chooses; the driver writes -1) or a table of gears
+  (0 = neutral, 1 = first …). ``clutch``: 0..1 over time, 1 = engaged.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, Field, model_validator
+
+from truckdyn.road.spec import NonNegative, Number, Positive, StepTable, Table
+from truckdyn.spec.vehicle import Spec, kinds
+
+G = 9.80665  # m/s², standard gravity (for accelerations given in g by the standards)
+Direction = Literal["left", "right"]
+Alignment = Literal["centre_lines", "right_edges", "left_edges"]
+
+
+def _fractions(rows: list[list[float]]) -> list[list[float]]:
+    for i, (_, v) in enumerate(rows):
+        if not 0.0 <= v <= 1.0:
+            raise ValueError(f"values must be within 0..1; row {i} has {v:g}")
+    return rows
+
+
+def _gears(rows: list[list[float]]) -> list[list[float]]:
+    for i, (_, v) in enumerate(rows):
+        if v < 0 or v != int(v):
+            raise ValueError(f"gears are whole numbers from 0 (neutral); row {i} has {v:g}")
+    return rows
+
+
+def _speeds(rows: list[list[float]]) -> list[list[float]]:
+    for i, (_, v) in enumerate(rows):
+        if v < 0:
+            raise ValueError(f"speeds must not be negative; row {i} has {v:g}")
+    return rows
+
+
+FractionTable = Annotated[Table, AfterValidator(_fractions)]
+GearTable = Annotated[StepTable, AfterValidator(_gears)]
+SpeedTable = Annotated[Table, AfterValidator(_speeds)]
+
+
+# ----------------------------------------------------------------------------- paths
+
+
+class Polyline(Spec):
+    """A path through ``points`` [[x, y], ...] (m), straight between them."""
+
+    kind: Literal["polyline"]
+    points: Annotated[list[Annotated[list[Number], Field(min_length=2, max_length=2)]],
+                      Field(min_length=2)]
+
+    @model_validator(mode="after")
+    def _distinct(self) -> Polyline:
+        for i in range(1, len(self.points)):
+            if self.points[i] == self.points[i - 1]:
+                raise ValueError(f"points: point {i} repeats point {i - 1}")
+        return self
+
+
+class _LaneChange(Spec):
+    x_start: Number = Field(50.0, description="m, where the entry lane begins")
+    direction: Direction = "left"
+    vehicle_width: Positive = Field(2.55, description="m, b in the lane widths")
+
+
+class ISO3888_1(_LaneChange):  # noqa: N801
+    """ISO 3888-1 double lane change: lanes A 15 m (1.1 b + 0.25 wide), gap 30 m, B 25 m
+    (1.2 b + 0.25) offset by ``offset`` towards ``direction``, gap 25 m, C 15 m (1.3 b + 0.25).
+    ``offset_between``: what the offset is measured between (public implementations differ),
+    the lanes' centre lines or their right (left) edges, for a lane change to the left.
+    ``exit_aligned_on``: how C lines up with A (assumed right edges; not checked against the
+    standard's text)."""
+
+    kind: Literal["iso3888_1"]
+    offset: Positive = Field(3.5, description="m")
+    offset_between: Alignment
+    exit_aligned_on: Alignment = "right_edges"
+
+
+class ISO3888_2(_LaneChange):  # noqa: N801
+    """ISO 3888-2 obstacle avoidance: A 12 m (1.1 b + 0.25 wide), gap 13.5 m, B 11 m (b + 1
+    wide, its right edge 1 m left of A's left edge), gap 12.5 m, C 12 m (``exit_width``)
+    lined up with A on ``exit_aligned_on`` (assumed right edges; not checked against the
+    standard's text). Sides for a lane change to the left."""
+
+    kind: Literal["iso3888_2"]
+    exit_width: Positive = Field(3.0, description="m")
+    exit_aligned_on: Alignment = "right_edges"
+
+
+class SAEJ2179(Spec):
+    """SAE J2179 single lane change: the lateral acceleration of a point moving at ``speed``
+    is one period of a sine (``frequency``, ``amplitude``), giving a lateral offset of
+    amplitude / (2π frequency²) over speed / frequency metres from ``x_start``."""
+
+    kind: Literal["sae_j2179"]
+    x_start: Number = Field(50.0, description="m")
+    speed: Positive = Field(88.0 / 3.6, description="m/s")
+    frequency: Positive = Field(0.4, description="Hz")
+    amplitude: Positive = Field(0.15 * G, description="m/s²")
+    direction: Direction = "left"
+
+
+class Circle(Spec):
+    """A straight ``entry_length`` along x from the origin, then ``laps`` turns of a circle of
+    ``radius`` (m) towards ``direction``."""
+
+    kind: Literal["circle"]
+    radius: Positive
+    direction: Direction = "left"
+    entry_length: NonNegative = 30.0
+    laps: Positive = 3.0
+
+
+class PBSTurn90(Spec):
+    """PBS low-speed 90° turn: a straight ``entry_length``, a 90° arc on which the outer wheel
+    of the steer axle runs at ``outer_wheel_radius``, a straight ``exit_length`` (m). The path
+    is the steer-axle centre's in kinematic steady turning, so it needs the wheelbase and the
+    steer axle's track (given to ``build_driver``). Defaults: 12.5 m (PBS), 60 ft and 105 ft
+    straights (US studies)."""
+
+    kind: Literal["pbs_turn_90"]
+    outer_wheel_radius: Positive = 12.5
+    entry_length: Positive = 18.288
+    exit_length: Positive = 32.004
+    direction: Direction = "left"
+
+
+PATHS, Path = kinds(Polyline, ISO3888_1, ISO3888_2, SAEJ2179, Circle, PBSTurn90)
+
+
+# -------------------------------------------------------------------------- steering
+
+
+class SteeringTable(Spec):
+    """Open loop: steering-wheel angle [deg] over time [s]."""
+
+    kind: Literal["table"]
+    angle_deg: Table
+
+
+class PathFollower(Spec):
+    """Closed loop on ``path`` (shifted ``lateral_offset`` m to its left), looking ahead
+    max(``preview_min``, ``preview_time`` × speed) along it; ``gain`` 1 is the geometric law."""
+
+    kind: Literal["path_follower"]
+    path: Path
+    lateral_offset: Number = 0.0
+    preview_time: Positive = Field(1.0, description="s")
+    preview_min: Positive = Field(5.0, description="m")
+    gain: Positive = 1.0
+
+
+STEERING, Steering = kinds(SteeringTable, PathFollower)
+
+
+# ---------------------------------------------------------------------------- pedals
+
+
+class PedalTables(Spec):
+    """Open loop: throttle and brake pedal (0..1) over time."""
+
+    kind: Literal["tables"]
+    throttle: FractionTable = Field(default_factory=lambda: [[0.0, 0.0]])
+    brake: FractionTable = Field(default_factory=lambda: [[0.0, 0.0]])
+
+
+class SpeedController(Spec):
+    """PI on the forward speed: u = kp e + ki ∫e dt with e = target − speed [m/s]; throttle
+    = u, brake = −u (each clipped to 0..1); the integral is held while u is saturated in the
+    direction of e (anti-windup)."""
+
+    kind: Literal["speed_controller"]
+    speed: SpeedTable = Field(description="[[t s, target m/s], ...]")
+    kp: Positive = Field(1.0, description="1/(m/s)")
+    ki: NonNegative = Field(0.2, description="1/m")
+
+
+PEDALS, Pedals = kinds(PedalTables, SpeedController)
+
+
+class Driver(Spec):
+    """The driver of a manoeuvre (see the module docstring)."""
+
+    steering: Steering = SteeringTable(kind="table", angle_deg=[[0.0, 0.0]])
+    steering_cutoff_hz: Positive = 20.0
+    pedals: Pedals = PedalTables(kind="tables")
+    gear: Literal["auto"] | GearTable = "auto"
+    clutch: FractionTable = Field(default_factory=lambda: [[0.0, 1.0]])
