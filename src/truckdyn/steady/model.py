@@ -599,12 +599,13 @@ class SteadyModel:
     def solve(self, ay: float, gv: float = G, q0: np.ndarray | None = None,
               max_iter: int = 300) -> np.ndarray:
         """The stable equilibrium at lateral acceleration ``ay`` (m/s²) and vertical gravity
-        ``gv`` (m/s²), by Newton's method from ``q0``; :class:`SteadyStateError` if there
-        is none (rollover) or the iteration does not settle."""
+        ``gv`` (m/s²), by Newton's method from ``q0`` (None: the static state, which is
+        returned as it is at a_y = 0); :class:`SteadyStateError` if there is none
+        (rollover) or the iteration does not settle."""
         K = self.K_el + (gv / G) * self.K_geo
         F = (gv / G) * self.F_grav + ay * self.F_lat
         tol = 1e-9 * self.weight
-        if ay == 0.0 and gv == G and np.max(np.abs(F - self.A.T @ self.forces(
+        if q0 is None and ay == 0.0 and gv == G and np.max(np.abs(F - self.A.T @ self.forces(
                 np.zeros(self.n))[0])) <= tol:
             # the design state itself (a top-heavy unit in coupling lash may hold it only
             # as an unstable equilibrium, leaning either way at the slightest a_y)
@@ -843,7 +844,7 @@ RAMP_STEP = 0.05 * G
 def ramp(model: SteadyModel, ay: float, gv: float = G) -> np.ndarray:
     """The equilibrium at ``ay``, reached from the static state in steps of
     :data:`RAMP_STEP` (each Newton solve starts from the last equilibrium)."""
-    q = np.zeros(model.n)
+    q = None
     n = max(1, math.ceil(abs(ay) / RAMP_STEP))
     for a in np.linspace(0.0, ay, n + 1)[1:]:
         q = model.solve(float(a), gv, q)

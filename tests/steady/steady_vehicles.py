@@ -1,0 +1,56 @@
+"""Test vehicle: a two-axle rigid truck built for closed forms: one sprung box, tiny
+unsprung masses, equal axles either side of the CG, a tyre file whose vertical stiffness the
+test chooses."""
+
+import re
+from pathlib import Path
+
+import yaml
+
+from truckdyn.spec.vehicle import shipped_tyres
+
+TRACK = 2.0
+CG_HEIGHT = 1.6
+ROLL_CENTRE = 0.6
+SPRUNG_MASS = 10000.0
+
+
+def stiff_tyre(folder: Path, stiffness: float) -> str:
+    """The CityBus tyre (PAC2002, linear vertical law) with another vertical stiffness."""
+    text = (shipped_tyres() / "CityBus_Pac02Tire.tir").read_text(encoding="utf-8")
+    text, n = re.subn(r"(?m)^(VERTICAL_STIFFNESS\s*=\s*)\S+", rf"\g<1>{stiffness:.6e}", text)
+    assert n == 1
+    name = f"stiff_{stiffness:.0e}.tir".replace("+", "")
+    (folder / name).write_text(text, encoding="utf-8")
+    return name
+
+
+def truck_file(folder: Path, *, spring: float, anti_roll: float, tyre_stiffness: float,
+               chassis: str = "rigid", unsprung: float = 1.0, gj: float = 1.0e6) -> Path:
+    """Write the test truck; returns the vehicle file."""
+    tyre = stiff_tyre(folder, tyre_stiffness)
+    suspension = {
+        "spring": {"kind": "linear", "rate": spring}, "spring_spacing": 1.0,
+        "damper": {"kind": "linear", "rate": 1.0e4}, "damper_spacing": 1.0,
+        "bump_stops": {"bump": 1.0, "rebound": 1.0, "rate": 1.0e6},
+        "anti_roll_stiffness": anti_roll, "roll_centre_height": ROLL_CENTRE,
+    }
+    axle = {"kind": "trailer", "z": 0.5, "track": TRACK, "tyre": {"file": tyre},
+            "unsprung_mass": unsprung, "roll_inertia": 1.0, "wheel_spin_inertia": 1.0,
+            "suspension": suspension}
+    ch = {"kind": chassis, "length": 8.0, "neutral_axis_height": 0.9}
+    if chassis != "rigid":
+        ch |= {"EI_vertical": 100 * gj, "EI_lateral": 100 * gj, "GJ": gj,
+               "lumped": {"split_stations": [4.0]}}
+    data = {
+        "schema_version": 1, "name": "test_truck",
+        "units": [{
+            "name": "truck", "kind": "rigid_truck", "chassis": ch,
+            "masses": [{"name": "body", "mass": SPRUNG_MASS, "cg": [4.0, 0.0, CG_HEIGHT],
+                        "inertia": [1.0e4, 1.0e5, 1.0e5]}],
+            "axles": [{"name": "front", "x": 2.0, **axle}, {"name": "rear", "x": 6.0, **axle}],
+        }],
+    }
+    path = folder / "truck.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return path

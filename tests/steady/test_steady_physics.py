@@ -1,0 +1,124 @@
+"""The steady-state model against closed forms (STANDARDS.md), conservation and symmetry."""
+
+import math
+
+import numpy as np
+import pytest
+from steady_vehicles import CG_HEIGHT, ROLL_CENTRE, SPRUNG_MASS, TRACK
+
+from truckdyn.spec.statics import G, mass_properties
+from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
+from truckdyn.steady.model import SteadyModel, lumped_splits, steady_state, with_chassis
+from truckdyn.steady.rollover import rollover_threshold
+
+SPRING = 2.0e5  # N/m per side, spacing 1.0 m
+ANTI_ROLL = 4.0e5  # N m/rad per axle
+ROLL_STIFFNESS = 2 * (SPRING * 1.0**2 / 2 + ANTI_ROLL)  # both axles, about the roll centres
+
+
+def _roll_rate(g_vertical: float = G) -> float:
+    """Sprung-mass roll per g of lateral acceleration (rad/g), roll feedback included."""
+    w = SPRUNG_MASS * g_vertical * (CG_HEIGHT - ROLL_CENTRE)
+    return SPRUNG_MASS * G * (CG_HEIGHT - ROLL_CENTRE) / (ROLL_STIFFNESS - w)
+
+
+@pytest.mark.parametrize("chassis", ["rigid", "lumped", "beam"])
+def test_rigid_vehicle_rolls_over_at_track_over_twice_the_cg_height(truck, chassis):
+    c = truck(spring=1e10, anti_roll=1e12, tyre_stiffness=1e11, chassis=chassis, gj=1e12)
+    h = mass_properties(c.units[0]).cg[2]
+    r = rollover_threshold(c)
+    assert r.srt_g == pytest.approx(TRACK / (2 * h), rel=5e-3)
+    # tilt table = steady turn to first order: for a rigid vehicle tan θ is the SRT
+    assert math.tan(math.radians(r.tilt_table_deg)) == pytest.approx(r.srt_g, rel=5e-3)
+    if chassis == "rigid":  # equal axles lift together at the threshold
+        assert [v for *_, v in r.lift_off] == pytest.approx([r.srt_g] * 2, abs=1e-3)
+
+
+def test_compliant_suspension_matches_the_closed_form(truck):
+    c = truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11)
+    h = mass_properties(c.units[0]).cg[2]
+    closed = (TRACK / 2) / (h + (h - ROLL_CENTRE) * _roll_rate())
+    r = rollover_threshold(c)
+    assert r.srt_g == pytest.approx(closed, rel=1e-2)
+    # and the roll angle on the way, against the roll rate itself
+    s = steady_state(c, 0.2 * G)
+    assert s.units[0].roll == pytest.approx(0.2 * _roll_rate(), rel=1e-2)
+
+
+def test_tilt_table_matches_its_closed_form_and_the_steady_turn_to_first_order(truck):
+    c = truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11)
+    h = mass_properties(c.units[0]).cg[2]
+    theta = 0.5
+    for _ in range(50):  # tan θ = (T/2) / (h + (h - h_r) R_φ(g cos θ)), R_φ per tan θ
+        rate = _roll_rate(G * math.cos(theta)) * math.cos(theta)
+        theta = math.atan((TRACK / 2) / (h + (h - ROLL_CENTRE) * rate))
+    r = rollover_threshold(c)
+    assert math.radians(r.tilt_table_deg) == pytest.approx(theta, rel=1e-2)
+    tilt = math.tan(math.radians(r.tilt_table_deg))
+    assert 0.0 < tilt - r.srt_g < r.srt_g * math.radians(r.tilt_table_deg) ** 2
+
+
+@pytest.mark.parametrize("name", ["tractor_semitrailer_4x2", "truck_full_trailer", "b_double"])
+def test_tilt_table_and_steady_turn_agree_to_first_order_on_shipped_vehicles(name):
+    r = rollover_threshold(load_vehicle(shipped_vehicle(name)))
+    theta = math.radians(r.tilt_table_deg)
+    assert abs(math.tan(theta) - r.srt_g) < r.srt_g * theta**2
+
+
+def test_zero_roll_at_zero_lateral_acceleration_of_a_symmetric_vehicle():
+    c = load_vehicle(shipped_vehicle("truck_full_trailer"))
+    model = SteadyModel(c)
+    start = np.random.default_rng(1).normal(0.0, 0.01, model.n)  # off the static state
+    q = model.solve(0.0, q0=start)
+    from truckdyn.steady.model import result_of
+
+    r = result_of(model, q, 0.0)
+    assert max(np.max(np.abs(u.roll)) for u in r.units) < 1e-9
+    assert np.max(np.abs(r.ltr())) < 1e-9
+
+
+def test_a_right_turn_mirrors_a_left_turn():
+    c = load_vehicle(shipped_vehicle("flatbed"))
+    left, right = steady_state(c, 0.25 * G), steady_state(c, -0.25 * G)
+    for a, b in zip(left.units, right.units, strict=True):
+        assert b.roll == pytest.approx(-a.roll, abs=1e-10)
+    assert right.axle_loads()[:, ::-1] == pytest.approx(left.axle_loads(), rel=1e-9)
+
+
+def test_tyre_loads_carry_the_weight_in_any_turn():
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    model = SteadyModel(c)
+    for ay in (0.1, 0.3, 0.37):  # bump stops and lift-off near the end
+        r = steady_state(c, ay * G, model=model)
+        assert r.axle_loads().sum() == pytest.approx(model.weight, rel=1e-9)
+
+
+def test_radius_and_speed_give_the_same_turn():
+    c = load_vehicle(shipped_vehicle("flatbed"))
+    a = steady_state(c, 20.0**2 / 250.0)
+    b = steady_state(c, radius=250.0, speed=20.0)
+    assert b.axle_loads() == pytest.approx(a.axle_loads(), rel=1e-12)
+
+
+def test_a_very_stiff_beam_is_the_rigid_chassis():
+    c = load_vehicle(shipped_vehicle("flatbed"))
+    trailer = c.unit("trailer")
+    stiff = trailer.chassis.model_copy(update={"GJ": 1e12, "EI_vertical": 1e14,
+                                               "EI_lateral": 1e14})
+    units = [c.units[0], trailer.model_copy(update={"chassis": stiff})]
+    beam = c.model_copy(update={"units": units})
+    rigid = with_chassis(beam, {"trailer": "rigid"})
+    rb, rr = steady_state(beam, 0.3 * G), steady_state(rigid, 0.3 * G)
+    assert rb.unit("trailer").roll == pytest.approx(rr.unit("trailer").roll, rel=2e-3)
+    assert rb.axle_loads() == pytest.approx(rr.axle_loads(), rel=2e-3)
+
+
+def test_lumped_joints_follow_gj_over_the_spans_between_the_bodies_references():
+    # the curtain-sider's own hand calculation: GJ / (7.63 / 2) per joint, 131 kN m/rad in
+    # series from the kingpin (1.60) to the tridem centre (9.23)
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    trailer = SteadyModel(c).chassis[1]
+    assert list(lumped_splits(trailer.unit)) == [4.143, 6.687]
+    k = -trailer.K_el[2, 3], -trailer.K_el[3, 4]
+    assert k == pytest.approx((1.0e6 / 3.815, 1.0e6 / 3.815), rel=1e-9)
+    assert 1 / (1 / k[0] + 1 / k[1]) == pytest.approx(1.0e6 / 7.63, rel=1e-9)
