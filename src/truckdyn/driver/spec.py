@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, Field, model_validator
+from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
-from truckdyn.road.spec import NonNegative, Number, Positive, StepTable, Table
+from truckdyn.road.spec import NonNegative, Number, Positive, Table, step_table
 from truckdyn.spec.vehicle import Spec, kinds
 
 G = 9.80665  # m/s², standard gravity (for accelerations given in g by the standards)
@@ -48,8 +48,17 @@ def _speeds(rows: list[list[float]]) -> list[list[float]]:
     return rows
 
 
+def _gear(value: object) -> object:
+    if value == "auto":
+        return value
+    if isinstance(value, str):
+        raise ValueError("expected auto or a table [[t, gear], ...]")
+    return _gears(step_table(value))
+
+
 FractionTable = Annotated[Table, AfterValidator(_fractions)]
-GearTable = Annotated[StepTable, AfterValidator(_gears)]
+Gear = Annotated[Literal["auto"] | list[list[float]], BeforeValidator(_gear)]
+"""``auto`` or [[t, gear], ...]: the gear of the last row at or before t."""
 SpeedTable = Annotated[Table, AfterValidator(_speeds)]
 
 
@@ -199,5 +208,5 @@ class Driver(Spec):
     steering: Steering = SteeringTable(kind="table", angle_deg=[[0.0, 0.0]])
     steering_cutoff_hz: Positive = 20.0
     pedals: Pedals = PedalTables(kind="tables")
-    gear: Literal["auto"] | GearTable = "auto"
+    gear: Gear = "auto"
     clutch: FractionTable = Field(default_factory=lambda: [[0.0, 1.0]])

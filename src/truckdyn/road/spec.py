@@ -51,9 +51,10 @@ Table = Annotated[list[list[float]], BeforeValidator(_table),
 """[[a, b], ...]: one or more rows of two finite numbers, the first column strictly
 increasing; linear between rows, the end rows' values held outside."""
 
-StepTable = Annotated[list[list[float]], BeforeValidator(_table),
-                      AfterValidator(lambda rows: _ordered(rows, strict=False))]
-"""As :data:`Table`, but a repeated first-column value is allowed: a step there."""
+def step_table(value: object) -> list[list[float]]:
+    """``value`` as a table like :data:`Table` in which a repeated first-column value is
+    allowed (a step there); a ValueError if it is not one."""
+    return _ordered(_table(value), strict=False)
 
 
 def _number_or_step_table(value: object) -> list[list[float]]:
