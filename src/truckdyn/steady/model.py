@@ -32,6 +32,13 @@ stiffness. Couplings: vertical link (and pitch for a turntable) as a stiff penal
 through the fifth wheel's stiffness with its lash (``lash_deg`` total free play, half each
 way), a turntable rigid in roll, a drawbar free in roll unless it has a ``roll_stiffness``.
 
+Solution: the model has a potential energy (the stiffness matrices are symmetric, the
+laws integrable); its stable equilibrium is found by Newton's method on the gradient, with
+the step limited to :data:`MAX_STEP` and backtracked on the energy, and with the magnitude of
+the curvature where the tangent stiffness is not positive definite (a top-heavy unit in its
+coupling's lash). An equilibrium is accepted only where the tangent stiffness is positive
+definite: none means the combination rolls over.
+
 Not modelled: the cabin and the drive-line on their mounts (rigid on the chassis here), the
 articulation angle (a large-radius turn: axles square to the chassis), tyre lateral
 compliance, and spring geometry beyond the roll centre.
@@ -48,7 +55,7 @@ import numpy as np
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
 from truckdyn.core import beam as kernel
 from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, StaticLoads, bodies, static_axle_loads
+from truckdyn.spec.statics import G, StaticLoads, _supports, bodies, static_axle_loads
 from truckdyn.spec.vehicle import CHASSIS_KINDS, Axle, Combination, Unit
 from truckdyn.tyres import load_tyre, radii, vertical_force
 
@@ -81,7 +88,6 @@ class Law:
         c, f = self.comp, self.force
         cum = np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(c))))
         object.__setattr__(self, "_cum", cum)
-        object.__setattr__(self, "_zero", 0.0)
         object.__setattr__(self, "_zero", self._integral(0.0))
 
     def energy(self, delta: float) -> float:
@@ -180,13 +186,6 @@ def with_chassis(c: Combination, kinds: dict[str, str]) -> Combination:
     return out
 
 
-def _support_groups(unit: Unit) -> list[list[int]]:
-    index = {a.name: i for i, a in enumerate(unit.axles)}
-    groups = [[index[n] for n in g.axles] for g in unit.axle_groups]
-    grouped = {i for g in groups for i in g}
-    return groups + [[i] for i in range(len(unit.axles)) if i not in grouped]
-
-
 def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
     """Tyre lateral force of every axle (per unit, N, +y) and each coupling's lateral force
     on its towed unit, for a_y = 1 m/s²: force and yaw balance of each unit with its whole
@@ -198,7 +197,7 @@ def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
         for b in bodies(u):
             rhs[2 * i] += b.mass
             rhs[2 * i + 1] += b.mass * b.at[0]
-        for group in _support_groups(u):
+        for group in _supports(u):
             col = np.zeros(n_eq)
             col[2 * i] = 1.0
             col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))
@@ -225,9 +224,10 @@ def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
 
 
 class _Chassis:
-    """One unit's chassis in the global system: its DOFs ``dofs`` (indices into q), the
-    rows mapping q to vertical displacement and roll at a station, its stiffness and its
-    generalized loads (gravity case at G and lateral case per m/s²)."""
+    """One unit's chassis in the model: its ``n`` DOFs from ``start`` in q, the rows mapping
+    them to vertical displacement and roll at a station, its stiffness (``K_el`` elastic,
+    ``K_geo`` roll feedback at G) and generalized loads (``F_grav`` at G, ``F_lat`` per m/s²
+    of a_y)."""
 
     def __init__(self, unit: Unit, mounts: np.ndarray, grav: list[Item], lat: list[Item],
                  mount_preload: np.ndarray, start: int):
@@ -261,7 +261,7 @@ class _Bodies(_Chassis):
         edges = np.concatenate(([0.0], self.splits, [c.length]))
         K_el = np.zeros((self.n, self.n))
         for j in range(nb - 1):
-            ref = [self._reference(edges[k], edges[k + 1]) for k in (j, j + 1)]
+            ref = [self._reference(k, edges[k], edges[k + 1]) for k in (j, j + 1)]
             k = 1.0 / _compliance(c.GJ, ref[0], ref[1])
             K_el[np.ix_([2 + j, 3 + j], [2 + j, 3 + j])] += k * np.array([[1, -1], [-1, 1]])
         self.K_el = K_el
@@ -277,8 +277,9 @@ class _Bodies(_Chassis):
                 if geo:
                     self.K_geo[2 + b, 2 + b] += it.arm * it.fz
 
-    def _reference(self, lo: float, hi: float) -> float:
-        inside = [x for x in self.mounts if lo <= x <= hi]
+    def _reference(self, body: int, lo: float, hi: float) -> float:
+        """Reference station of a body: the mean of its mounts, else its middle."""
+        inside = [x for x in self.mounts if self.body(x) == body]
         return float(np.mean(inside)) if inside else 0.5 * (lo + hi)
 
     def body(self, x: float) -> int:
@@ -379,6 +380,7 @@ class _Beam(_Chassis):
         return out
 
     def rows(self, x: float) -> tuple[np.ndarray, np.ndarray]:
+        """Rows of the mount at station ``x`` (a beam has DOFs at its mounts only)."""
         m = int(np.argmin(np.abs(self.mounts - x)))
         w, phi = np.zeros(self.n), np.zeros(self.n)
         w[2 * m], phi[2 * m + 1] = 1.0, 1.0
@@ -393,7 +395,7 @@ class _Beam(_Chassis):
     def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
         u = q[self.start:self.start + self.n]
         d = self._chassis(u).solve(self.loads(gv / G, ay), stations=stations)
-        return {"vertical": d.vertical_deflection, "roll": d.twist, "deformation": d}
+        return {"vertical": d.vertical_deflection, "roll": d.twist}
 
 
 def _beam_load(it: Item, fz: float, fy: float, z: float):
@@ -419,13 +421,10 @@ class AxleRef:
     """Where an axle's DOFs, tyres and springs are in the model."""
 
     unit: int
-    index: int
     axle: Axle
-    z_dof: int
     roll_dof: int
     tyres: list[int]  # element indices
     tyre_y: np.ndarray
-    springs: list[int]
 
 
 class SteadyModel:
@@ -449,13 +448,11 @@ class SteadyModel:
                 cp = c.couplings[towed_by[i]]
                 p.append((cp.x_towed, cp.height))
             pivots.append(sorted(p))
-        self.pivots = pivots
 
         def h_r(i: int, x: float) -> float:
             xs, hs = zip(*pivots[i], strict=True)
             return float(np.interp(x, xs, hs))
 
-        self.roll_axis = h_r
         grav: list[list[Item]] = [[] for _ in c.units]
         lat: list[list[Item]] = [[] for _ in c.units]
         for i, u in enumerate(c.units):
@@ -520,7 +517,7 @@ class SteadyModel:
                 dof += 2
                 sa = static_axles[(u.name, a.name)]
                 w_row, phi_row = self._rows(ch, a.x)
-                ref = AxleRef(i, k, a, zd, rd, [], np.zeros(0), [])
+                ref = AxleRef(i, a, rd, [], np.zeros(0))
                 # tyres
                 ys = [0.5 * a.track, -0.5 * a.track]
                 if a.tyres == "twin":
@@ -540,7 +537,6 @@ class SteadyModel:
                     e = -(w_row + y * phi_row)
                     e[zd] += 1.0
                     e[rd] += y
-                    ref.springs.append(len(self.elements))
                     self.elements.append(Element(e, _suspension_law(a, preload)))
                 # anti-roll stiffness between chassis and axle roll
                 e = phi_row.copy()
@@ -589,12 +585,6 @@ class SteadyModel:
         delta = self.A @ q
         out = np.array([e.law(d) for e, d in zip(self.elements, delta, strict=True)])
         return out[:, 0], out[:, 1]
-
-    def residual(self, q: np.ndarray, ay: float, gv: float = G) -> np.ndarray:
-        f, _ = self.forces(q)
-        K = self.K_el + (gv / G) * self.K_geo
-        F = (gv / G) * self.F_grav + ay * self.F_lat
-        return F - K @ q - self.A.T @ f
 
     def solve(self, ay: float, gv: float = G, q0: np.ndarray | None = None,
               max_iter: int = 300) -> np.ndarray:
