@@ -10,6 +10,7 @@ from truckdyn.driver import N_OUT, build_driver, driver_step, path_of
 from truckdyn.road import build_road, road_point
 from truckdyn.spec.files import SpecError
 from truckdyn.spec.manoeuvre import (
+    find_manoeuvre,
     load_manoeuvre,
     manoeuvres_dir,
     shipped_manoeuvre,
@@ -128,6 +129,11 @@ def test_bad_manoeuvre_files_name_file_and_key(folder, file, old, new, message):
     main = "obstacle_right.yaml" if file.startswith("roads/") else file
     with pytest.raises(SpecError, match=message):
         load_manoeuvre(folder / main)
+
+
+def test_a_manoeuvre_is_a_file_or_a_shipped_name(folder):
+    assert find_manoeuvre("pulse_steer") == shipped_manoeuvre("pulse_steer")
+    assert find_manoeuvre(folder / "pulse_steer.yaml") == folder / "pulse_steer.yaml"
 
 
 def test_unknown_shipped_manoeuvre_lists_the_names():

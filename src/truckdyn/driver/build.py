@@ -28,7 +28,9 @@ def kinematic_steer(s: np.ndarray, kappa: np.ndarray, wheelbase: float) -> np.nd
     """Road-wheel angle δ(s) [rad] of a kinematic single-track vehicle whose front axle runs
     on a path of curvature κ(s) (piecewise linear): the front wheel's heading yaw + δ turns
     with the path, dδ/ds = κ − sin(δ)/L (yaw rate = front-axle speed · sin δ / L); RK4 over
-    each interval, starting from the steady angle asin(L κ(0))."""
+    each interval, starting from the steady angle asin(L κ(0)); held within ±90° where the
+    path turns tighter than the vehicle can."""
+    half_pi = 0.5 * np.pi
     delta = np.empty_like(s)
     delta[0] = np.arcsin(np.clip(wheelbase * kappa[0], -1.0, 1.0))
 
@@ -42,7 +44,7 @@ def kinematic_steer(s: np.ndarray, kappa: np.ndarray, wheelbase: float) -> np.nd
         r2 = rate(d + 0.5 * h * r1, km)
         r3 = rate(d + 0.5 * h * r2, km)
         r4 = rate(d + h * r3, k1)
-        delta[i + 1] = d + h * (r1 + 2.0 * r2 + 2.0 * r3 + r4) / 6.0
+        delta[i + 1] = np.clip(d + h * (r1 + 2.0 * r2 + 2.0 * r3 + r4) / 6.0, -half_pi, half_pi)
     return delta
 
 

@@ -159,7 +159,7 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
         for sign, fx, fy, heading in ((1.0, x, y, yaw),
                                       (-1.0, px, py, theta - delta_ff)):
             gamma = math.atan2(ty - fy, tx - fx) - heading
-            gamma = math.atan2(math.sin(gamma), math.cos(gamma))
+            gamma -= 2.0 * math.pi * math.floor((gamma + math.pi) / (2.0 * math.pi))
             a = p[GAIN] * 2.0 * p[WHEELBASE] / math.hypot(tx - fx, ty - fy)
             delta += sign * math.atan2(a * math.sin(gamma), 1.0 + a * math.cos(gamma))
         swa = p[RATIO] * delta
