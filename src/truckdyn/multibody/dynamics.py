@@ -613,6 +613,38 @@ def add_point_force(d: Data, fext: np.ndarray, i: int, px: float, py: float, pz:
     fext[i, 5] += n[2]
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def bushing_force(m: ModelArrays, d: Data, e: int) -> tuple:
+    """Bushing e after :func:`kinematics`: b's point (relative to ``d.origin``), the world-axes
+    force on b there [N] (its reaction acts on a at the same point) and its energy [J]."""
+    a, b = m.bu_a[e], m.bu_b[e]
+    px, py, pz, dvx, dvy, dvz = body_point(d, b, m.bu_pb[e, 0], m.bu_pb[e, 1], m.bu_pb[e, 2])
+    if a < 0:
+        Ra = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+        ax = m.bu_pa[e, 0] - d.origin[0]
+        ay = m.bu_pa[e, 1] - d.origin[1]
+        az = m.bu_pa[e, 2] - d.origin[2]
+    else:
+        Ra = (d.R[a, 0, 0], d.R[a, 0, 1], d.R[a, 0, 2], d.R[a, 1, 0], d.R[a, 1, 1],
+              d.R[a, 1, 2], d.R[a, 2, 0], d.R[a, 2, 1], d.R[a, 2, 2])  # fmt: skip
+        ax, ay, az, _, _, _ = body_point(d, a, m.bu_pa[e, 0], m.bu_pa[e, 1], m.bu_pa[e, 2])
+        # velocity of a's point that coincides with b's point
+        wa = cross(d.vel[a, 3], d.vel[a, 4], d.vel[a, 5], px, py, pz)
+        dvx -= d.vel[a, 0] + wa[0]
+        dvy -= d.vel[a, 1] + wa[1]
+        dvz -= d.vel[a, 2] + wa[2]
+    Rat = (Ra[0], Ra[3], Ra[6], Ra[1], Ra[4], Ra[7], Ra[2], Ra[5], Ra[8])
+    dl = mul33v(Rat, px - ax, py - ay, pz - az)  # deflection, a's axes
+    dd = mul33v(Rat, dvx, dvy, dvz)
+    k0, k1, k2 = m.bu_k[e, 0], m.bu_k[e, 1], m.bu_k[e, 2]
+    f0 = -(k0 * dl[0] + m.bu_c[e, 0] * dd[0])
+    f1 = -(k1 * dl[1] + m.bu_c[e, 1] * dd[1])
+    f2 = -(k2 * dl[2] + m.bu_c[e, 2] * dd[2])
+    energy = 0.5 * (k0 * dl[0] ** 2 + k1 * dl[1] ** 2 + k2 * dl[2] ** 2)
+    F = mul33v(Ra, f0, f1, f2)
+    return px, py, pz, F[0], F[1], F[2], energy
+
+
 @njit(cache=True, error_model="numpy")
 def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
     """Adds the bushings' wrenches to ``fext`` (after :func:`kinematics`) and returns their
@@ -621,33 +653,11 @@ def bushing_forces(m: ModelArrays, d: Data, fext: np.ndarray) -> float:
     energy = 0.0
     for e in range(m.bu_a.shape[0]):
         a, b = m.bu_a[e], m.bu_b[e]
-        px, py, pz, dvx, dvy, dvz = body_point(d, b, m.bu_pb[e, 0], m.bu_pb[e, 1], m.bu_pb[e, 2])
-        if a < 0:
-            Ra = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
-            ax = m.bu_pa[e, 0] - d.origin[0]
-            ay = m.bu_pa[e, 1] - d.origin[1]
-            az = m.bu_pa[e, 2] - d.origin[2]
-        else:
-            Ra = (d.R[a, 0, 0], d.R[a, 0, 1], d.R[a, 0, 2], d.R[a, 1, 0], d.R[a, 1, 1],
-                  d.R[a, 1, 2], d.R[a, 2, 0], d.R[a, 2, 1], d.R[a, 2, 2])  # fmt: skip
-            ax, ay, az, _, _, _ = body_point(d, a, m.bu_pa[e, 0], m.bu_pa[e, 1], m.bu_pa[e, 2])
-            # velocity of a's point that coincides with b's point
-            wa = cross(d.vel[a, 3], d.vel[a, 4], d.vel[a, 5], px, py, pz)
-            dvx -= d.vel[a, 0] + wa[0]
-            dvy -= d.vel[a, 1] + wa[1]
-            dvz -= d.vel[a, 2] + wa[2]
-        Rat = (Ra[0], Ra[3], Ra[6], Ra[1], Ra[4], Ra[7], Ra[2], Ra[5], Ra[8])
-        dl = mul33v(Rat, px - ax, py - ay, pz - az)  # deflection, a's axes
-        dd = mul33v(Rat, dvx, dvy, dvz)
-        k0, k1, k2 = m.bu_k[e, 0], m.bu_k[e, 1], m.bu_k[e, 2]
-        f0 = -(k0 * dl[0] + m.bu_c[e, 0] * dd[0])
-        f1 = -(k1 * dl[1] + m.bu_c[e, 1] * dd[1])
-        f2 = -(k2 * dl[2] + m.bu_c[e, 2] * dd[2])
-        energy += 0.5 * (k0 * dl[0] ** 2 + k1 * dl[1] ** 2 + k2 * dl[2] ** 2)
-        F = mul33v(Ra, f0, f1, f2)
-        add_point_force(d, fext, b, px, py, pz, F[0], F[1], F[2])
+        px, py, pz, fx, fy, fz, en = bushing_force(m, d, e)
+        energy += en
+        add_point_force(d, fext, b, px, py, pz, fx, fy, fz)
         if a >= 0:
-            add_point_force(d, fext, a, px, py, pz, -F[0], -F[1], -F[2])
+            add_point_force(d, fext, a, px, py, pz, -fx, -fy, -fz)
     return energy
 
 
