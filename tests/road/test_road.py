@@ -71,7 +71,7 @@ def test_compiled_look_up_equals_a_numpy_reference():
     r = build_road(spec)
     x0, dx, grid = r.grid()
     xg = x0 + dx * np.arange(grid.shape[1])
-    bump = np.array(spec.profiles[0].points())
+    bump = np.array(spec.profiles[0].heights())
     rng = np.random.default_rng(1)
     for x, y in zip(rng.uniform(-30, 230, 400), rng.uniform(-2, 2, 400), strict=True):
         zl = np.interp(x, [5, 30], [0.0, 0.1]) + np.interp(x, xg, grid[0])

@@ -79,14 +79,14 @@ def build_driver(driver: Driver, steering_ratio: float, wheelbase: float,
         k.CLUTCH: driver.clutch,
         k.TARGET_SPEED: ped.speed if ped.kind == "speed_controller" else zero,
     }
+    p[k.STEER_MODE] = k.STEER_PATH if st.kind == "path_follower" else k.STEER_TABLE
+    p[k.PEDAL_MODE] = k.PEDAL_SPEED if ped.kind == "speed_controller" else k.PEDAL_TABLES
     if st.kind == "path_follower":
-        p[k.STEER_MODE] = k.STEER_PATH
         p[k.PREVIEW_TIME], p[k.PREVIEW_MIN], p[k.GAIN] = st.preview_time, st.preview_min, st.gain
         path = _path_arrays(path_of(driver, wheelbase, steer_track), wheelbase)
     else:
         path = _path_arrays(np.array([[0.0, 0.0], [1.0, 0.0]]), wheelbase)
     if ped.kind == "speed_controller":
-        p[k.PEDAL_MODE] = k.PEDAL_SPEED
         p[k.KP], p[k.KI] = ped.kp, ped.ki
     p[k.GEAR_AUTO] = float(driver.gear == "auto")
     rows = [np.array(tables[i], dtype=float) for i in range(k.N_TABLES)]

@@ -51,6 +51,7 @@ Table = Annotated[list[list[float]], BeforeValidator(_table),
 """[[a, b], ...]: one or more rows of two finite numbers, the first column strictly
 increasing; linear between rows, the end rows' values held outside."""
 
+
 def step_table(value: object) -> list[list[float]]:
     """``value`` as a table like :data:`Table` in which a repeated first-column value is
     allowed (a step there); a ValueError if it is not one."""
@@ -59,11 +60,10 @@ def step_table(value: object) -> list[list[float]]:
 
 def _number_or_step_table(value: object) -> list[list[float]]:
     v = finite_number(value)
-    return [[0.0, v]] if v is not None else _table(value)
+    return [[0.0, v]] if v is not None else step_table(value)
 
 
 def _positive_values(rows: list[list[float]]) -> list[list[float]]:
-    _ordered(rows, strict=False)
     for i, (_, mu) in enumerate(rows):
         if mu <= 0:
             raise ValueError(f"friction must be positive; row {i} has {mu:g}")
@@ -82,6 +82,10 @@ class TableProfile(Spec):
     side: Side
     points: Table
 
+    def heights(self) -> list[list[float]]:
+        """The profile as a height table [[x, z], ...]."""
+        return self.points
+
 
 class Trapezium(Spec):
     """A trapezium bump (``height`` > 0) or dip (< 0): from ``x_start`` it rises over
@@ -96,7 +100,7 @@ class Trapezium(Spec):
     ramp_down: Positive
     height: Number
 
-    def points(self) -> list[list[float]]:
+    def heights(self) -> list[list[float]]:
         """The bump as a height table [[x, z], ...]."""
         x1 = self.x_start + self.ramp_up
         x2 = x1 + self.plateau
