@@ -87,7 +87,7 @@ def build_driver(driver: Driver, steering_ratio: float, wheelbase: float,
     else:
         path = _path_arrays(np.array([[0.0, 0.0], [1.0, 0.0]]), wheelbase)
     if ped.kind == "speed_controller":
-        p[k.KP], p[k.KI] = ped.kp, ped.ki
+        p[k.KP], p[k.KI], p[k.BRAKE_GAIN] = ped.kp, ped.ki, ped.brake_gain
     p[k.GEAR_AUTO] = float(driver.gear == "auto")
     rows = [np.array(tables[i], dtype=float) for i in range(k.N_TABLES)]
     start = np.cumsum([0] + [len(r) for r in rows]).astype(np.int64)

@@ -27,7 +27,8 @@ it without cutting corners; off it they steer back as pure pursuit does. Tyre sl
 steady error that the gain reduces. Steering-wheel angle = ratio · δ.
 
 Speed controller: e = v_target(t) − speed, u = kp e + ki ∫e dt, throttle = clip(u, 0, 1),
-brake = clip(−u, 0, 1); the integral is not advanced while u is saturated in the direction of e.
+brake = clip(−brake_gain · u, 0, 1); the integral is not advanced while the pedal it drives is
+saturated in the direction of e.
 """
 
 from __future__ import annotations
@@ -43,8 +44,8 @@ SWA, THROTTLE, BRAKE, GEAR, CLUTCH, TARGET_SPEED = range(6)
 N_TABLES = 6
 # DriverArrays.params
 (STEER_MODE, PEDAL_MODE, GEAR_AUTO, OMEGA_C, RATIO, WHEELBASE, PREVIEW_TIME, PREVIEW_MIN, GAIN,
- KP, KI) = range(11)
-N_PARAMS = 11
+ KP, KI, BRAKE_GAIN) = range(12)
+N_PARAMS = 12
 STEER_TABLE, STEER_PATH = 0, 1
 PEDAL_TABLES, PEDAL_SPEED = 0, 1
 # driver state
@@ -61,7 +62,7 @@ class DriverArrays(NamedTuple):
     road-wheel angle that keeps the front axle on the path [rad]; ``path[4]`` the path's
     heading [rad] (two dummy points without a path). ``params``: see the index names (modes,
     ωc [rad/s], steering ratio, wheelbase [m], preview time [s], minimum preview [m], gain,
-    kp [1/(m/s)], ki [1/m])."""
+    kp [1/(m/s)], ki [1/m], brake gain)."""
 
     params: np.ndarray  # float64[N_PARAMS]
     tab_start: np.ndarray  # int64[N_TABLES + 1]
@@ -179,12 +180,12 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
         e = target - speed
         integral = dstate[SPEED_INTEGRAL] + (e * dt if started else 0.0)
         u = p[KP] * e + p[KI] * integral
-        if (u > 1.0 and e > 0.0) or (u < -1.0 and e < 0.0):  # anti-windup: hold the integral
+        if (u > 1.0 and e > 0.0) or (-p[BRAKE_GAIN] * u > 1.0 and e < 0.0):  # anti-windup
             integral = dstate[SPEED_INTEGRAL]
             u = p[KP] * e + p[KI] * integral
         dstate[SPEED_INTEGRAL] = integral
         throttle = min(max(u, 0.0), 1.0)
-        brake = min(max(-u, 0.0), 1.0)
+        brake = min(max(-p[BRAKE_GAIN] * u, 0.0), 1.0)
 
     out[0] = dstate[SWA_OUT]
     out[1] = throttle

@@ -190,13 +190,15 @@ class PedalTables(Spec):
 
 class SpeedController(Spec):
     """PI on the forward speed: u = kp e + ki ∫e dt with e = target − speed [m/s]; throttle
-    = u, brake = −u (each clipped to 0..1); the integral is held while u is saturated in the
-    direction of e (anti-windup)."""
+    = u, brake = −brake_gain · u (each clipped to 0..1); the integral is held while the pedal
+    it drives is saturated in the direction of e (anti-windup). ``brake_gain`` < 1 because a
+    truck's brakes are many times stronger than its engine's drive force."""
 
     kind: Literal["speed_controller"]
     speed: SpeedTable = Field(description="[[t s, target m/s], ...]")
     kp: Positive = Field(1.0, description="1/(m/s)")
     ki: NonNegative = Field(0.2, description="1/m")
+    brake_gain: Positive = 0.1
 
 
 PEDALS, Pedals = kinds(PedalTables, SpeedController)
