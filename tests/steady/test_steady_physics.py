@@ -122,3 +122,20 @@ def test_lumped_joints_follow_gj_over_the_spans_between_the_bodies_references():
     k = -trailer.K_el[2, 3], -trailer.K_el[3, 4]
     assert k == pytest.approx((1.0e6 / 3.815, 1.0e6 / 3.815), rel=1e-9)
     assert 1 / (1 / k[0] + 1 / k[1]) == pytest.approx(1.0e6 / 7.63, rel=1e-9)
+
+
+def test_the_beam_solved_on_its_mounts_reproduces_the_condensed_solution():
+    # the beam re-solved with its mounts at the model's displacements puts, at every mount,
+    # the roll the model has there and reactions equal to the mount forces of its elements
+    c = load_vehicle(shipped_vehicle("flatbed"))
+    model = SteadyModel(c)
+    r = steady_state(c, 0.3 * G, model=model)
+    beam = model.chassis[1]
+    u = r.q[beam.start:beam.start + beam.n]
+    assert r.roll("trailer", beam.mounts) == pytest.approx(u[1::2], abs=1e-12)
+    reactions = beam._reactions(u, gravity=1.0, lateral=0.3 * G)
+    f, _ = model.forces(r.q)
+    from_elements = model.A[:, beam.start:beam.start + beam.n].T @ -f
+    k_arb = model.K_el[beam.start:beam.start + beam.n, :] @ r.q - beam.K_el @ u
+    roll = reactions[1::2]
+    assert roll == pytest.approx((from_elements - k_arb)[1::2], rel=1e-6, abs=1.0)

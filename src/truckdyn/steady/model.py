@@ -51,6 +51,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
 from truckdyn.core import beam as kernel
@@ -227,7 +228,7 @@ class _Chassis:
     """One unit's chassis in the model: its ``n`` DOFs from ``start`` in q, the rows mapping
     them to vertical displacement and roll at a station, its stiffness (``K_el`` elastic,
     ``K_geo`` roll feedback at G) and generalized loads (``F_grav`` at G, ``F_lat`` per m/s²
-    of a_y)."""
+    of a_y with gravity G, ``F_lat_g`` the part of it the roll feedback adds)."""
 
     def __init__(self, unit: Unit, mounts: np.ndarray, grav: list[Item], lat: list[Item],
                  mount_preload: np.ndarray, start: int):
@@ -268,6 +269,7 @@ class _Bodies(_Chassis):
         self.K_geo = np.zeros((self.n, self.n))
         self.F_grav = np.zeros(self.n)
         self.F_lat = np.zeros(self.n)
+        self.F_lat_g = np.zeros(self.n)
         for items, F, geo in ((grav, self.F_grav, True), (lat, self.F_lat, False)):
             for it in items:
                 b = self.body(it.x)
@@ -349,7 +351,10 @@ class _Beam(_Chassis):
         # roll reactions (asymmetric loads) and the lateral case
         self.F_grav = -r0_g
         self.F_grav[0::2] = -mount_preload
-        self.F_lat = -self._reactions(np.zeros(self.n), gravity=0.0, lateral=1.0)
+        # the lateral case under gravity: the weights' feedback amplifies the twist the
+        # lateral loads cause between the mounts
+        self.F_lat = r0_g - self._reactions(np.zeros(self.n), gravity=1.0, lateral=1.0)
+        self.F_lat_g = self.F_lat + self._reactions(np.zeros(self.n), gravity=0.0, lateral=1.0)
 
     def _chassis(self, u: np.ndarray) -> BeamChassis:
         c = self.unit.chassis
@@ -502,12 +507,14 @@ class SteadyModel:
         K_geo = np.zeros((n, n))
         F_grav = np.zeros(n)
         F_lat = np.zeros(n)
+        F_lat_g = np.zeros(n)
         for ch in self.chassis:
             sl = slice(ch.start, ch.start + ch.n)
             K_el[sl, sl] += ch.K_el
             K_geo[sl, sl] += ch.K_geo
             F_grav[sl] += ch.F_grav
             F_lat[sl] += ch.F_lat
+            F_lat_g[sl] += ch.F_lat_g
         tyre_cache: dict = {}
         dof = start
         for i, u in enumerate(c.units):
@@ -567,7 +574,7 @@ class SteadyModel:
                 K_el += cp.roll_stiffness * np.outer(dphi, dphi)
         # symmetric (reciprocity; the feedback is conservative): the model has an energy
         self.K_el, self.K_geo = 0.5 * (K_el + K_el.T), 0.5 * (K_geo + K_geo.T)
-        self.F_grav, self.F_lat = F_grav, F_lat
+        self.F_grav, self.F_lat, self.F_lat_g = F_grav, F_lat, F_lat_g
         self.A = np.array([e.a for e in self.elements])
         self.weight = self.static.weight
 
@@ -579,6 +586,14 @@ class SteadyModel:
         return ch.embed(ch.slope_row())
 
     # -- solving
+
+    def system(self, ay: float, gv: float = G) -> tuple[np.ndarray, np.ndarray]:
+        """Stiffness and loads at lateral acceleration ``ay`` and vertical gravity ``gv``
+        (m/s²). The feedback inside a beam is taken linear in ``gv``: exact at G (a turn),
+        first order on a tilt table."""
+        K = self.K_el + (gv / G) * self.K_geo
+        F = (gv / G) * self.F_grav + ay * (self.F_lat + (gv / G - 1.0) * self.F_lat_g)
+        return K, F
 
     def forces(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Element forces and slopes at q."""
@@ -592,8 +607,7 @@ class SteadyModel:
         ``gv`` (m/s²), by Newton's method from ``q0`` (None: the static state, which is
         returned as it is at a_y = 0); :class:`SteadyStateError` if there is none
         (rollover) or the iteration does not settle."""
-        K = self.K_el + (gv / G) * self.K_geo
-        F = (gv / G) * self.F_grav + ay * self.F_lat
+        K, F = self.system(ay, gv)
         tol = 1e-9 * self.weight
         if q0 is None and ay == 0.0 and gv == G and np.max(np.abs(F - self.A.T @ self.forces(
                 np.zeros(self.n))[0])) <= tol:
@@ -605,14 +619,11 @@ class SteadyModel:
             f, k = self.forces(q)
             r = F - K @ q - self.A.T @ f
             J = K + self.A.T @ (k[:, None] * self.A)
-            try:
-                L = np.linalg.cholesky(J)
-            except np.linalg.LinAlgError:
-                L = None
-            if L is not None:
+            L = np.empty_like(J)
+            if cholesky(J, L):
                 if np.max(np.abs(r)) <= tol:
                     return q
-                dq = np.linalg.solve(L.T, np.linalg.solve(L, r))
+                dq = cholesky_solve(L, r)
             else:  # not convex here: descend the energy with the curvature's magnitude
                 lam, V = np.linalg.eigh(J)
                 dq = V @ ((V.T @ r) / np.maximum(np.abs(lam), 1.0))
@@ -626,8 +637,7 @@ class SteadyModel:
 
     def energy(self, q: np.ndarray, ay: float, gv: float = G) -> float:
         """Total potential (J) whose minimum is the stable equilibrium: −r is its gradient."""
-        K = self.K_el + (gv / G) * self.K_geo
-        F = (gv / G) * self.F_grav + ay * self.F_lat
+        K, F = self.system(ay, gv)
         delta = self.A @ q
         springs = sum(e.law.energy(d) for e, d in zip(self.elements, delta, strict=True))
         return float(0.5 * q @ K @ q - F @ q + springs)
@@ -643,6 +653,46 @@ class SteadyModel:
                 return qn
             t *= 0.5
         return q + t * dq
+
+
+@njit(cache=True)
+def cholesky(J, L):
+    """L Lᵀ = J in ``L`` (lower); False if J is not positive definite. Compiled: LAPACK
+    through NumPy costs more than the whole factorisation at these sizes."""
+    n = J.shape[0]
+    L[:, :] = 0.0
+    for j in range(n):
+        d = J[j, j]
+        for k in range(j):
+            d -= L[j, k] * L[j, k]
+        if not d > 0.0:
+            return False
+        L[j, j] = np.sqrt(d)
+        for i in range(j + 1, n):
+            v = J[i, j]
+            for k in range(j):
+                v -= L[i, k] * L[j, k]
+            L[i, j] = v / L[j, j]
+    return True
+
+
+@njit(cache=True)
+def cholesky_solve(L, b):
+    """x with L Lᵀ x = b."""
+    n = b.shape[0]
+    y = np.empty(n)
+    for i in range(n):
+        v = b[i]
+        for k in range(i):
+            v -= L[i, k] * y[k]
+        y[i] = v / L[i, i]
+    x = np.empty(n)
+    for i in range(n - 1, -1, -1):
+        v = y[i]
+        for k in range(i + 1, n):
+            v -= L[k, i] * x[k]
+        x[i] = v / L[i, i]
+    return x
 
 
 MAX_STEP = 0.01

@@ -30,6 +30,8 @@ from truckdyn.steady.model import (
     SteadyModel,
     SteadyResult,
     SteadyStateError,
+    cholesky,
+    cholesky_solve,
     result_of,
 )
 
@@ -109,6 +111,7 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
     laws = [e.law for e in model.elements]
     A = model.A
     q, s = np.zeros(model.n), 0.0
+    L = np.empty((model.n, model.n))
     delta = A @ q
     branch = np.array([kernel.spring_branch(w.comp, d) for w, d in zip(laws, delta, strict=True)])
     last = np.array([w.comp.size - 2 for w in laws])
@@ -120,10 +123,11 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
             k = np.array([(w.force[j + 1] - w.force[j]) / (w.comp[j + 1] - w.comp[j])
                           for w, j in zip(laws, branch, strict=True)])
             J = K + A.T @ (k[:, None] * A)
-            stable = _cholesky_ok(J)
+            stable = cholesky(J, L)
             if not stable:
                 break
-            rate = A @ np.linalg.solve(J, rhs)
+            v = cholesky_solve(L, rhs)
+            rate = A @ v
             edge = [(w.comp[j], w.comp[j + 1]) for w, j in zip(laws, branch, strict=True)]
             lo = np.array([e[0] for e in edge])
             hi = np.array([e[1] for e in edge])
@@ -151,7 +155,6 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
             room[((rate > 0) & (branch == last)) | ((rate < 0) & (branch == 0))] = np.inf
             room = np.maximum(room, 0.0)
             ds = min(float(room.min()), s_max - s)
-            v = np.linalg.solve(J, rhs)
             q, s = q + ds * v, s + ds
             delta = A @ q
             hit = room <= ds * (1.0 + 1e-9) + 1e-15
@@ -165,14 +168,6 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
         if s >= s_max:
             break
     return Ramp(s, lift, points)
-
-
-def _cholesky_ok(J: np.ndarray) -> bool:
-    try:
-        np.linalg.cholesky(J)
-    except np.linalg.LinAlgError:
-        return False
-    return True
 
 
 @dataclass
