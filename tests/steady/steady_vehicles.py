@@ -26,13 +26,18 @@ def stiff_tyre(folder: Path, stiffness: float) -> str:
 
 
 def truck_file(folder: Path, *, spring: float, anti_roll: float, tyre_stiffness: float,
-               chassis: str = "rigid", unsprung: float = 1.0, gj: float = 1.0e6) -> Path:
-    """Write the test truck; returns the vehicle file."""
+               chassis: str = "rigid", unsprung: float = 1.0, gj: float = 1.0e6,
+               bump: float = 1.0, table: bool = False) -> Path:
+    """Write the test truck (``table``: the spring as a two-row table of the same rate);
+    returns the vehicle file."""
     tyre = stiff_tyre(folder, tyre_stiffness)
+    law = {"kind": "linear", "rate": spring}
+    if table:
+        law = {"kind": "table", "table": [[-0.5, -0.5 * spring], [0.5, 0.5 * spring]]}
     suspension = {
-        "spring": {"kind": "linear", "rate": spring}, "spring_spacing": 1.0,
+        "spring": law, "spring_spacing": 1.0,
         "damper": {"kind": "linear", "rate": 1.0e4}, "damper_spacing": 1.0,
-        "bump_stops": {"bump": 1.0, "rebound": 1.0, "rate": 1.0e6},
+        "bump_stops": {"bump": bump, "rebound": 1.0, "rate": 1.0e6},
         "anti_roll_stiffness": anti_roll, "roll_centre_height": ROLL_CENTRE,
     }
     axle = {"kind": "trailer", "z": 0.5, "track": TRACK, "tyre": {"file": tyre},

@@ -139,3 +139,35 @@ def test_the_beam_solved_on_its_mounts_reproduces_the_condensed_solution():
     k_arb = model.K_el[beam.start:beam.start + beam.n, :] @ r.q - beam.K_el @ u
     roll = reactions[1::2]
     assert roll == pytest.approx((from_elements - k_arb)[1::2], rel=1e-6, abs=1.0)
+
+
+def test_a_spring_table_of_the_same_rate_gives_the_same_turn(truck):
+    linear = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e7), 2.0)
+    table = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e7,
+                               table=True), 2.0)
+    assert table.units[0].roll == pytest.approx(linear.units[0].roll, rel=1e-12)
+    assert table.axle_loads() == pytest.approx(linear.axle_loads(), rel=1e-12)
+
+
+def test_bump_stops_engage_where_the_outer_spring_reaches_its_clearance(truck):
+    bump = 0.01  # m; springs 0.5 m either side, tyres rigid: compression = 0.5 × roll
+    c = truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11, bump=bump)
+    engage = bump / (0.5 * _roll_rate())  # g
+    kinks = np.array([p.s for p in rollover_threshold(c, tilt_table=False).ramp.points])
+    assert np.min(np.abs(kinks - engage)) < 1e-3 * engage
+    below = steady_state(c, 0.9 * engage * G).units[0].roll[0]
+    above = steady_state(c, 1.2 * engage * G).units[0].roll[0]
+    assert below == pytest.approx(0.9 * engage * _roll_rate(), rel=1e-2)
+    assert above < 1.2 * engage * _roll_rate() * 0.99
+
+
+def test_softer_tyres_roll_the_axles_and_lower_the_threshold(truck):
+    stiff = rollover_threshold(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11),
+                               tilt_table=False)
+    soft = rollover_threshold(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=5e5),
+                              tilt_table=False)
+    assert soft.srt_g < stiff.srt_g
+    r = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=5e5), 0.2 * G)
+    # the axle rolls on its tyres by the roll moment they carry over their roll stiffness
+    moment = (r.axles[0].fz_right - r.axles[0].fz_left) * TRACK / 2
+    assert r.units[0].axle_roll[0] == pytest.approx(moment / (5e5 * TRACK**2 / 2), rel=1e-6)
