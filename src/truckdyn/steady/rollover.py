@@ -106,8 +106,8 @@ branch; a larger jump (or none) is the loss of equilibrium."""
 def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) -> Ramp:
     """Follow the steady turn's equilibrium exactly in s = a_y / g from the static state
     to the loss of stability (or ``s_max``); see the module docstring."""
-    K = model.K_el + model.K_geo
-    rhs = G * model.F_lat
+    K, F_static = model.system(0.0)
+    rhs = G * (model.system(1.0)[1] - F_static)  # the loads per unit s
     laws = [e.law for e in model.elements]
     A = model.A
     q, s = np.zeros(model.n), 0.0
@@ -115,7 +115,6 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
     delta = A @ q
     branch = np.array([kernel.spring_branch(w.comp, d) for w, d in zip(laws, delta, strict=True)])
     last = np.array([w.comp.size - 2 for w in laws])
-    lo = np.array([w.comp[j] for w, j in zip(laws, branch, strict=True)])
     lift: list[float | None] = [None] * len(model.axles)
     points = [RampPoint(0.0, q)]
     for _ in range(max_kinks):
