@@ -97,13 +97,19 @@ def _table(tab, first: int, n: int, x: float) -> float:
 
 
 @njit(cache=True, inline="always")
-def _strut_geometry(ea: ElementArrays, d: Data, e: int) -> tuple:
-    """Strut e's point on b (relative to ``d.origin``), its axis and (c, ċ)."""
+def _strut_geometry(ea: ElementArrays, d: Data, mount: np.ndarray, e: int) -> tuple:
+    """Strut e's point on b (relative to ``d.origin``), its axis and (c, ċ); a's point is
+    displaced by ``mount[e]`` (Δy, Δz [m], a's axes) and the axis turned by φ = mount[e, 2]
+    about a's x axis (a deformed beam chassis; zeros otherwise)."""
     a, b, ax = ea.st_a[e], ea.st_b[e], ea.st_axis[e]
     px, py, pz, vbx, vby, vbz = body_point(d, b, ea.st_pb[e, 0], ea.st_pb[e, 1], ea.st_pb[e, 2])
-    qx, qy, qz, _, _, _ = body_point(d, a, ea.st_pa[e, 0], ea.st_pa[e, 1], ea.st_pa[e, 2])
+    qx, qy, qz, _, _, _ = body_point(d, a, ea.st_pa[e, 0], ea.st_pa[e, 1] + mount[e, 0],
+                                     ea.st_pa[e, 2] + mount[e, 1])
     wa = cross(d.vel[a, 3], d.vel[a, 4], d.vel[a, 5], px, py, pz)  # a's point at p_b
     ex, ey, ez = d.R[a, 0, ax], d.R[a, 1, ax], d.R[a, 2, ax]
+    phi = mount[e, 2]
+    tx, ty, tz = cross(d.R[a, 0, 0], d.R[a, 1, 0], d.R[a, 2, 0], ex, ey, ez)
+    ex, ey, ez = ex + phi * tx, ey + phi * ty, ez + phi * tz
     sign = ea.st_sign[e]
     c = sign * (ex * (px - qx) + ey * (py - qy) + ez * (pz - qz))
     cdot = sign * (ex * (vbx - d.vel[a, 0] - wa[0]) + ey * (vby - d.vel[a, 1] - wa[1])
@@ -112,14 +118,16 @@ def _strut_geometry(ea: ElementArrays, d: Data, e: int) -> tuple:
 
 
 @njit(cache=True, error_model="numpy")
-def strut_forces(ea: ElementArrays, d: Data, level: np.ndarray, fext: np.ndarray,
-                 out: np.ndarray) -> None:  # fmt: skip
+def strut_forces(ea: ElementArrays, d: Data, level: np.ndarray, mount: np.ndarray,
+                 fext: np.ndarray, out: np.ndarray, points: np.ndarray,
+                 forces: np.ndarray) -> None:  # fmt: skip
     """Adds every strut's force to ``fext`` (after kinematics); ``out`` (ns, 4) receives the
     compression [m], its rate [m/s], the force F [N] and the compression the spring law
-    acts on (the group mean when shared) of each."""
+    acts on (the group mean when shared) of each; ``points`` and ``forces`` (ns, 3) b's
+    point (relative to ``d.origin``) and the world-axes force on b."""
     ns = ea.st_a.shape[0]
     for e in range(ns):
-        out[e, ST_C] = _strut_geometry(ea, d, e)[6]
+        out[e, ST_C] = _strut_geometry(ea, d, mount, e)[6]
     for e in range(ns):
         g = ea.st_share[e]
         if g < 0:
@@ -132,7 +140,7 @@ def strut_forces(ea: ElementArrays, d: Data, level: np.ndarray, fext: np.ndarray
                     n += 1
             out[e, ST_CBAR] = total / n
     for e in range(ns):
-        px, py, pz, ex, ey, ez, c, cdot = _strut_geometry(ea, d, e)
+        px, py, pz, ex, ey, ez, c, cdot = _strut_geometry(ea, d, mount, e)
         cbar = out[e, ST_CBAR]
         f = ea.st_preload[e] + level[e]
         f += _table(ea.tab, ea.st_spring[e, 0], ea.st_spring[e, 1], cbar)
@@ -144,6 +152,8 @@ def strut_forces(ea: ElementArrays, d: Data, level: np.ndarray, fext: np.ndarray
             f += rate * (c + rebound)
         out[e, ST_CDOT], out[e, ST_F] = cdot, f
         fb = -ea.st_sign[e] * f
+        points[e, 0], points[e, 1], points[e, 2] = px, py, pz
+        forces[e, 0], forces[e, 1], forces[e, 2] = fb * ex, fb * ey, fb * ez
         add_point_force(d, fext, ea.st_b[e], px, py, pz, fb * ex, fb * ey, fb * ez)
         add_point_force(d, fext, ea.st_a[e], px, py, pz, -fb * ex, -fb * ey, -fb * ez)
 

@@ -17,6 +17,7 @@ from truckdyn.multibody.model import Data, ModelArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
+from .beam_frame import BeamArrays, BeamWork, beam_step, new_beam_work
 from .elements import (
     N_STRUT_OUT,
     N_TYRE_OUT,
@@ -34,10 +35,11 @@ from .elements import (
 
 
 class Work(NamedTuple):
-    """Per-run vehicle arrays: states (``level`` [N] per strut, ``tyre_state`` (nt, 2) [m]),
-    inputs (``steer`` per tyre [rad], generalised forces ``tau`` (nv), wrenches ``fext``
-    (nb, 6)) and outputs of the last force evaluation (``struts`` (ns, 3), ``tyres``
-    (nt, 15)); ``scratch`` is the tyre kernel's."""
+    """Per-run vehicle arrays: states (``level`` [N] per strut, ``tyre_state`` (nt, 2) [m],
+    the beam chassis' ``beam``), inputs (``steer`` per tyre [rad], generalised forces
+    ``tau`` (nv), wrenches ``fext`` (nb, 6)) and outputs of the last force evaluation
+    (``struts`` (ns, 4), their points and forces on b (ns, 3), ``tyres`` (nt, 15));
+    ``scratch`` is the tyre kernel's."""
 
     level: np.ndarray
     tyre_state: np.ndarray
@@ -45,14 +47,23 @@ class Work(NamedTuple):
     tau: np.ndarray
     fext: np.ndarray
     struts: np.ndarray
+    strut_points: np.ndarray
+    strut_force: np.ndarray
     tyres: np.ndarray
     scratch: np.ndarray  # (2, N_OUT)
+    beam: BeamWork
 
 
-def new_work(nb: int, nv: int, ns: int, nt: int) -> Work:
+def new_work(nb: int, nv: int, ns: int, nt: int, ba: BeamArrays) -> Work:
     """A zeroed :class:`Work` for a vehicle of these sizes."""
     return Work(np.zeros(ns), np.zeros((nt, 2)), np.zeros(nt), np.zeros(nv), np.zeros((nb, 6)),
-                np.zeros((ns, N_STRUT_OUT)), np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)))
+                np.zeros((ns, N_STRUT_OUT)), np.zeros((ns, 3)), np.zeros((ns, 3)),
+                np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)), new_beam_work(ba, ns, nv))
+
+
+def copy_work(x: Work) -> Work:
+    """An independent copy of a :class:`Work` (a run starts from an equilibrium's)."""
+    return Work(*(a.copy() for a in x[:-1]), BeamWork(*(a.copy() for a in x.beam)))
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -63,7 +74,7 @@ def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v:
     d.fext[:, :] = x.fext
     element_forces(m, d, q, v, d.tau, d.fext)
     lash_forces(ea, q, v, d.tau)
-    strut_forces(ea, d, x.level, d.fext, x.struts)
+    strut_forces(ea, d, x.level, x.beam.mount, d.fext, x.struts, x.strut_points, x.strut_force)
     tyre_forces(ea, d, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0], x.scratch[1])
 
 
@@ -98,19 +109,21 @@ def relax_tyres(ea: ElementArrays, x: Work, dt: float) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def run_loop(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: np.ndarray, x: Work,
-             dt: float, n_steps: int, every: int, q_out: np.ndarray, v_out: np.ndarray,
-             strut_out: np.ndarray, qdd: np.ndarray) -> int:  # fmt: skip
+def run_loop(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data, q: np.ndarray,
+             v: np.ndarray, x: Work, dt: float, n_steps: int, every: int, q_out: np.ndarray,
+             v_out: np.ndarray, strut_out: np.ndarray, qdd: np.ndarray) -> int:  # fmt: skip
     """Semi-implicit Euler over ``n_steps`` steps of ``dt`` [s] from (q, v) in place (tyre
-    deflections and levelling advanced each step), keeping every ``every``-th state and the
-    struts' outputs in row step // every. Returns -1, or the step where the state stopped
-    being finite."""
+    deflections, levelling and the beam chassis advanced each step), keeping every
+    ``every``-th state and the struts' outputs in row step // every. Returns -1, or the step
+    where the state stopped being finite."""
     q_out[0] = q
     v_out[0] = v
     accelerations(m, ea, d, q, v, x, qdd)
     strut_out[0] = x.struts
     for step in range(1, n_steps + 1):
         accelerations(m, ea, d, q, v, x, qdd)
+        beam_step(m, ba, d, q, v, qdd, ea.st_pa, x.strut_points, x.strut_force, d.fext, x.beam,
+                  False)
         for a in range(v.shape[0]):
             v[a] += dt * qdd[a]
         integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)

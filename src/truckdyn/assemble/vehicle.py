@@ -21,6 +21,7 @@ from truckdyn.spec.vehicle import Combination, load_vehicle
 from truckdyn.tyres import load_tyre, radii
 
 from . import kernel
+from .beam_frame import BeamArrays, beam_step, build_beam_arrays
 from .builder import VehicleBuilder
 from .chassis import ChassisBodies, add_chassis
 from .couplings import add_towed, removed_masses
@@ -55,6 +56,7 @@ class VehicleModel:
     combination: Combination
     model: Model
     elements: ElementArrays
+    beams: BeamArrays
     strut_names: tuple[str, ...]
     tyre_names: tuple[str, ...]
     units: tuple[UnitInfo, ...]
@@ -74,7 +76,7 @@ class VehicleModel:
     def new_work(self) -> kernel.Work:
         """Fresh force-element states and inputs (levelling offsets, tyre deflections 0)."""
         return kernel.new_work(self.model.nb, self.model.nv, len(self.strut_names),
-                               len(self.tyre_names))
+                               len(self.tyre_names), self.beams)
 
     def system(self, work: kernel.Work | None = None) -> VehicleDynamics:
         """The vehicle as a :class:`truckdyn.multibody.Dynamics` (for equilibrium, modes)."""
@@ -94,12 +96,27 @@ class VehicleModel:
             q[self.model.q_slice(f"{a.unit}.{a.axle}").start] = rl - spec.z
         return q
 
-    def equilibrium(self, tol: float = 1e-9) -> Equilibrium:
-        """The static equilibrium from :meth:`start_pose`, with the tyre loads there."""
+    def equilibrium(self, tol: float = 1e-9, max_rounds: int = 30) -> Equilibrium:
+        """The static equilibrium from :meth:`start_pose`, with the tyre loads there. With
+        beam chassis: alternately the tree's equilibrium on the deformed chassis and the
+        beam's deformation under its loads, until the mounts move less than 1e-9 m."""
         system = self.system()
-        eq = static_equilibrium(self.model, self.start_pose(), tol=tol, system=system)
-        system.accelerations(eq.q, np.zeros(self.dof), np.empty(self.dof))
-        return Equilibrium(eq.q, system.work, eq.max_acceleration, eq.iterations)
+        q = self.start_pose()
+        zero, qdd = np.zeros(self.dof), np.zeros(self.dof)
+        mount = system.work.beam.mount
+        for _ in range(max_rounds):
+            eq = static_equilibrium(self.model, q, tol=tol, system=system)
+            q = eq.q
+            system.accelerations(q, zero, np.empty(self.dof))
+            before = mount.copy()
+            system.beam_step(q, zero, qdd, force=True)
+            if np.abs(mount - before).max(initial=0.0) < 1e-9:
+                system.accelerations(q, zero, np.empty(self.dof))
+                return Equilibrium(q, system.work, eq.max_acceleration, eq.iterations)
+        raise RuntimeError(
+            f"{self.combination.source}: the beam chassis' deformation does not settle at "
+            f"rest after {max_rounds} rounds (mounts still move "
+            f"{np.abs(mount - before).max():.3g} m); check EI and GJ")
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,16 +137,16 @@ def run(vm: VehicleModel, eq: Equilibrium, t_end: float, dt: float = 1e-3, every
     """Runs the vehicle from the equilibrium ``eq`` (its states copied) with constant
     external wrenches ``fext`` (nb, 6) [N, N m at each body's origin, world axes]: one
     compiled semi-implicit Euler loop (:func:`.kernel.run_loop`)."""
-    n = int(round(t_end / dt))
+    n = round(t_end / dt)
     rows = n // every + 1
-    x = kernel.Work(*(a.copy() for a in eq.work))
+    x = kernel.copy_work(eq.work)
     if fext is not None:
         x.fext[:, :] = vm.model.check_fext(fext)
     q, v = eq.q.copy(), np.zeros(vm.dof)
     q_out, v_out = np.zeros((rows, vm.model.nq)), np.zeros((rows, vm.dof))
     s_out = np.zeros((rows, *x.struts.shape))
-    failed = kernel.run_loop(vm.model.arrays, vm.elements, vm.model.new_data(), q, v, x, dt, n,
-                             every, q_out, v_out, s_out, np.empty(vm.dof))
+    failed = kernel.run_loop(vm.model.arrays, vm.elements, vm.beams, vm.model.new_data(), q, v,
+                             x, dt, n, every, q_out, v_out, s_out, np.empty(vm.dof))
     keep = rows if failed < 0 else failed // every + 1
     return Run(np.arange(keep) * every * dt, q_out[:keep], v_out[:keep], s_out[:keep],
                None if failed < 0 else failed * dt)
@@ -165,6 +182,13 @@ class VehicleDynamics:
 
     def residual(self, q: np.ndarray, out: np.ndarray) -> None:
         kernel.static_residual(self._m, self._ea, self._d, q, self.work, out)
+
+    def beam_step(self, q: np.ndarray, v: np.ndarray, qdd: np.ndarray, force: bool) -> bool:
+        """The beam chassis' step after :meth:`accelerations` at (q, v) (see
+        :mod:`.beam_frame`)."""
+        x = self.work
+        return beam_step(self._m, self.vehicle.beams, self._d, q, v, qdd, self._ea.st_pa,
+                         x.strut_points, x.strut_force, self._d.fext, x.beam, force)
 
 
 def build_vehicle(source: str | Path | Combination) -> VehicleModel:
@@ -206,6 +230,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
                                    tuple(first + i for i, s in enumerate(sides) if s == "left"),
                                    tuple(first + i for i, s in enumerate(sides) if s == "right")))
     model, ea = vb.build()
+    beams = build_beam_arrays(vb, model, c, chassis, removed)
     masses = model.arrays.mass
     unit_mass = {u.name: 0.0 for u in c.units}
     for i, b in enumerate(vb.bodies):
@@ -215,7 +240,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
         raise SpecError(f"{c.source}: assembled weight {weight:.6g} N differs from the file's "
                         f"{loads.weight:.6g} N (an assembly defect)")
     return VehicleModel(
-        combination=c, model=model, elements=ea,
+        combination=c, model=model, elements=ea, beams=beams,
         strut_names=tuple(s.name for s in vb.struts),
         tyre_names=tuple(t.name for t in vb.tyres),
         units=tuple(UnitInfo(u.name, unit_mass[u.name], chassis[u.name]) for u in c.units),
