@@ -29,8 +29,8 @@ beyond the end ones); a mass at height z at station x adds ``m g (z − h_r(x)) 
 chassis, the load a pivot carries adds ``W h_r φ_axle`` to its axle, or acts at the coupling
 height on the towing unit. The feedback is linear and enters the system as a negative
 stiffness. Couplings: vertical link (and pitch for a turntable) as a stiff penalty; roll
-through the fifth wheel's stiffness with its lash (``lash_deg`` total free play, half each
-way), a turntable rigid in roll, a drawbar free in roll unless it has a ``roll_stiffness``.
+through the fifth wheel's stiffness with its lash (free within ±``lash_deg``), a turntable
+rigid in roll, a drawbar free in roll unless it has a ``roll_stiffness``.
 
 Solution: the model has a potential energy (the stiffness matrices are symmetric, the
 laws integrable); its stable equilibrium is found by Newton's method on the gradient, with
@@ -136,8 +136,9 @@ def _tyre_law(axle: Axle, load: float, cache: dict) -> Law:
 
 
 def _lash_law(stiffness: float, lash: float) -> Law:
-    """Roll moment through a coupling with ``lash`` (rad) of total free play."""
-    h = 0.5 * lash
+    """Roll moment through a coupling free within ±``lash`` (rad; VEHICLE-DATA.md quotes
+    the fifth wheel's lash as ±0.5°)."""
+    h = lash
     if h == 0.0:
         return Law(np.array([-1.0, 1.0]), np.array([-stiffness, stiffness]))
     return Law(np.array([-h - 1.0, -h, h, h + 1.0]),
