@@ -55,6 +55,15 @@ def test_steady_plot_and_chassis_switch(tmp_path):
     assert "trailer        rigid" in result.output and "tractor        beam" in result.output
 
 
+def test_radius_and_speed_instead_of_the_lateral_acceleration(tmp_path):
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    assert runner.invoke(app, ["steady", "flatbed", "--radius", "100", "--speed", "14.007",
+                               "--json", str(a)]).exit_code == 0
+    assert runner.invoke(app, ["steady", "flatbed", "--ay", str(14.007**2 / 100 / 9.81),
+                               "--json", str(b)]).exit_code == 0
+    assert json.loads(a.read_text()) == json.loads(b.read_text())
+
+
 def test_comparison_report_of_the_flatbed(tmp_path):
     out, png = tmp_path / "cmp.json", tmp_path / "cmp.png"
     result = runner.invoke(app, ["steady-compare", "--json", str(out), "--plot", str(png)])
@@ -81,6 +90,8 @@ def test_comparison_report_of_the_flatbed(tmp_path):
         (["srt", "b_double", "--chassis", "link=beam"], 2, "chassis kind beam needs"),
         (["steady", "tractor_semitrailer_4x2", "--ay", "0.6"], 1, "no stable equilibrium"),
         (["steady-compare", "flatbed", "--unit", "dolly"], 2, "unknown unit 'dolly'"),
+        (["steady", "flatbed"], 2, "give --ay, or --radius and --speed"),
+        (["steady", "flatbed", "--radius", "0", "--speed", "10"], 2, "a radius other than 0"),
     ],
 )
 def test_bad_input_gives_one_clear_message(args, code, words):

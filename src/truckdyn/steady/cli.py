@@ -92,7 +92,11 @@ def describe_steady(r) -> str:
 
 def steady(
     vehicle: VehicleArg,
-    ay: Annotated[float, typer.Option("--ay", help="lateral acceleration in g (+ left turn)")],
+    ay: Annotated[float | None, typer.Option("--ay", help="lateral acceleration in g "
+                                                          "(+ left turn)")] = None,
+    radius: Annotated[float | None, typer.Option(help="turn radius in m (+ left), with "
+                                                      "--speed instead of --ay")] = None,
+    speed: Annotated[float | None, typer.Option(help="speed in m/s, with --radius")] = None,
     json_out: JsonOpt = None,
     plot: PlotOpt = None,
     chassis: ChassisOpt = None,
@@ -102,6 +106,13 @@ def steady(
     from truckdyn.spec.statics import G
     from truckdyn.steady.model import SteadyStateError, steady_state
 
+    if (ay is None) == (radius is None or speed is None):
+        _fail("give --ay, or --radius and --speed", 2)
+    if ay is None:
+        if not (math.isfinite(radius) and math.isfinite(speed)) or radius == 0.0:
+            _fail(f"--radius, --speed: expected finite numbers and a radius other than 0, "
+                  f"got {radius}, {speed}", 2)
+        ay = speed**2 / radius / G
     ay = _accel(ay, "--ay")
     c = _vehicle(vehicle, chassis)
     model = _model(c)
