@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from truckdyn.assemble import build_vehicle, vehicle_info
 from truckdyn.assemble.elements import ST_CBAR
 from truckdyn.assemble.vehicle import run
-from truckdyn.spec.files import SpecError
+from truckdyn.spec.files import SpecError, read_yaml
 from truckdyn.spec.statics import G
 from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.spec.vehicle_cli import vehicle_app
@@ -31,7 +31,7 @@ units:
     chassis: {kind: rigid, length: 8.0}
     masses:
       - {name: body, mass: 12000.0, cg: [4.0, 0.0, 1.2], box: [6.0, 2.5, 2.0]}
-    driveline: {include: MODULES/driveline_325kw_amt12.yaml, mount: [FRONT, 0.0, 0.8],
+    driveline: {include: MODULES/driveline_325kw_amt12.yaml, mount: [ENGINE, 0.0, 0.8],
                 driven_axles: [rear]}
     axles:
       - {name: front, x: FRONT, include: MODULES/trailer_axle.yaml, DAMPER}
@@ -50,7 +50,10 @@ def write(tmp_path, text, name="vehicle.yaml"):
 
 
 def two_axle(tmp_path, front=2.0, rear=6.0, damper=""):
-    text = QUARTER.replace("FRONT", str(front)).replace("REAR", str(rear))
+    """The unit with its engine's CG at the body's, 4.0 m."""
+    engine = 4.0 - read_yaml(MODULES / "driveline_325kw_amt12.yaml")["cg"][0]
+    text = QUARTER.replace("FRONT", str(front)).replace("REAR", str(rear)).replace(
+        "ENGINE", str(engine))
     return write(tmp_path, text.replace(", DAMPER", damper))
 
 
@@ -112,9 +115,17 @@ def _with_chassis(name, **update):
     return c.model_copy(update={"units": units})
 
 
+def _without_lash(c):
+    return c.model_copy(update={"couplings": [cp.model_copy(update={"lash_deg": 0.0})
+                                              for cp in c.couplings]})
+
+
 def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
-    rigid = build_vehicle(_with_chassis("tractor_semitrailer_4x2", kind="rigid"))
-    stiff = build_vehicle(_with_chassis("tractor_semitrailer_4x2", GJ=1e12))
+    """Without the fifth wheel's lash: inside its dead band the trailer's roll rests on
+    its own suspension alone, and the two equilibria there differ by round-off that the
+    roll modes feel (0.1 %)."""
+    rigid = build_vehicle(_without_lash(_with_chassis("tractor_semitrailer_4x2", kind="rigid")))
+    stiff = build_vehicle(_without_lash(_with_chassis("tractor_semitrailer_4x2", GJ=1e12)))
     assert stiff.dof == rigid.dof + 3  # one torsion joint in the tractor, two in the trailer
     f_rigid = vehicle_info(rigid)
     f_stiff = vehicle_info(stiff)
@@ -123,7 +134,7 @@ def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
         pytest.approx(loads, rel=1e-6)
     low = [m["frequency_hz"] for m in f_rigid["modes"] if m["frequency_hz"] < 5.0]
     stiff_low = [m["frequency_hz"] for m in f_stiff["modes"]][: len(low)]
-    assert stiff_low == pytest.approx(low, rel=1e-3)
+    assert stiff_low == pytest.approx(low, rel=5e-4)
 
 
 def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(reference):
@@ -186,7 +197,7 @@ def test_levelling_restores_the_ride_height_after_a_load_change(reference):
 
 def test_an_axle_too_light_for_its_wheels_is_named(tmp_path):
     path = write(tmp_path, QUARTER.replace("FRONT", "2.0").replace("REAR", "6.0").replace(
-        ", DAMPER", ", unsprung_mass: 200.0", 1).replace(", DAMPER", ""))
+        "ENGINE", "2.0").replace(", DAMPER", ", unsprung_mass: 200.0", 1).replace(", DAMPER", ""))
     with pytest.raises(SpecError, match=r"truck\.axles\.front: unsprung_mass 200 kg"):
         build_vehicle(path)
 

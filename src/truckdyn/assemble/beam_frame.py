@@ -15,7 +15,14 @@ the whole unit's frame masses. Each step, after the dynamics:
 3. A solve marches the free–free beam (§2.2, §2.3: vertical and lateral bending, twist about
    the neutral axis) and removes the rigid motion by the *reference conditions*: zero
    deflection at the unit's first and last support stations (its coupling or first axle
-   group, its last axle group) and zero mean twist there.
+   group, its last axle group; nodes of the beam) and zero mean twist there. The springs
+   on the chassis answer its deformation at once (a mount that moves by δ along its axis
+   changes its load by −k δ), so the solve is implicit in them: with G the mounts'
+   compliance (precomputed, each unit load balanced by the frame's d'Alembert loads), the
+   mount displacements solve (I + G K) δ = δ₀ + G K δ_last, δ₀ those of the collected
+   loads, and the loads are corrected by −K (δ − δ_last) before the final march. (A lagged,
+   explicit coupling diverges once the beam's twist compliance times the suspension's roll
+   stiffness exceeds one, as on a long trailer.)
 4. The struts' chassis points then move with the deformation at their stations (vertical and
    lateral deflection; the twist moves them about the neutral axis and turns their axes), so
    the next step's forces act on the deformed chassis: a lag of one step. Joints (the axles'
@@ -67,6 +74,11 @@ class BeamArrays(NamedTuple):
     ref: np.ndarray  # float64[nf, 2], reference stations
     tol: np.ndarray  # float64[nf, 2], force [N] and moment [N m] tolerances
     strut_frame: np.ndarray  # int64[ns], frame index of the strut's body a (-1: none)
+    mount_ptr: np.ndarray  # int64[nf + 1], range of each frame's sprung mounts
+    mount_strut: np.ndarray  # int64[nm], the struts with a spring on a frame (y or z axis)
+    mount_k: np.ndarray  # float64[nm], their rates [N/m]
+    g_ptr: np.ndarray  # int64[nf + 1], start of each frame's compliance block in ``g``
+    g: np.ndarray  # float64[Σ nm_f²], mount compliance [m/N] (row: displaced, col: loaded)
     body_frame: np.ndarray  # int64[nb], frame index of the body's parent (-1: none)
     frame_of: np.ndarray  # int64[nb], frame index of the body itself (-1: not a frame)
 
@@ -75,7 +87,8 @@ class BeamWork(NamedTuple):
     """Per-run beam state: nodal ``deformation`` (nn, 3), the loads of the last solve
     ``solved`` (nn, 5), scratch ``loads`` (nn, 5), each strut's chassis-point ``mount``
     displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes), ``counts`` (steps, resolves),
-    ``imbalance`` (nf,) the largest balance correction [N], ``tau`` scratch (nv)."""
+    ``imbalance`` (nf,) the largest balance correction [N]; scratch ``tau`` (nv), ``a``
+    (nm, nm) and ``b`` (nm, 2) of the mount solve."""
 
     deformation: np.ndarray
     solved: np.ndarray
@@ -84,13 +97,16 @@ class BeamWork(NamedTuple):
     counts: np.ndarray
     imbalance: np.ndarray
     tau: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nv: int) -> BeamWork:
-    nn = ba.s.shape[0]
+    nn, nm = ba.s.shape[0], ba.mount_strut.shape[0]
     return BeamWork(np.zeros((nn, 3)), np.full((nn, 5), np.inf), np.zeros((nn, 5)),
                     np.zeros((ns, 3)), np.zeros(2, dtype=np.int64),
-                    np.zeros(ba.body.shape[0]), np.zeros(nv))
+                    np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
+                    np.zeros((nm, 2)))
 
 
 @njit(cache=True, inline="always")
@@ -122,9 +138,19 @@ def _add_load(ba: BeamArrays, d: Data, f: int, loads: np.ndarray, px: float, py:
     gx = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
     gy = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
     gz = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-    cx = R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz + ly * gz - lz * gy
-    cy = R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz + lz * gx
-    cz = R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz - ly * gx
+    _add_local(ba, f, loads, lx, ly, lz, gx, gy, gz, R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz,
+               R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz,
+               R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+
+
+@njit(cache=True)
+def _add_local(ba: BeamArrays, f: int, loads: np.ndarray, lx: float, ly: float, lz: float,
+               gx: float, gy: float, gz: float, nx: float, ny: float,
+               nz: float) -> None:  # fmt: skip
+    """As :func:`_add_load`, in frame axes: the point (lx, ly, lz above the neutral axis)."""
+    cx = nx + ly * gz - lz * gy
+    cy = ny + lz * gx
+    cz = nz - ly * gx
     k, t = _locate(ba, f, ba.c[f] - lx)
     for node, w in ((k, 1.0 - t), (k + 1, t)):
         loads[node, PV] += w * gz
@@ -186,7 +212,8 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, strut_points: np.ndar
 @njit(cache=True)
 def _balance(ba: BeamArrays, f: int, bw: BeamWork) -> None:
     """Spreads the unbalanced resultant of frame f's loads over its nodes by mass (a load
-    m (α + β s) per plane that cancels the force and the moment about s = 0)."""
+    m (α + β s) per plane that cancels the force and the moment about s = 0; the torque by
+    roll inertia), as the d'Alembert loads of the frame's rigid acceleration would."""
     loads = bw.loads
     lo, hi = ba.ptr[f], ba.ptr[f + 1]
     worst = 0.0
@@ -204,12 +231,13 @@ def _balance(ba: BeamArrays, f: int, bw: BeamWork) -> None:
         for n in range(lo, hi):
             loads[n, p] -= ba.m[n] * (alpha + beta * ba.s[n])
         worst = max(worst, abs(F))
-    T, J = 0.0, 0.0
+    T, J, M = 0.0, 0.0, 0.0
     for n in range(lo, hi):
         T += loads[n, TX]
-        J += ba.j[n] + ba.m[n]
+        J += ba.j[n]
+        M += ba.m[n]
     for n in range(lo, hi):
-        loads[n, TX] -= T * (ba.j[n] + ba.m[n]) / J
+        loads[n, TX] -= T * (ba.j[n] / J if J > 0.0 else ba.m[n] / M)
     bw.imbalance[f] = worst
 
 
@@ -269,8 +297,77 @@ def move_mounts(ba: BeamArrays, st_pa: np.ndarray, bw: BeamWork) -> None:
 
 
 @njit(cache=True)
+def _along_axis(ba: BeamArrays, f: int, st_pa: np.ndarray, st_axis: np.ndarray, e: int,
+                deformation: np.ndarray) -> float:  # fmt: skip
+    """The displacement of strut e's chassis point along its axis [m] (y or z)."""
+    s = ba.c[f] - st_pa[e, 0]
+    phi = _value_at(ba, f, DPHI, deformation, s)
+    if st_axis[e] == 2:
+        return _value_at(ba, f, DW, deformation, s) + st_pa[e, 1] * phi
+    return _value_at(ba, f, DV, deformation, s) - (st_pa[e, 2] - ba.z_na[f]) * phi
+
+
+@njit(cache=True)
+def _unit_load(ba: BeamArrays, f: int, st_pa: np.ndarray, st_axis: np.ndarray, e: int,
+               scale: float, loads: np.ndarray) -> None:  # fmt: skip
+    """Adds ``scale`` N along strut e's axis at its chassis point."""
+    g = (0.0, scale, 0.0) if st_axis[e] == 1 else (0.0, 0.0, scale)
+    _add_local(ba, f, loads, st_pa[e, 0], st_pa[e, 1], st_pa[e, 2] - ba.z_na[f], g[0], g[1],
+               g[2], 0.0, 0.0, 0.0)
+
+
+@njit(cache=True)
+def _solve_implicit(ba: BeamArrays, f: int, st_pa: np.ndarray, st_axis: np.ndarray,
+                    bw: BeamWork) -> None:  # fmt: skip
+    """Step 3's mount solve on frame f: corrects ``bw.loads`` by −K (δ − δ_last)."""
+    lo, hi = ba.mount_ptr[f], ba.mount_ptr[f + 1]
+    n = hi - lo
+    if n == 0:
+        return
+    march(ba, f, bw.loads, bw.deformation)
+    a, b, g0 = bw.a, bw.b, ba.g_ptr[f]
+    for i in range(n):
+        e = ba.mount_strut[lo + i]
+        last = bw.mount[e, 1] if st_axis[e] == 2 else bw.mount[e, 0]
+        b[i, 1] = last
+        b[i, 0] = _along_axis(ba, f, st_pa, st_axis, e, bw.deformation)
+    for i in range(n):
+        for j in range(n):
+            gk = ba.g[g0 + i * n + j] * ba.mount_k[lo + j]
+            a[i, j] = gk + (1.0 if i == j else 0.0)
+            b[i, 0] += gk * b[j, 1]
+    for k in range(n):  # Gaussian elimination with partial pivoting, in place
+        p = k
+        for r in range(k + 1, n):
+            if abs(a[r, k]) > abs(a[p, k]):
+                p = r
+        for c in range(n):
+            a[k, c], a[p, c] = a[p, c], a[k, c]
+        b[k, 0], b[p, 0] = b[p, 0], b[k, 0]
+        b[k, 1], b[p, 1] = b[p, 1], b[k, 1]
+        for r in range(k + 1, n):
+            w = a[r, k] / a[k, k]
+            for c in range(k, n):
+                a[r, c] -= w * a[k, c]
+            b[r, 0] -= w * b[k, 0]
+    for k in range(n - 1, -1, -1):
+        x = b[k, 0]
+        for c in range(k + 1, n):
+            x -= a[k, c] * b[c, 0]
+        b[k, 0] = x / a[k, k]
+    # the pivoting reordered column 1 with the rows; recompute δ_last in mount order
+    for i in range(n):
+        e = ba.mount_strut[lo + i]
+        last = bw.mount[e, 1] if st_axis[e] == 2 else bw.mount[e, 0]
+        _unit_load(ba, f, st_pa, st_axis, e, -ba.mount_k[lo + i] * (b[i, 0] - last), bw.loads)
+    imbalance = bw.imbalance[f]
+    _balance(ba, f, bw)  # the corrections, like G's unit loads, are balanced by d'Alembert
+    bw.imbalance[f] = imbalance
+
+
+@njit(cache=True)
 def beam_step(m: ModelArrays, ba: BeamArrays, d: Data, q: np.ndarray, v: np.ndarray,
-              qdd: np.ndarray, st_pa: np.ndarray, strut_points: np.ndarray,
+              qdd: np.ndarray, st_pa: np.ndarray, st_axis: np.ndarray, strut_points: np.ndarray,
               strut_force: np.ndarray, fext: np.ndarray, bw: BeamWork,
               force: bool) -> bool:  # fmt: skip
     """Steps 1–4 after an evaluation of the dynamics at (q, v) (``fext`` its total external
@@ -295,9 +392,10 @@ def beam_step(m: ModelArrays, ba: BeamArrays, d: Data, q: np.ndarray, v: np.ndar
                 break
     if not moved:
         return False
-    for f in range(ba.body.shape[0]):
-        march(ba, f, bw.loads, bw.deformation)
     bw.solved[:, :] = bw.loads
+    for f in range(ba.body.shape[0]):
+        _solve_implicit(ba, f, st_pa, st_axis, bw)
+        march(ba, f, bw.loads, bw.deformation)
     move_mounts(ba, st_pa, bw)
     bw.counts[1] += 1
     return True
@@ -314,8 +412,15 @@ def _segment_values(prop, mids: np.ndarray) -> np.ndarray:
     return values[np.searchsorted(starts, mids, side="right") - 1]
 
 
-def frame_nodes(unit) -> np.ndarray:
-    """The beam's node stations [m]: ``beam.segments`` equal segments or the given lengths."""
+def frame_nodes(unit, extra: tuple[float, ...] = ()) -> np.ndarray:
+    """The beam's node stations [m]: ``beam.segments`` equal segments or the given lengths,
+    plus the stations ``extra`` (the reference stations)."""
+    nodes = _segment_nodes(unit)
+    new = [x for x in extra if np.abs(nodes - x).min() > 1e-9 * unit.chassis.length]
+    return np.sort(np.concatenate([nodes, new]))
+
+
+def _segment_nodes(unit) -> np.ndarray:
     c = unit.chassis
     seg = c.beam.segments
     if isinstance(seg, int):
@@ -343,7 +448,13 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
         body.append(model.body_index(name))
         cs.append(vb.unit_x[u.name] - origin[0])
         zna.append(u.chassis.neutral_axis_height - origin[2])
-        s = frame_nodes(u)
+        supports = sorted(
+            ([towed[u.name].x_towed] if u.name in towed else [])
+            + [float(np.mean([a.x for a in u.axles if a.name in g.axles]))
+               for g in u.axle_groups]
+            + [a.x for a in u.axles if all(a.name not in g.axles for g in u.axle_groups)])
+        refs.append((supports[0], supports[-1]))
+        s = frame_nodes(u, (supports[0], supports[-1]))
         mids = 0.5 * (s[:-1] + s[1:])
         for key, prop in (("eiv", u.chassis.EI_vertical), ("eil", u.chassis.EI_lateral),
                           ("gj", u.chassis.GJ)):
@@ -362,21 +473,17 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
             cols[key].extend(col)
         cols["s"].extend(s)
         ptr.append(ptr[-1] + len(s))
-        supports = sorted(
-            ([towed[u.name].x_towed] if u.name in towed else [])
-            + [float(np.mean([a.x for a in u.axles if a.name in g.axles]))
-               for g in u.axle_groups]
-            + [a.x for a in u.axles if all(a.name not in g.axles for g in u.axle_groups)])
-        refs.append((supports[0], supports[-1]))
         tols.append((u.chassis.beam.force_tol, u.chassis.beam.moment_tol))
     frame_index = {b: f for f, b in enumerate(body)}
     a_of = [s.a for s in vb.struts]
     parent = model.arrays.parent
+    mounts = [[e for e, st in enumerate(vb.struts) if st.a == b and st.axis in (1, 2)
+               and st.rate0 > 0.0] for b in body]
 
     def arr(values, dtype=np.float64, shape=(-1,)):
         return np.ascontiguousarray(np.array(values, dtype=dtype).reshape(shape))
 
-    return BeamArrays(
+    ba = BeamArrays(
         body=arr(body, np.int64), c=arr(cs), z_na=arr(zna), ptr=arr(ptr, np.int64),
         s=arr(cols["s"]), inv_eiv=arr(cols["eiv"]), inv_eil=arr(cols["eil"]),
         inv_gj=arr(cols["gj"]), m=arr(cols["m"]), my=arr(cols["my"]), mz=arr(cols["mz"]),
@@ -384,4 +491,22 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
         strut_frame=arr([frame_index.get(a, -1) for a in a_of], np.int64),
         body_frame=arr([frame_index.get(int(parent[b]), -1) for b in range(nb)], np.int64),
         frame_of=arr([frame_index.get(b, -1) for b in range(nb)], np.int64),
+        mount_ptr=arr(np.cumsum([0] + [len(x) for x in mounts]), np.int64),
+        mount_strut=arr([e for x in mounts for e in x], np.int64),
+        mount_k=arr([vb.struts[e].rate0 for x in mounts for e in x]),
+        g_ptr=arr(np.cumsum([0] + [len(x) ** 2 for x in mounts]), np.int64),
+        g=np.zeros(sum(len(x) ** 2 for x in mounts)),
     )  # fmt: skip
+    st_pa = np.array([st.pa for st in vb.struts]).reshape(-1, 3)
+    st_axis = np.array([st.axis for st in vb.struts], dtype=np.int64)
+    bw = new_beam_work(ba, len(vb.struts), model.nv)
+    for f, members in enumerate(mounts):
+        block = ba.g[ba.g_ptr[f]:ba.g_ptr[f + 1]].reshape(len(members), len(members))
+        for j, ej in enumerate(members):
+            bw.loads[:, :] = 0.0
+            _unit_load(ba, f, st_pa, st_axis, ej, 1.0, bw.loads)
+            _balance(ba, f, bw)
+            march(ba, f, bw.loads, bw.deformation)
+            for i, ei in enumerate(members):
+                block[i, j] = _along_axis(ba, f, st_pa, st_axis, ei, bw.deformation)
+    return ba

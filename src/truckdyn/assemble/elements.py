@@ -48,8 +48,11 @@ N_STRUT_OUT = 4
 N_TYRE_OUT = 15
 TYRE_OUT_NAMES = ("fx", "fy", "fz", "mx", "my", "mz", "rho", "vx", "vsx", "vsy", "omega",
                   "gamma", "px", "py", "pz")  # fmt: skip
-TAU_LOW = 0.2
-"""s, the tyres' low-speed damping time constant (:mod:`truckdyn.tyres.kernel`)."""
+TAU_LOW = 0.03
+"""s, the tyres' low-speed damping time constant (:mod:`truckdyn.tyres.kernel`). The damper
+it makes, c = Kxκ τ / σκ at the contact, acts on the wheel's spin as c R² against its
+inertia I; an explicit step h stays stable while c R² h / I < 2. For a truck wheel
+(Kxκ ≈ 4e5 N, σκ ≈ 0.3 m, R ≈ 0.52 m, I ≈ 15 kg m²) at h = 1 ms that needs τ below ≈ 0.08 s."""
 
 
 class ElementArrays(NamedTuple):

@@ -122,8 +122,8 @@ def run_loop(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data, q: np.n
     strut_out[0] = x.struts
     for step in range(1, n_steps + 1):
         accelerations(m, ea, d, q, v, x, qdd)
-        beam_step(m, ba, d, q, v, qdd, ea.st_pa, x.strut_points, x.strut_force, d.fext, x.beam,
-                  False)
+        beam_step(m, ba, d, q, v, qdd, ea.st_pa, ea.st_axis, x.strut_points, x.strut_force,
+                  d.fext, x.beam, False)
         for a in range(v.shape[0]):
             v[a] += dt * qdd[a]
         integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)

@@ -122,13 +122,15 @@ class VehicleModel:
 @dataclass(frozen=True, eq=False)
 class Run:
     """A fixed-step run: times ``t`` [s], states ``q``, ``v`` and the struts' outputs
-    ``struts`` (n, ns, 4) (:mod:`.elements`); ``failed_at`` the time the state stopped being
-    finite (None: it ran to the end; the arrays hold what was computed)."""
+    ``struts`` (n, ns, 4) (:mod:`.elements`); ``beam_counts`` (steps, re-solves) of the beam
+    chassis; ``failed_at`` the time the state stopped being finite (None: it ran to the
+    end; the arrays hold what was computed)."""
 
     t: np.ndarray
     q: np.ndarray
     v: np.ndarray
     struts: np.ndarray
+    beam_counts: tuple[int, int]
     failed_at: float | None
 
 
@@ -148,8 +150,9 @@ def run(vm: VehicleModel, eq: Equilibrium, t_end: float, dt: float = 1e-3, every
     failed = kernel.run_loop(vm.model.arrays, vm.elements, vm.beams, vm.model.new_data(), q, v,
                              x, dt, n, every, q_out, v_out, s_out, np.empty(vm.dof))
     keep = rows if failed < 0 else failed // every + 1
+    counts = x.beam.counts - eq.work.beam.counts
     return Run(np.arange(keep) * every * dt, q_out[:keep], v_out[:keep], s_out[:keep],
-               None if failed < 0 else failed * dt)
+               (int(counts[0]), int(counts[1])), None if failed < 0 else failed * dt)
 
 
 @dataclass(frozen=True, eq=False)
@@ -188,6 +191,7 @@ class VehicleDynamics:
         :mod:`.beam_frame`)."""
         x = self.work
         return beam_step(self._m, self.vehicle.beams, self._d, q, v, qdd, self._ea.st_pa,
+                         self._ea.st_axis,
                          x.strut_points, x.strut_force, self._d.fext, x.beam, force)
 
 
