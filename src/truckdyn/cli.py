@@ -17,6 +17,7 @@ import typer
 from truckdyn.analysis.cli import channels, compare
 from truckdyn.io.results import write_atomic, write_json
 from truckdyn.spec.vehicle_cli import schema, vehicle_app
+from truckdyn.steady.cli import srt, steady, steady_compare
 from truckdyn.tyres.cli import tyre_app
 
 app = typer.Typer(
@@ -42,6 +43,9 @@ app.add_typer(tyre_app, name="tyre")
 app.command("schema")(schema)
 app.command("channels")(channels)
 app.command("compare")(compare)
+app.command("steady")(steady)
+app.command("srt")(srt)
+app.command("steady-compare")(steady_compare)
 
 
 def _fail(message: str, code: int) -> None:
