@@ -16,9 +16,10 @@
   design height with the time constant τ; integrated by the run loop (:func:`levelling_step`).
 * **Lash spring**: a joint coordinate φ held by k (|φ| − lash) beyond a dead band ± lash and a
   damper c φ̇ (the fifth wheel's roll).
-* **Tyre**: a wheel body's tyre meets the ground under it (flat road z = 0, μ = 1 until the
-  road is given): contact frame ISO-W (x along the wheel heading in the road plane, z the
-  road normal), deflection ρ = R_Ω − h / cos γ, vertical force from the tyre's vertical model,
+* **Tyre**: a wheel body's tyre meets the road under its centre (:func:`truckdyn.road.road_point`:
+  height, slopes, friction scale μ): contact frame ISO-W (x along the wheel heading in the
+  road plane, z the road normal), deflection ρ = R_Ω − h / cos γ (h the centre's height
+  along the normal), vertical force from the tyre's vertical model,
   horizontal forces and moments from its contact-deflection state (:mod:`truckdyn.tyres.kernel`)
   at the contact point. A steered tyre's heading turns by its steer angle about the axle's
   z axis (the wheel body itself does not steer: the steering's gyroscopic terms are left out).
@@ -35,6 +36,7 @@ from numba import njit
 from truckdyn.multibody.dynamics import add_point_force, body_point
 from truckdyn.multibody.model import Data
 from truckdyn.multibody.spatial import cross
+from truckdyn.road.kernel import RoadArrays, road_point
 from truckdyn.tyres.kernel import state_forces
 from truckdyn.tyres.mf import FX, FY, MX, MY, MZ
 from truckdyn.tyres.vertical import pressure_ratio, r_omega, rolling_radius, vertical_force
@@ -183,7 +185,8 @@ def lash_forces(ea: ElementArrays, q: np.ndarray, v: np.ndarray, tau: np.ndarray
 
 
 @njit(cache=True, error_model="numpy")
-def tyre_forces(ea: ElementArrays, d: Data, state: np.ndarray, steer: np.ndarray,
+def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
+                steer: np.ndarray,
                 fext: np.ndarray, out: np.ndarray, force: np.ndarray,
                 rest: np.ndarray) -> None:  # fmt: skip
     """Adds every tyre's contact wrench to ``fext`` (after kinematics) from its contact
@@ -203,7 +206,9 @@ def tyre_forces(ea: ElementArrays, d: Data, state: np.ndarray, steer: np.ndarray
         kd = (kx * sx + ky * sy + kz * sz) * (1.0 - cd)
         sx, sy, sz = sx * cd + kxs[0] * sd + kx * kd, sy * cd + kxs[1] * sd + ky * kd, \
             sz * cd + kxs[2] * sd + kz * kd
-        nx, ny, nz = 0.0, 0.0, 1.0  # flat road
+        zg, sx_road, sy_road, mu = road_point(road, cx + d.origin[0], cy + d.origin[1])
+        nn = math.sqrt(1.0 + sx_road * sx_road + sy_road * sy_road)
+        nx, ny, nz = -sx_road / nn, -sy_road / nn, 1.0 / nn
         hx, hy, hz = cross(sx, sy, sz, nx, ny, nz)  # heading in the road plane
         hn = math.sqrt(hx * hx + hy * hy + hz * hz)
         hx, hy, hz = hx / hn, hy / hn, hz / hn
@@ -211,7 +216,7 @@ def tyre_forces(ea: ElementArrays, d: Data, state: np.ndarray, steer: np.ndarray
         ux, uy, uz = cross(hx, hy, hz, sx, sy, sz)  # wheel-plane radial, up
         cos_g = ux * nx + uy * ny + uz * nz
         gamma = math.asin(max(-1.0, min(1.0, sx * nx + sy * ny + sz * nz)))
-        height = (cz + d.origin[2]) * nz
+        height = (cz + d.origin[2] - zg) * nz
         rl = height / cos_g
         omega = d.vel[i, 3] * sx + d.vel[i, 4] * sy + d.vel[i, 5] * sz
         rho = r_omega(q, omega) - rl
@@ -227,7 +232,7 @@ def tyre_forces(ea: ElementArrays, d: Data, state: np.ndarray, steer: np.ndarray
         vsx = vx - omega * re
         if fz > 0.0:
             state_forces(q, ea.ty_kind[t], version, ea.ty_flags[t], state[t], fz, vx, vsx, vsy,
-                         gamma, math.nan, 1.0, TAU_LOW, force, rest)
+                         gamma, math.nan, mu, TAU_LOW, force, rest)
         else:
             force[:] = 0.0
         fx, fy = force[FX], force[FY]

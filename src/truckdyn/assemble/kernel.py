@@ -14,6 +14,7 @@ from numba import njit
 from truckdyn.multibody.dynamics import aba_passes, element_forces, kinematics, rnea_passes
 from truckdyn.multibody.joints import integrate_q
 from truckdyn.multibody.model import Data, ModelArrays
+from truckdyn.road.kernel import RoadArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
@@ -51,19 +52,24 @@ class Work(NamedTuple):
     strut_force: np.ndarray
     tyres: np.ndarray
     scratch: np.ndarray  # (2, N_OUT)
+    active: np.ndarray  # (ns,), extra strut forces [N] (an active suspension's)
     beam: BeamWork
+    road: RoadArrays
 
 
-def new_work(nb: int, nv: int, ns: int, nt: int, ba: BeamArrays) -> Work:
-    """A zeroed :class:`Work` for a vehicle of these sizes."""
+def new_work(nb: int, nv: int, ns: int, nt: int, ba: BeamArrays, road: RoadArrays) -> Work:
+    """A zeroed :class:`Work` for a vehicle of these sizes on ``road``."""
     return Work(np.zeros(ns), np.zeros((nt, 2)), np.zeros(nt), np.zeros(nv), np.zeros((nb, 6)),
                 np.zeros((ns, N_STRUT_OUT)), np.zeros((ns, 3)), np.zeros((ns, 3)),
-                np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)), new_beam_work(ba, ns, nv))
+                np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)), np.zeros(ns),
+                new_beam_work(ba, ns, nv), road)
 
 
-def copy_work(x: Work) -> Work:
-    """An independent copy of a :class:`Work` (a run starts from an equilibrium's)."""
-    return Work(*(a.copy() for a in x[:-1]), BeamWork(*(a.copy() for a in x.beam)))
+def copy_work(x: Work, road: RoadArrays | None = None) -> Work:
+    """An independent copy of a :class:`Work` (a run starts from an equilibrium's), on
+    ``road`` if given."""
+    arrays = (a.copy() for a in x[:-2])
+    return Work(*arrays, BeamWork(*(a.copy() for a in x.beam)), x.road if road is None else road)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -74,8 +80,13 @@ def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v:
     d.fext[:, :] = x.fext
     element_forces(m, d, q, v, d.tau, d.fext)
     lash_forces(ea, q, v, d.tau)
+    for e in range(x.active.shape[0]):
+        x.level[e] += x.active[e]
     strut_forces(ea, d, x.level, x.beam.mount, d.fext, x.struts, x.strut_points, x.strut_force)
-    tyre_forces(ea, d, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0], x.scratch[1])
+    for e in range(x.active.shape[0]):
+        x.level[e] -= x.active[e]
+    tyre_forces(ea, d, x.road, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0],
+                x.scratch[1])
 
 
 @njit(cache=True, error_model="numpy")

@@ -15,6 +15,7 @@ import numpy as np
 
 from truckdyn.multibody import Model, modes, static_equilibrium
 from truckdyn.multibody.model import Data
+from truckdyn.road import Road, build_road
 from truckdyn.spec.files import SpecError
 from truckdyn.spec.statics import G, StaticLoads, static_axle_loads
 from truckdyn.spec.vehicle import Combination, load_vehicle
@@ -27,6 +28,9 @@ from .chassis import ChassisBodies, add_chassis
 from .couplings import add_towed, removed_masses
 from .elements import TY_FZ, ElementArrays
 from .modules import add_axle, add_cabin, add_driveline, unsprung_check
+
+FLAT = build_road(Road())
+"""A flat road at z = 0 with friction 1, where equilibria are found."""
 
 
 @dataclass(frozen=True)
@@ -74,9 +78,10 @@ class VehicleModel:
         return float(self.model.arrays.mass.sum())
 
     def new_work(self) -> kernel.Work:
-        """Fresh force-element states and inputs (levelling offsets, tyre deflections 0)."""
+        """Fresh force-element states and inputs (levelling offsets, tyre deflections 0), on
+        a flat road."""
         return kernel.new_work(self.model.nb, self.model.nv, len(self.strut_names),
-                               len(self.tyre_names), self.beams)
+                               len(self.tyre_names), self.beams, FLAT)
 
     def system(self, work: kernel.Work | None = None) -> VehicleDynamics:
         """The vehicle as a :class:`truckdyn.multibody.Dynamics` (for equilibrium, modes)."""
