@@ -198,8 +198,10 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         q = ea.ty_params[t]
         cx, cy, cz, vcx, vcy, vcz = body_point(d, i, ea.ty_centre[t, 0], ea.ty_centre[t, 1],
                                                ea.ty_centre[t, 2])
-        # spin axis, turned by the steer angle about the axle's z axis (Rodrigues)
+        # spin rate about the wheel's own axis, then the axis turned by the steer angle about
+        # the axle's z axis (Rodrigues)
         sx, sy, sz = d.R[i, 0, 1], d.R[i, 1, 1], d.R[i, 2, 1]
+        omega = d.vel[i, 3] * sx + d.vel[i, 4] * sy + d.vel[i, 5] * sz
         kx, ky, kz = d.R[k, 0, 2], d.R[k, 1, 2], d.R[k, 2, 2]
         cd, sd = math.cos(steer[t]), math.sin(steer[t])
         kxs = cross(kx, ky, kz, sx, sy, sz)
@@ -218,10 +220,10 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         gamma = math.asin(max(-1.0, min(1.0, sx * nx + sy * ny + sz * nz)))
         height = (cz + d.origin[2] - zg) * nz
         rl = height / cos_g
-        omega = d.vel[i, 3] * sx + d.vel[i, 4] * sy + d.vel[i, 5] * sz
         rho = r_omega(q, omega) - rl
         px, py, pz = cx - rl * ux, cy - rl * uy, cz - rl * uz
-        w = cross(d.vel[i, 3], d.vel[i, 4], d.vel[i, 5], px - cx, py - cy, pz - cz)
+        # the contact point moves with the axle (the spin enters through vsx = vx − Ω Re)
+        w = cross(d.vel[k, 3], d.vel[k, 4], d.vel[k, 5], px - cx, py - cy, pz - cz)
         vx = vcx * hx + vcy * hy + vcz * hz
         vsy = (vcx + w[0]) * lx + (vcy + w[1]) * ly + (vcz + w[2]) * lz
         rho_dot = -(vcx * nx + vcy * ny + vcz * nz) / cos_g

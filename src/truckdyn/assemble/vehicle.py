@@ -66,6 +66,12 @@ class VehicleModel:
     units: tuple[UnitInfo, ...]
     axles: tuple[AxleTyres, ...]
     static_loads: StaticLoads
+    origins: dict[str, np.ndarray]
+    unit_x: dict[str, float]
+
+    def local(self, body: str, unit: str, s: float, y: float, z: float) -> np.ndarray:
+        """The unit point (station s, y, z) in ``body``'s frame (design pose)."""
+        return np.array([self.unit_x[unit] - s, y, z]) - self.origins[body]
 
     @property
     def dof(self) -> int:
@@ -253,7 +259,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
         strut_names=tuple(s.name for s in vb.struts),
         tyre_names=tuple(t.name for t in vb.tyres),
         units=tuple(UnitInfo(u.name, unit_mass[u.name], chassis[u.name]) for u in c.units),
-        axles=tuple(axles), static_loads=loads,
+        axles=tuple(axles), static_loads=loads, origins=dict(vb.origin), unit_x=dict(vb.unit_x),
     )  # fmt: skip
 
 

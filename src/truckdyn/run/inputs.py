@@ -1,0 +1,181 @@
+"""The vehicle's actuators in the compiled step: steering, drive-line, brakes, aerodynamic drag
+(MODEL.md §1), from the driver's commands (:mod:`truckdyn.driver`).
+
+* Steering: road-wheel angle = steering-wheel angle / steering ratio on every tyre of a steer
+  axle, clipped to ± ``max_angle_deg`` (Ackermann and compliance are not modelled yet).
+* Drive-line: engine speed ω_e = mean driven-wheel speed × gear ratio × final drive (held
+  within the torque map's speeds: below idle the clutch slips, at the map's idle torque);
+  engine torque from the map at ω_e and the throttle; wheel torque T_e i_g i_f × clutch,
+  split equally over the driven wheels (open differentials). The propshaft torque T_e i_g
+  reacts on the engine body (+) and on the driven axles (−) about the chassis x axis, which
+  twists the chassis (the tractor's roll when it pulls away). Gear −1 (automatic): up a gear
+  above 90 % of the map's highest speed, down below 110 % of its lowest, traction cut for
+  ``shift_time`` at each shift.
+* Brakes: pedal → after the axle's ``dead_time`` and a first-order build-up of
+  ``time_constant`` → torque gain × pressure on the axle, half per side, opposing the
+  wheel's spin smoothly (ω / √(ω² + ω₀²), ω₀ = 0.1 rad/s, so a stopped wheel is not driven).
+* Aerodynamic drag ½ ρ CdA u |u| against the unit's forward speed u, at ``height``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from truckdyn.multibody.dynamics import add_point_force, body_point
+from truckdyn.multibody.model import Data
+
+# driver outputs (truckdyn.driver.kernel)
+SWA, THROTTLE, BRAKE, GEAR, CLUTCH = range(5)
+# input state: current gear, shift timer [s], engine speed [rad/s], engine torque [N m],
+# then per brake axle its pressure (0..1); then the pedal history (ring buffer)
+S_GEAR, S_SHIFT, S_OMEGA, S_TORQUE, S_RING = range(5)
+N_STATE = 5
+BRAKE_OMEGA0 = 0.1
+"""rad/s, the wheel speed below which a brake's torque fades to zero."""
+
+
+class InputArrays(NamedTuple):
+    """Actuator tables, flat (nt tyres, nd driven wheels, nk braked axles)."""
+
+    steer_gain: np.ndarray  # float64[nt], road-wheel per steering-wheel angle
+    steer_max: np.ndarray  # float64[nt], rad
+    drive_iv: np.ndarray  # int64[nd], velocity index of each driven wheel's spin
+    drive_axle: np.ndarray  # int64[na], driven axle bodies (propshaft reaction)
+    engine: np.ndarray  # int64[2], engine body (-1: none), the chassis body carrying it
+    map_speed: np.ndarray  # float64[ns], rad/s
+    map_throttle: np.ndarray  # float64[nth]
+    map_torque: np.ndarray  # float64[nth, ns], N m
+    ratios: np.ndarray  # float64[ng], gear ratios, first gear first
+    drive: np.ndarray  # float64[2], final drive ratio, shift time [s]
+    brake_axle: np.ndarray  # int64[nw], braked axle index of each braked wheel
+    brake_iv: np.ndarray  # int64[nw], velocity index of the wheel's spin
+    brake_gain: np.ndarray  # float64[nw], N m at full pressure
+    brake_lag: np.ndarray  # float64[nk, 2], dead time steps, time constant [s]
+    aero_body: np.ndarray  # int64[nu], frame body of a unit with drag
+    aero: np.ndarray  # float64[nu, 4], ½ ρ CdA [kg/m], point of action (body frame) [m]
+
+
+def new_input_state(ia: InputArrays, ring: int) -> np.ndarray:
+    """Gear, shift timer, engine speed and torque, brake pressures, a pedal ring buffer."""
+    s = np.zeros(N_STATE + ia.brake_lag.shape[0] + ring + 1)
+    s[S_GEAR] = 1.0
+    s[S_RING] = 0.0
+    return s
+
+
+@njit(cache=True, inline="always")
+def _interp(xs: np.ndarray, ys, x: float) -> float:
+    n = xs.shape[0]
+    if x <= xs[0]:
+        return ys[0]
+    if x >= xs[n - 1]:
+        return ys[n - 1]
+    k = 0
+    while xs[k + 1] < x:
+        k += 1
+    return ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k])
+
+
+@njit(cache=True)
+def engine_torque(ia: InputArrays, omega: float, throttle: float) -> float:
+    """Map torque [N m] at engine speed ω [rad/s] (clamped to the map) and throttle 0..1."""
+    th = ia.map_throttle
+    j = 0
+    while j < th.shape[0] - 2 and throttle > th[j + 1]:
+        j += 1
+    t0 = _interp(ia.map_speed, ia.map_torque[j], omega)
+    t1 = _interp(ia.map_speed, ia.map_torque[j + 1], omega)
+    w = min(max((throttle - th[j]) / (th[j + 1] - th[j]), 0.0), 1.0)
+    return t0 + w * (t1 - t0)
+
+
+@njit(cache=True)
+def apply_inputs(ia: InputArrays, d: Data, v: np.ndarray, cmd: np.ndarray, state: np.ndarray,
+                 dt: float, steer: np.ndarray, tau: np.ndarray,
+                 fext: np.ndarray) -> None:  # fmt: skip
+    """The actuators' joint torques ``tau`` and wrenches ``fext`` (both overwritten) and the
+    tyres' ``steer`` angles, from the driver's commands ``cmd`` (after kinematics); advances
+    the input ``state`` by ``dt``."""
+    tau[:] = 0.0
+    fext[:, :] = 0.0
+    for t in range(steer.shape[0]):
+        a = cmd[SWA] * ia.steer_gain[t]
+        steer[t] = min(max(a, -ia.steer_max[t]), ia.steer_max[t])
+    nd = ia.drive_iv.shape[0]
+    if nd > 0:
+        spin = 0.0
+        for k in range(nd):
+            spin += v[ia.drive_iv[k]]
+        spin /= nd
+        gear = int(state[S_GEAR])
+        ng = ia.ratios.shape[0]
+        wanted = int(cmd[GEAR])
+        top = ia.map_speed[ia.map_speed.shape[0] - 1]
+        if wanted < 0:  # automatic
+            omega = abs(spin) * ia.ratios[gear - 1] * ia.drive[0]
+            if omega > 0.9 * top and gear < ng:
+                gear += 1
+                state[S_SHIFT] = ia.drive[1]
+            elif omega < 1.1 * ia.map_speed[0] and gear > 1:
+                gear -= 1
+                state[S_SHIFT] = ia.drive[1]
+        elif wanted != gear:
+            if wanted > 0:
+                state[S_SHIFT] = ia.drive[1]
+            gear = min(wanted, ng) if wanted > 0 else gear
+        state[S_GEAR] = gear
+        if wanted == 0:
+            ratio = 0.0
+        else:
+            ratio = ia.ratios[gear - 1] * ia.drive[0]
+        omega = abs(spin) * ratio
+        torque = engine_torque(ia, omega, cmd[THROTTLE]) if ratio > 0.0 else 0.0
+        if state[S_SHIFT] > 0.0:
+            state[S_SHIFT] -= dt
+            torque = 0.0
+        torque *= min(max(cmd[CLUTCH], 0.0), 1.0)
+        state[S_OMEGA], state[S_TORQUE] = omega, torque
+        wheel = torque * ratio / nd
+        for k in range(nd):
+            tau[ia.drive_iv[k]] += wheel
+        shaft = torque * (ratio / ia.drive[0] if ratio > 0.0 else 0.0)
+        frame = ia.engine[1]
+        ex, ey, ez = d.R[frame, 0, 0], d.R[frame, 1, 0], d.R[frame, 2, 0]
+        if ia.engine[0] >= 0:
+            fext[ia.engine[0], 3] += shaft * ex
+            fext[ia.engine[0], 4] += shaft * ey
+            fext[ia.engine[0], 5] += shaft * ez
+        share = shaft / ia.drive_axle.shape[0]
+        for a in ia.drive_axle:
+            fext[a, 3] -= share * ex
+            fext[a, 4] -= share * ey
+            fext[a, 5] -= share * ez
+    nk = ia.brake_lag.shape[0]
+    if nk > 0:
+        ring = state.shape[0] - N_STATE - nk
+        head = int(state[S_RING])
+        state[N_STATE + nk + head] = cmd[BRAKE]
+        for k in range(nk):
+            delay = int(ia.brake_lag[k, 0])
+            pedal = state[N_STATE + nk + (head - delay) % ring]
+            tc = ia.brake_lag[k, 1]
+            p = state[N_STATE + k]
+            p = pedal if tc <= 0.0 else p + (pedal - p) * (1.0 - math.exp(-dt / tc))
+            state[N_STATE + k] = p
+        state[S_RING] = (head + 1) % ring
+        for w in range(ia.brake_iv.shape[0]):
+            om = v[ia.brake_iv[w]]
+            p = state[N_STATE + ia.brake_axle[w]]
+            tau[ia.brake_iv[w]] -= ia.brake_gain[w] * p * om / math.sqrt(om * om
+                                                                          + BRAKE_OMEGA0**2)
+    for u in range(ia.aero_body.shape[0]):
+        i = ia.aero_body[u]
+        px, py, pz, vx, vy, vz = body_point(d, i, ia.aero[u, 1], ia.aero[u, 2], ia.aero[u, 3])
+        ex, ey, ez = d.R[i, 0, 0], d.R[i, 1, 0], d.R[i, 2, 0]
+        speed = vx * ex + vy * ey + vz * ez
+        f = -ia.aero[u, 0] * speed * abs(speed)
+        add_point_force(d, fext, i, px, py, pz, f * ex, f * ey, f * ez)

@@ -1,0 +1,148 @@
+"""The compiled run: driver, actuators, vehicle dynamics, beam chassis, tyre relaxation and
+levelling advanced together, one semi-implicit Euler step of ``dt`` at a time, recording
+every ``every``-th step. Python is re-entered only between calls (a controller's rate).
+
+Each step: kinematics → the driver reads the tractor's front-axle centre (position, heading,
+forward speed) → actuators → joint accelerations → beam chassis (error estimate, re-solve)
+→ record → v += dt·a, q ⊕= dt·v → tyre deflections, levelling → stops. Status codes:
+:data:`RUNNING` (the call's steps done), :data:`STOPPED` (a stop condition of the
+manoeuvre), :data:`DIVERGED` (a state not finite, or beyond :data:`RUNAWAY` m/s),
+:data:`LIFTED` (every tyre of a unit off the ground: rollover).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from truckdyn.assemble.beam_frame import DPHI, DW, BeamArrays, beam_step
+from truckdyn.assemble.elements import (
+    ST_C,
+    ST_F,
+    TY_FX,
+    TY_FY,
+    TY_FZ,
+    ElementArrays,
+    levelling_step,
+)
+from truckdyn.assemble.kernel import Work, accelerations, relax_tyres
+from truckdyn.driver.kernel import DriverArrays, driver_step, stop_reached
+from truckdyn.multibody.dynamics import body_point, body_point_acceleration, kinematics
+from truckdyn.multibody.joints import integrate_q
+from truckdyn.multibody.model import Data, ModelArrays
+
+from .inputs import InputArrays, apply_inputs
+
+RUNNING, STOPPED, DIVERGED, LIFTED = 0, 1, 2, 3
+RUNAWAY = 1.0e3
+"""m/s (or rad/s): a velocity beyond this is a diverged run."""
+
+
+class Probes(NamedTuple):
+    """What is recorded besides q and v: accelerometers (body, point in its frame), the
+    reference of the driver (front axle body, heading body), the tyres' unit, and the
+    overrides a controller sets (``override`` (5,) driver commands where ``mask`` is 1)."""
+
+    sensor_body: np.ndarray  # int64[nsens]
+    sensor_point: np.ndarray  # float64[nsens, 3]
+    reference: np.ndarray  # int64[2]: front axle body, its chassis body
+    tyre_unit: np.ndarray  # int64[nt]
+    n_units: int
+    override: np.ndarray  # float64[5]
+    mask: np.ndarray  # float64[5]
+
+
+class Record(NamedTuple):
+    """Recorded rows (one per kept step)."""
+
+    t: np.ndarray  # (n,)
+    q: np.ndarray  # (n, nq)
+    v: np.ndarray  # (n, nv)
+    cmd: np.ndarray  # (n, 5) driver commands
+    engine: np.ndarray  # (n, 3) engine speed, torque, gear
+    tyres: np.ndarray  # (n, nt, 3) fx, fy, fz
+    struts: np.ndarray  # (n, ns, 2) compression, force
+    accel: np.ndarray  # (n, nsens, 3) accelerometer, sensor body axes, with gravity
+    beam: np.ndarray  # (n, nf, 2) twist front − rear [rad], largest vertical deflection [m]
+
+
+@njit(cache=True, error_model="numpy")
+def _record(rec: Record, row: int, t: float, q, v, cmd, istate, x: Work, d: Data,
+            pr: Probes, ba: BeamArrays) -> None:  # fmt: skip
+    rec.t[row] = t
+    rec.q[row] = q
+    rec.v[row] = v
+    rec.cmd[row] = cmd
+    rec.engine[row, 0], rec.engine[row, 1], rec.engine[row, 2] = istate[2], istate[3], istate[0]
+    for k in range(x.tyres.shape[0]):
+        rec.tyres[row, k, 0] = x.tyres[k, TY_FX]
+        rec.tyres[row, k, 1] = x.tyres[k, TY_FY]
+        rec.tyres[row, k, 2] = x.tyres[k, TY_FZ]
+    for e in range(x.struts.shape[0]):
+        rec.struts[row, e, 0] = x.struts[e, ST_C]
+        rec.struts[row, e, 1] = x.struts[e, ST_F]
+    for s in range(pr.sensor_body.shape[0]):
+        i = pr.sensor_body[s]
+        ax, ay, az = body_point_acceleration(d, i, pr.sensor_point[s, 0], pr.sensor_point[s, 1],
+                                             pr.sensor_point[s, 2])
+        for c in range(3):
+            rec.accel[row, s, c] = d.R[i, 0, c] * ax + d.R[i, 1, c] * ay + d.R[i, 2, c] * az
+    for f in range(ba.body.shape[0]):
+        lo, hi = ba.ptr[f], ba.ptr[f + 1]
+        rec.beam[row, f, 0] = x.beam.deformation[lo, DPHI] - x.beam.deformation[hi - 1, DPHI]
+        w = 0.0
+        for n in range(lo, hi):
+            if abs(x.beam.deformation[n, DW]) > abs(w):
+                w = x.beam.deformation[n, DW]
+        rec.beam[row, f, 1] = w
+
+
+@njit(cache=True, error_model="numpy")
+def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays, d: Data,
+              drv: DriverArrays, dstate: np.ndarray, istate: np.ndarray, limits: np.ndarray,
+              pr: Probes, q: np.ndarray, v: np.ndarray, x: Work, qdd: np.ndarray,
+              cmd: np.ndarray, step0: int, n_steps: int, dt: float, every: int,
+              rec: Record) -> tuple:  # fmt: skip
+    """Advances the run from step ``step0`` by ``n_steps`` steps (see the module docstring);
+    returns (status, the last step done, the unit that lifted off or -1)."""
+    fa, frame = pr.reference[0], pr.reference[1]
+    lifted = np.zeros(pr.n_units)
+    for step in range(step0, step0 + n_steps):
+        t = step * dt
+        kinematics(m, d, q, v)
+        rx, ry, _, vx, vy, _ = body_point(d, fa, 0.0, 0.0, 0.0)
+        px, py = rx + d.origin[0], ry + d.origin[1]
+        yaw = math.atan2(d.R[frame, 1, 0], d.R[frame, 0, 0])
+        speed = vx * math.cos(yaw) + vy * math.sin(yaw)
+        driver_step(drv, dstate, t, dt, px, py, yaw, speed, cmd)
+        for c in range(5):
+            if pr.mask[c] != 0.0:
+                cmd[c] = pr.override[c]
+        if stop_reached(limits, t, px, speed):
+            return STOPPED, step, -1
+        apply_inputs(ia, d, v, cmd, istate, dt, x.steer, x.tau, x.fext)
+        accelerations(m, ea, d, q, v, x, qdd)
+        if step % every == 0:
+            _record(rec, step // every, t, q, v, cmd, istate, x, d, pr, ba)
+        beam_step(m, ba, d, q, v, qdd, ea.st_pa, ea.st_axis, x.strut_points, x.strut_force,
+                  d.fext, x.beam, False)
+        for u in range(pr.n_units):
+            lifted[u] = 1.0
+        for k in range(x.tyres.shape[0]):
+            if x.tyres[k, TY_FZ] > 0.0:
+                lifted[pr.tyre_unit[k]] = 0.0
+        for u in range(pr.n_units):
+            if lifted[u] == 1.0:
+                return LIFTED, step, u
+        for a in range(v.shape[0]):
+            v[a] += dt * qdd[a]
+        integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)
+        relax_tyres(ea, x, dt)
+        levelling_step(ea, x.struts, x.level, dt)
+        for a in range(v.shape[0]):
+            if not (abs(v[a]) < RUNAWAY):
+                return DIVERGED, step, -1
+    return RUNNING, step0 + n_steps - 1, -1

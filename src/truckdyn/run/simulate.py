@@ -1,0 +1,385 @@
+"""``simulate(vehicle, manoeuvre)``: a vehicle file driven through a manoeuvre file, one
+compiled loop (:mod:`.loop`), into a :class:`~truckdyn.io.result.Result`.
+
+The run starts from the vehicle's static equilibrium, rolling straight at the manoeuvre's
+initial speed with its front-axle centre at the world origin (heading +x), on the
+manoeuvre's road. A ``controller`` (a Python function) is called every
+``1 / controller_rate_hz`` s with a :class:`ControlView` and may return new commands
+(``steering_wheel_angle`` [rad], ``throttle``, ``brake``, ``gear``, ``clutch``: they replace
+the driver's until changed) and ``strut_forces`` (``{strut name: N}``, added to those struts:
+an active suspension). A run that diverges or rolls over stops, and keeps every sample up
+to that point; its ``info.status`` and ``info.message`` say why.
+
+Channels (SI, body axes of the part they belong to unless said; see README for the list):
+``UNIT.chassis.cg.{x,y,z}`` (world), ``.{roll,pitch,yaw}`` (ZYX angles), ``.{vx,vy}``,
+``.{roll_rate,pitch_rate,yaw_rate}``, ``.{ax,ay,az}`` (an accelerometer: gravity included,
+1 g upwards at rest); ``UNIT.cabin.front_centre.{ax,ay,az}``, ``UNIT.cabin.{roll_rate,
+pitch_rate,yaw_rate}``; ``UNIT.AXLE.{left,right}.{fx,fy,fz}`` (tyre forces, ISO-W, summed
+over twins), ``UNIT.AXLE.{left,right}.suspension`` (spring compression), ``UNIT.AXLE.ltr``;
+``UNIT.cabin.CORNER.suspension``; ``UNIT.articulation`` (yaw about the coupling);
+``driver.{steering_wheel_angle,throttle,brake,gear,clutch}``; ``UNIT.engine.{speed,torque}``,
+``UNIT.gearbox.gear``; ``UNIT.frame.{twist,deflection}`` (beam chassis: twist front − rear,
+the largest vertical deflection).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from truckdyn.assemble import VehicleModel, build_vehicle
+from truckdyn.assemble.kernel import copy_work
+from truckdyn.driver import build_driver
+from truckdyn.io.result import Result, RunInfo
+from truckdyn.multibody import forward_kinematics
+from truckdyn.road import build_road
+from truckdyn.spec.files import SpecError
+from truckdyn.spec.manoeuvre import Manoeuvre, load_manoeuvre, stop_limits
+from truckdyn.spec.statics import mass_properties
+from truckdyn.spec.vehicle import Combination, load_vehicle
+from truckdyn.tyres import load_tyre, radii
+
+from . import loop
+from .inputs import InputArrays, new_input_state
+
+Controller = Callable[["ControlView"], dict | None]
+DEFAULT_OUTPUT_HZ = 100.0
+STATUS = {loop.RUNNING: "success", loop.STOPPED: "success", loop.DIVERGED: "diverged",
+          loop.LIFTED: "rollover"}
+
+
+@dataclass(frozen=True)
+class ControlView:
+    """What a controller sees at its call: time [s], the tree's q and v, the struts' outputs
+    (ns, 4: compression [m], rate [m/s], force [N], shared compression) and names."""
+
+    t: float
+    q: np.ndarray
+    v: np.ndarray
+    struts: np.ndarray
+    vehicle: VehicleModel
+
+    def strut(self, name: str) -> np.ndarray:
+        """One strut's outputs (compression, rate, force, shared compression)."""
+        return self.struts[self.vehicle.strut_names.index(name)]
+
+    def roll(self, unit: str) -> tuple[float, float]:
+        """(roll angle [rad], roll rate [rad/s]) of the unit's first chassis body."""
+        body = _unit(self.vehicle, unit).chassis.names[0]
+        k = forward_kinematics(self.vehicle.model, self.q, self.v)
+        i = self.vehicle.model.body_index(body)
+        R = k.R[i]
+        return math.atan2(R[2, 1], R[2, 2]), float(R[:, 0] @ k.angular_velocity[i])
+
+
+def _unit(vm: VehicleModel, name: str):
+    for u in vm.units:
+        if u.name == name:
+            return u
+    raise ValueError(f"no unit {name!r}; units: {', '.join(u.name for u in vm.units)}")
+
+
+def _with_chassis(c: Combination, kind: str) -> Combination:
+    units = [u.model_copy(update={"chassis": u.chassis.model_copy(update={"kind": kind})})
+             for u in c.units]
+    return c.model_copy(update={"units": units})
+
+
+def prepare(vehicle: str | Path | Combination, chassis: str | None = None) -> VehicleModel:
+    """A vehicle file (or combination) assembled, every unit's chassis switched to
+    ``chassis`` ('rigid', 'lumped', 'beam') if given."""
+    c = vehicle if isinstance(vehicle, Combination) else load_vehicle(vehicle)
+    if chassis is not None:
+        if chassis not in ("rigid", "lumped", "beam"):
+            raise SpecError(f"chassis: expected rigid, lumped or beam, got {chassis!r}")
+        c = _with_chassis(c, chassis)
+    return build_vehicle(c)
+
+
+def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
+    """The actuator tables of a vehicle (see :mod:`.inputs`) and the pedal history length."""
+    m = vm.model
+    units = {u.name: u for u in vm.combination.units}
+    gain, limit = np.zeros(len(vm.tyre_names)), np.zeros(len(vm.tyre_names))
+    brake_axle, brake_iv, brake_gain, lag = [], [], [], []
+    for a in vm.axles:
+        spec = next(x for x in units[a.unit].axles if x.name == a.axle)
+        if spec.steering is not None:
+            for t in a.left + a.right:
+                gain[t] = 1.0 / spec.steering.ratio
+                limit[t] = math.radians(spec.steering.max_angle_deg)
+        if spec.brake is not None:
+            for side in ("left", "right"):
+                brake_axle.append(len(lag))
+                brake_iv.append(m.arrays.iv[m.joint_index(f"{a.unit}.{a.axle}.{side}.wheel")])
+                brake_gain.append(0.5 * spec.brake.gain)
+            lag.append((round(spec.brake.dead_time / dt), spec.brake.time_constant))
+    motor = next((u for u in vm.combination.units if u.driveline is not None), None)
+    drive_iv, drive_axle, engine = [], [], [-1, 0]
+    speed, throttle, torque, ratios, drive = np.array([0.0, 1.0]), np.array([0.0, 1.0]), \
+        np.zeros((2, 2)), np.array([1.0]), np.array([1.0, 0.0])
+    if motor is not None:
+        dl = motor.driveline
+        for name in dl.driven_axles:
+            drive_axle.append(m.body_index(f"{motor.name}.{name}"))
+            drive_iv += [m.arrays.iv[m.joint_index(f"{motor.name}.{name}.{s}.wheel")]
+                         for s in ("left", "right")]
+        info = _unit(vm, motor.name)
+        engine = [m.body_index(f"{motor.name}.engine"),
+                  m.body_index(info.chassis.body_at(dl.mount[0]))]
+        speed, throttle = np.array(dl.torque.speed), np.array(dl.torque.throttle)
+        torque = np.array(dl.torque.torque, dtype=float)
+        if dl.gearbox.kind == "gears":
+            ratios, shift = np.array(dl.gearbox.ratios), dl.gearbox.shift_time
+        else:
+            ratios, shift = np.array([dl.gearbox.ratio_max, dl.gearbox.ratio_min]), 0.0
+        drive = np.array([dl.final_drive, shift])
+    aero_body, aero = [], []
+    for u in vm.combination.units:
+        if u.aerodynamics is not None:
+            body = _unit(vm, u.name).chassis.names[0]
+            aero_body.append(m.body_index(body))
+            point = vm.local(body, u.name, 0.0, 0.0, u.aerodynamics.height)
+            aero.append((0.5 * u.aerodynamics.air_density * u.aerodynamics.drag_area, *point))
+
+    def ints(x):
+        return np.array(x, dtype=np.int64).reshape(-1)
+
+    ia = InputArrays(
+        steer_gain=gain, steer_max=limit, drive_iv=ints(drive_iv), drive_axle=ints(drive_axle),
+        engine=ints(engine), map_speed=speed, map_throttle=throttle,
+        map_torque=np.ascontiguousarray(torque), ratios=ratios, drive=drive,
+        brake_axle=ints(brake_axle), brake_iv=ints(brake_iv),
+        brake_gain=np.array(brake_gain, dtype=float),
+        brake_lag=np.array(lag, dtype=float).reshape(-1, 2), aero_body=ints(aero_body),
+        aero=np.array(aero, dtype=float).reshape(-1, 4),
+    )  # fmt: skip
+    return ia, int(max([0] + [round(x[0]) for x in lag]))
+
+
+@dataclass(frozen=True)
+class _Sensor:
+    name: str  # channel prefix
+    body: str
+    point: np.ndarray
+
+
+def _sensors(vm: VehicleModel) -> list[_Sensor]:
+    out = []
+    for u in vm.combination.units:
+        info = _unit(vm, u.name)
+        cg = mass_properties(u).cg
+        body = info.chassis.body_at(cg[0])
+        out.append(_Sensor(f"{u.name}.chassis.cg", body, vm.local(body, u.name, *cg)))
+        if u.cabin is not None:
+            out.append(_Sensor(f"{u.name}.cabin.front_centre", f"{u.name}.cabin",
+                               np.zeros(3)))
+    return out
+
+
+def _start(vm: VehicleModel, eq, speed: float) -> tuple[np.ndarray, np.ndarray, float]:
+    """Equilibrium coordinates moved so the front axle is at x = 0, rolling at ``speed``."""
+    m = vm.model
+    q, v = eq.q.copy(), np.zeros(vm.dof)
+    first = vm.combination.units[0]
+    root = m.q_slice(m.joint_names[0])
+    q[root.start] += first.axles[0].x
+    v[m.v_slice(m.joint_names[0]).start] = speed
+    fz = eq.tyre_loads()
+    units = {u.name: u for u in vm.combination.units}
+    for a in vm.axles:
+        tyre = load_tyre(next(x for x in units[a.unit].axles if x.name == a.axle).tyre.path)
+        for side, tyres in (("left", a.left), ("right", a.right)):
+            re = float(radii(tyre, fz[tyres[0]])["re"][0])  # free rolling: no slip at start
+            v[m.v_slice(f"{a.unit}.{a.axle}.{side}.wheel").start] = speed / re
+    return q, v, first.axles[0].x
+
+
+def _hash(c: Combination, man: Manoeuvre) -> dict[str, str]:
+    """Content hashes of the resolved inputs (includes and tyre files followed)."""
+    out = {}
+    for label, model in (("vehicle", c), ("manoeuvre", man)):
+        out[label] = hashlib.sha256(model.model_dump_json().encode()).hexdigest()
+    tyres = sorted({str(a.tyre.path) for u in c.units for a in u.axles})
+    for path in tyres:
+        out[path] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    return out
+
+
+def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | Path | Manoeuvre,
+             *, chassis: str | None = None, dt: float = 1e-3, output_rate_hz: float | None = None,
+             controller: Controller | None = None, controller_rate_hz: float | None = None,
+             progress: Callable[[float], None] | None = None) -> Result:  # fmt: skip
+    """Runs ``vehicle`` through ``manoeuvre`` (see the module docstring). ``progress`` is
+    called with the simulated time after each chunk of steps."""
+    vm = vehicle if isinstance(vehicle, VehicleModel) else prepare(vehicle, chassis)
+    man = manoeuvre if isinstance(manoeuvre, Manoeuvre) else load_manoeuvre(manoeuvre)
+    if not (dt > 0.0 and math.isfinite(dt)):
+        raise ValueError(f"dt: expected a positive step [s], got {dt!r}")
+    eq = vm.equilibrium()
+    first = vm.combination.units[0]
+    steer_axle = next((a for a in first.axles if a.steering is not None), first.axles[0])
+    wheelbase = first.axles[-1].x - first.axles[0].x
+    ratio = steer_axle.steering.ratio if steer_axle.steering is not None else 1.0
+    drv, dstate = build_driver(man.driver, ratio, wheelbase, steer_axle.track)
+    road = build_road(man.road)
+    ia, ring = input_arrays(vm, dt)
+    istate = new_input_state(ia, ring)
+    x = copy_work(eq.work, road)
+    q, v, _ = _start(vm, eq, man.initial_speed)
+    rate = output_rate_hz or man.output_rate_hz or DEFAULT_OUTPUT_HZ
+    every = max(1, round(1.0 / (rate * dt)))
+    n_steps = round(man.duration / dt)
+    rows = n_steps // every + 1
+    m = vm.model
+    sensors = _sensors(vm)
+    unit_index = {u.name: k for k, u in enumerate(vm.combination.units)}
+    tyre_unit = np.zeros(len(vm.tyre_names), dtype=np.int64)
+    for a in vm.axles:
+        tyre_unit[list(a.left + a.right)] = unit_index[a.unit]
+    fa = f"{first.name}.{first.axles[0].name}"
+    pr = loop.Probes(
+        sensor_body=np.array([m.body_index(s.body) for s in sensors], dtype=np.int64),
+        sensor_point=np.array([s.point for s in sensors]).reshape(-1, 3),
+        reference=np.array([m.body_index(fa), int(m.arrays.parent[m.body_index(fa)])],
+                           dtype=np.int64),
+        tyre_unit=tyre_unit, n_units=len(vm.combination.units),
+        override=np.zeros(5), mask=np.zeros(5),
+    )  # fmt: skip
+    nf = vm.beams.body.shape[0]
+    rec = loop.Record(np.zeros(rows), np.zeros((rows, m.nq)), np.zeros((rows, m.nv)),
+                      np.zeros((rows, 5)), np.zeros((rows, 3)),
+                      np.zeros((rows, len(vm.tyre_names), 3)),
+                      np.zeros((rows, len(vm.strut_names), 2)),
+                      np.zeros((rows, len(sensors), 3)), np.zeros((rows, nf, 2)))
+    crate = controller_rate_hz or man.controller_rate_hz or 100.0
+    chunk = max(1, round(1.0 / (crate * dt))) if controller else max(every, round(1.0 / dt))
+    limits = stop_limits(man.stop)
+    d, qdd, cmd = m.new_data(), np.zeros(m.nv), np.zeros(5)
+    counts0 = x.beam.counts.copy()
+    step, status, lifted = 0, loop.RUNNING, -1
+    while step < n_steps + 1 and status == loop.RUNNING:
+        if controller is not None:
+            _control(controller, ControlView(step * dt, q.copy(), v.copy(), x.struts.copy(), vm),
+                     vm, pr, x)
+        n = min(chunk, n_steps + 1 - step)
+        status, last, lifted = loop.run_steps(m.arrays, vm.elements, vm.beams, ia, d, drv,
+                                              dstate, istate, limits, pr, q, v, x, qdd, cmd,
+                                              step, n, dt, every, rec)
+        step = last + 1
+        if progress is not None:
+            progress(min(step, n_steps) * dt)
+    kept = min(rows, (step - 1) // every + 1) if step > 0 else 1
+    counts = x.beam.counts - counts0
+    message = {
+        loop.RUNNING: f"reached the end, {man.duration:g} s",
+        loop.STOPPED: f"stop condition of the manoeuvre reached at {step * dt:.3f} s",
+        loop.DIVERGED: f"the state diverged at {step * dt:.3f} s (not finite or beyond "
+                       f"{loop.RUNAWAY:g} m/s); the samples up to then are kept",
+        loop.LIFTED: (f"every tyre of {vm.combination.units[lifted].name} left the ground at "
+                      f"{step * dt:.3f} s (rollover); the samples up to then are kept")
+        if lifted >= 0 else "",
+    }[status]
+    info = RunInfo(status=STATUS[status], message=message, inputs=_hash(vm.combination, man),
+                   solver={"method": "semi-implicit Euler", "dt": dt, "output_every": every,
+                           "chassis": {u.name: u.chassis.kind for u in vm.units},
+                           "beam_steps": int(counts[0]), "beam_resolves": int(counts[1])})
+    return _result(vm, rec, kept, sensors, info)
+
+
+def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: loop.Probes,
+             x) -> None:  # fmt: skip
+    wanted = controller(view) or {}
+    keys = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
+    unknown = set(wanted) - set(keys) - {"strut_forces"}
+    if unknown:
+        raise ValueError(f"controller returned unknown key(s) {sorted(unknown)}; "
+                         f"known: {', '.join((*keys, 'strut_forces'))}")
+    for k, key in enumerate(keys):
+        if key in wanted:
+            pr.override[k], pr.mask[k] = float(wanted[key]), 1.0
+    for name, force in (wanted.get("strut_forces") or {}).items():
+        if name not in vm.strut_names:
+            raise ValueError(f"controller: no strut {name!r}; struts: "
+                             f"{', '.join(vm.strut_names)}")
+        x.active[vm.strut_names.index(name)] = float(force)
+
+
+def _euler(R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """ZYX angles (roll, pitch, yaw) of body → world rotations (n, 3, 3)."""
+    return (np.arctan2(R[:, 2, 1], R[:, 2, 2]), -np.arcsin(np.clip(R[:, 2, 0], -1.0, 1.0)),
+            np.arctan2(R[:, 1, 0], R[:, 0, 0]))
+
+
+def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
+            info: RunInfo) -> Result:  # fmt: skip
+    m = vm.model
+    ch: dict[str, np.ndarray] = {}
+    units: dict[str, str] = {}
+
+    def put(name: str, values, unit: str) -> None:
+        ch[name] = np.asarray(values, dtype=float)
+        units[name] = unit
+
+    kin = [forward_kinematics(m, rec.q[i], rec.v[i]) for i in range(n)]
+    for s, sensor in enumerate(sensors):
+        i = m.body_index(sensor.body)
+        R = np.array([k.R[i] for k in kin])
+        w = np.einsum("nji,nj->ni", R, np.array([k.angular_velocity[i] for k in kin]))
+        if sensor.name.endswith("chassis.cg"):
+            pts = [k.point(sensor.body, sensor.point) for k in kin]
+            pos = np.array([p[0] for p in pts])
+            vel = np.einsum("nji,nj->ni", R, np.array([p[1] for p in pts]))
+            roll, pitch, yaw = _euler(R)
+            for c, name in enumerate("xyz"):
+                put(f"{sensor.name}.{name}", pos[:, c], "m")
+            put(f"{sensor.name}.vx", vel[:, 0], "m/s")
+            put(f"{sensor.name}.vy", vel[:, 1], "m/s")
+            put(f"{sensor.name}.roll", roll, "rad")
+            put(f"{sensor.name}.pitch", pitch, "rad")
+            put(f"{sensor.name}.yaw", np.unwrap(yaw), "rad")
+            prefix = sensor.name
+        else:
+            prefix = sensor.name.removesuffix(".front_centre")
+        for c, name in enumerate(("roll_rate", "pitch_rate", "yaw_rate")):
+            put(f"{prefix}.{name}", w[:, c], "rad/s")
+        for c, name in enumerate(("ax", "ay", "az")):
+            put(f"{sensor.name}.{name}", rec.accel[:n, s, c], "m/s^2")
+    for a in vm.axles:
+        total = {}
+        for side, tyres in (("left", a.left), ("right", a.right)):
+            for c, name in enumerate(("fx", "fy", "fz")):
+                put(f"{a.unit}.{a.axle}.{side}.{name}", rec.tyres[:n, list(tyres), c].sum(axis=1),
+                    "N")
+            total[side] = ch[f"{a.unit}.{a.axle}.{side}.fz"]
+            k = vm.strut_names.index(f"{a.unit}.{a.axle}.{side}.spring")
+            put(f"{a.unit}.{a.axle}.{side}.suspension", rec.struts[:n, k, 0], "m")
+        load = total["left"] + total["right"]
+        put(f"{a.unit}.{a.axle}.ltr", np.divide(total["right"] - total["left"], load,
+                                                out=np.zeros_like(load), where=load > 0), "1")
+    for k, name in enumerate(vm.strut_names):
+        parts = name.split(".")
+        if parts[1] == "cabin" and len(parts) == 3:
+            put(f"{name}.suspension", rec.struts[:n, k, 0], "m")
+    for cp in vm.combination.couplings:
+        joint = {"fifth_wheel": f"{cp.towed}.kingpin", "drawbar": f"{cp.towed}.drawbar_eye",
+                 "turntable": _unit(vm, cp.towed).chassis.names[0]}[cp.kind]
+        sl = m.q_slice(joint)
+        put(f"{cp.towed}.articulation", rec.q[:n, sl.stop - 1], "rad")
+    for c, name in enumerate(("steering_wheel_angle", "throttle", "brake", "gear", "clutch")):
+        put(f"driver.{name}", rec.cmd[:n, c], "rad" if c == 0 else "1")
+    motor = next((u for u in vm.combination.units if u.driveline is not None), None)
+    if motor is not None:
+        put(f"{motor.name}.engine.speed", rec.engine[:n, 0], "rad/s")
+        put(f"{motor.name}.engine.torque", rec.engine[:n, 1], "N m")
+        put(f"{motor.name}.gearbox.gear", rec.engine[:n, 2], "1")
+    beams = [u for u in vm.combination.units if u.chassis.kind == "beam"]
+    for f, u in enumerate(beams):
+        put(f"{u.name}.frame.twist", rec.beam[:n, f, 0], "rad")
+        put(f"{u.name}.frame.deflection", rec.beam[:n, f, 1], "m")
+    return Result(rec.t[:n], ch, units, info)
