@@ -16,6 +16,7 @@ import typer
 
 from truckdyn.analysis.cli import channels, compare
 from truckdyn.io.results import write_atomic, write_json
+from truckdyn.run.cli import run
 from truckdyn.spec.vehicle_cli import schema, vehicle_app
 from truckdyn.steady.cli import srt, steady, steady_compare
 from truckdyn.tyres.cli import tyre_app
@@ -41,6 +42,7 @@ app.add_typer(chassis_app, name="chassis")
 app.add_typer(vehicle_app, name="vehicle")
 app.add_typer(tyre_app, name="tyre")
 app.command("schema")(schema)
+app.command("run")(run)
 app.command("channels")(channels)
 app.command("compare")(compare)
 app.command("steady")(steady)
@@ -162,7 +164,30 @@ def shipped_chassis(name: str) -> Path:
 def demo(
     out: Annotated[Path, typer.Option(help="folder for the results")] = Path("results/demo"),
 ) -> None:
-    """Run the flagship case: the flatbed semi-trailer chassis in a 0.2 g turn."""
+    """Run the flagship cases: the flatbed semi-trailer chassis in a 0.2 g turn, then the
+    60 km/h double lane change of tractor_semitrailer_4x2 with beam chassis."""
+    _flatbed_case(out)
+    from truckdyn.run.cli import figures
+    from truckdyn.run.simulate import prepare, simulate
+    from truckdyn.spec.manoeuvre import find_manoeuvre
+    from truckdyn.spec.vehicle import shipped_vehicle
+
+    vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "beam")
+    result = simulate(vm, find_manoeuvre("double_lane_change_60kmh"))
+    path = result.write_parquet(out / "double_lane_change_60kmh.parquet")
+    typer.echo(f"double lane change, 60 km/h, beam chassis: {result.info.message}; "
+               f"beam re-solves {result.info.solver['beam_resolves']} of "
+               f"{result.info.solver['beam_steps']} steps")
+    for name in ("tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.chassis.cg.yaw_rate",
+                 "tractor.cabin.roll_rate", "trailer.frame.twist"):
+        x = result[name]
+        typer.echo(f"  {name:32s} peak {x[np.argmax(np.abs(x))]: .3f} {result.unit(name)}")
+    typer.echo(f"wrote {path}")
+    for fig in figures(result, out / "double_lane_change_60kmh"):
+        typer.echo(f"wrote {fig}")
+
+
+def _flatbed_case(out: Path) -> None:
     case = shipped_chassis("flatbed")
     d = _solve_case(case, None)
     typer.echo(_summary("flatbed (shipped)", d))

@@ -22,7 +22,11 @@ the whole unit's frame masses. Each step, after the dynamics:
    mount displacements solve (I + G K) δ = δ₀ + G K δ_last, δ₀ those of the collected
    loads, and the loads are corrected by −K (δ − δ_last) before the final march. (A lagged,
    explicit coupling diverges once the beam's twist compliance times the suspension's roll
-   stiffness exceeds one, as on a long trailer.)
+   stiffness exceeds one, as on a long trailer.) What remains explicit — the loads passed
+   through the joints and the other units — can still alternate from step to step, so in a
+   run each re-solve moves the deformation half way (:data:`RELAX`) towards the solved one:
+   a steady load is reached within a few steps, and the error estimate keeps re-solving
+   until it is.
 4. The struts' chassis points then move with the deformation at their stations (vertical and
    lateral deflection; the twist moves them about the neutral axis and turns their axes), so
    the next step's forces act on the deformed chassis: a lag of one step. Joints (the axles'
@@ -54,6 +58,8 @@ from truckdyn.spec.files import SpecError
 PV, CY, PL, CZ, TX = range(5)
 # columns of the nodal deformation: vertical, lateral deflection [m], twist [rad]
 DW, DV, DPHI = range(3)
+RELAX = 0.5
+"""Under-relaxation of each re-solve in a run (see the module docstring)."""
 
 
 class BeamArrays(NamedTuple):
@@ -99,6 +105,7 @@ class BeamWork(NamedTuple):
     tau: np.ndarray
     a: np.ndarray
     b: np.ndarray
+    previous: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nv: int) -> BeamWork:
@@ -106,7 +113,7 @@ def new_beam_work(ba: BeamArrays, ns: int, nv: int) -> BeamWork:
     return BeamWork(np.zeros((nn, 3)), np.full((nn, 5), np.inf), np.zeros((nn, 5)),
                     np.zeros((ns, 3)), np.zeros(2, dtype=np.int64),
                     np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
-                    np.zeros((nm, 2)))
+                    np.zeros((nm, 2)), np.zeros((nn, 3)))
 
 
 @njit(cache=True, inline="always")
@@ -393,9 +400,15 @@ def beam_step(m: ModelArrays, ba: BeamArrays, d: Data, q: np.ndarray, v: np.ndar
     if not moved:
         return False
     bw.solved[:, :] = bw.loads
+    bw.previous[:, :] = bw.deformation
     for f in range(ba.body.shape[0]):
         _solve_implicit(ba, f, st_pa, st_axis, bw)
         march(ba, f, bw.loads, bw.deformation)
+    if not force:  # under-relaxed in time (see the module docstring)
+        for n in range(bw.deformation.shape[0]):
+            for c in range(3):
+                bw.deformation[n, c] = bw.previous[n, c] + RELAX * (
+                    bw.deformation[n, c] - bw.previous[n, c])
     move_mounts(ba, st_pa, bw)
     bw.counts[1] += 1
     return True

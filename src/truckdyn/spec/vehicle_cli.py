@@ -72,14 +72,14 @@ def check(
     from truckdyn.spec.vehicle import load_vehicle
 
     try:
-        combination = load_vehicle(_vehicle_path(file))
+        combination = load_vehicle(vehicle_path(file))
         loads = static_axle_loads(combination)
     except SpecError as err:
         _fail(str(err))
     typer.echo(describe(combination, loads))
 
 
-def _vehicle_path(file: str) -> Path:
+def vehicle_path(file: str) -> Path:
     """A path, or the path of the shipped vehicle of that name."""
     from truckdyn.spec.vehicle import shipped_vehicle
 
@@ -123,7 +123,7 @@ def info(
     from truckdyn.spec.files import SpecError
 
     try:
-        figures = vehicle_info(build_vehicle(_vehicle_path(file)))
+        figures = vehicle_info(build_vehicle(vehicle_path(file)))
     except SpecError as err:
         _fail(str(err))
     except RuntimeError as err:
