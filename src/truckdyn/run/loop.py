@@ -37,6 +37,10 @@ from truckdyn.multibody.model import Data, ModelArrays
 from .inputs import InputArrays, apply_inputs
 
 RUNNING, STOPPED, DIVERGED, LIFTED = 0, 1, 2, 3
+SENSOR_COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "roll_rate", "pitch_rate", "yaw_rate",
+                  "roll", "pitch", "yaw", "ax", "ay", "az")
+"""A sensor's recorded values: world position [m], velocity and angular velocity in the
+body's axes [m/s, rad/s], ZYX attitude [rad], accelerometer (gravity included) [m/s²]."""
 RUNAWAY = 1.0e3
 """m/s (or rad/s): a velocity beyond this is a diverged run."""
 
@@ -65,7 +69,7 @@ class Record(NamedTuple):
     engine: np.ndarray  # (n, 3) engine speed, torque, gear
     tyres: np.ndarray  # (n, nt, 3) fx, fy, fz
     struts: np.ndarray  # (n, ns, 2) compression, force
-    accel: np.ndarray  # (n, nsens, 3) accelerometer, sensor body axes, with gravity
+    sensors: np.ndarray  # (n, nsens, 15): SENSOR_COLUMNS
     beam: np.ndarray  # (n, nf, 2) twist front − rear [rad], largest vertical deflection [m]
 
 
@@ -86,10 +90,18 @@ def _record(rec: Record, row: int, t: float, q, v, cmd, istate, x: Work, d: Data
         rec.struts[row, e, 1] = x.struts[e, ST_F]
     for s in range(pr.sensor_body.shape[0]):
         i = pr.sensor_body[s]
-        ax, ay, az = body_point_acceleration(d, i, pr.sensor_point[s, 0], pr.sensor_point[s, 1],
-                                             pr.sensor_point[s, 2])
+        R, out = d.R[i], rec.sensors[row, s]
+        sx, sy, sz = pr.sensor_point[s, 0], pr.sensor_point[s, 1], pr.sensor_point[s, 2]
+        px, py, pz, vx, vy, vz = body_point(d, i, sx, sy, sz)
+        ax, ay, az = body_point_acceleration(d, i, sx, sy, sz)
+        out[0], out[1], out[2] = px + d.origin[0], py + d.origin[1], pz + d.origin[2]
         for c in range(3):
-            rec.accel[row, s, c] = d.R[i, 0, c] * ax + d.R[i, 1, c] * ay + d.R[i, 2, c] * az
+            out[3 + c] = R[0, c] * vx + R[1, c] * vy + R[2, c] * vz
+            out[6 + c] = R[0, c] * d.vel[i, 3] + R[1, c] * d.vel[i, 4] + R[2, c] * d.vel[i, 5]
+            out[12 + c] = R[0, c] * ax + R[1, c] * ay + R[2, c] * az
+        out[9] = math.atan2(R[2, 1], R[2, 2])
+        out[10] = -math.asin(min(1.0, max(-1.0, R[2, 0])))
+        out[11] = math.atan2(R[1, 0], R[0, 0])
     for f in range(ba.body.shape[0]):
         lo, hi = ba.ptr[f], ba.ptr[f + 1]
         rec.beam[row, f, 0] = x.beam.deformation[lo, DPHI] - x.beam.deformation[hi - 1, DPHI]
@@ -107,7 +119,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
               cmd: np.ndarray, step0: int, n_steps: int, dt: float, every: int,
               rec: Record) -> tuple:  # fmt: skip
     """Advances the run from step ``step0`` by ``n_steps`` steps (see the module docstring);
-    returns (status, the last step done, the unit that lifted off or -1)."""
+    returns (status, the last step recorded or done, the unit that lifted off or -1)."""
     fa, frame = pr.reference[0], pr.reference[1]
     lifted = np.zeros(pr.n_units)
     for step in range(step0, step0 + n_steps):
@@ -122,7 +134,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
             if pr.mask[c] != 0.0:
                 cmd[c] = pr.override[c]
         if stop_reached(limits, t, px, speed):
-            return STOPPED, step, -1
+            return STOPPED, step - 1, -1
         apply_inputs(ia, d, v, cmd, istate, dt, x.steer, x.tau, x.fext)
         accelerations(m, ea, d, q, v, x, qdd)
         if step % every == 0:

@@ -256,7 +256,8 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
                       np.zeros((rows, 5)), np.zeros((rows, 3)),
                       np.zeros((rows, len(vm.tyre_names), 3)),
                       np.zeros((rows, len(vm.strut_names), 2)),
-                      np.zeros((rows, len(sensors), 3)), np.zeros((rows, nf, 2)))
+                      np.zeros((rows, len(sensors), len(loop.SENSOR_COLUMNS))),
+                      np.zeros((rows, nf, 2)))
     crate = controller_rate_hz or man.controller_rate_hz or 100.0
     chunk = max(1, round(1.0 / (crate * dt))) if controller else max(every, round(1.0 / dt))
     limits = stop_limits(man.stop)
@@ -326,30 +327,24 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         ch[name] = np.asarray(values, dtype=float)
         units[name] = unit
 
-    kin = [forward_kinematics(m, rec.q[i], rec.v[i]) for i in range(n)]
+    cols = {name: c for c, name in enumerate(loop.SENSOR_COLUMNS)}
     for s, sensor in enumerate(sensors):
-        i = m.body_index(sensor.body)
-        R = np.array([k.R[i] for k in kin])
-        w = np.einsum("nji,nj->ni", R, np.array([k.angular_velocity[i] for k in kin]))
+        values = rec.sensors[:n, s]
         if sensor.name.endswith("chassis.cg"):
-            pts = [k.point(sensor.body, sensor.point) for k in kin]
-            pos = np.array([p[0] for p in pts])
-            vel = np.einsum("nji,nj->ni", R, np.array([p[1] for p in pts]))
-            roll, pitch, yaw = _euler(R)
-            for c, name in enumerate("xyz"):
-                put(f"{sensor.name}.{name}", pos[:, c], "m")
-            put(f"{sensor.name}.vx", vel[:, 0], "m/s")
-            put(f"{sensor.name}.vy", vel[:, 1], "m/s")
-            put(f"{sensor.name}.roll", roll, "rad")
-            put(f"{sensor.name}.pitch", pitch, "rad")
-            put(f"{sensor.name}.yaw", np.unwrap(yaw), "rad")
+            for name in ("x", "y", "z"):
+                put(f"{sensor.name}.{name}", values[:, cols[name]], "m")
+            for name in ("vx", "vy"):
+                put(f"{sensor.name}.{name}", values[:, cols[name]], "m/s")
+            for name in ("roll", "pitch"):
+                put(f"{sensor.name}.{name}", values[:, cols[name]], "rad")
+            put(f"{sensor.name}.yaw", np.unwrap(values[:, cols["yaw"]]), "rad")
             prefix = sensor.name
         else:
             prefix = sensor.name.removesuffix(".front_centre")
-        for c, name in enumerate(("roll_rate", "pitch_rate", "yaw_rate")):
-            put(f"{prefix}.{name}", w[:, c], "rad/s")
-        for c, name in enumerate(("ax", "ay", "az")):
-            put(f"{sensor.name}.{name}", rec.accel[:n, s, c], "m/s^2")
+        for name in ("roll_rate", "pitch_rate", "yaw_rate"):
+            put(f"{prefix}.{name}", values[:, cols[name]], "rad/s")
+        for name in ("ax", "ay", "az"):
+            put(f"{sensor.name}.{name}", values[:, cols[name]], "m/s^2")
     for a in vm.axles:
         total = {}
         for side, tyres in (("left", a.left), ("right", a.right)):
