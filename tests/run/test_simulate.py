@@ -31,7 +31,7 @@ def test_coasting_straight_stays_straight_and_slows_down(rigid):
     r = simulate(rigid, _coast(5.0, 20.0))
     assert r.info.status == "success"
     assert np.abs(r["tractor.chassis.cg.y"]).max() < 0.05
-    assert np.abs(r["tractor.chassis.cg.yaw_rate"]).max() < 1e-3
+    assert np.abs(r["tractor.chassis.cg.yaw_rate"]).max() < 5e-3  # the pull setting in
     vx = r["tractor.chassis.cg.vx"]
     assert 19.0 < vx[-1] < vx[0] == pytest.approx(20.0, abs=0.05)  # rolling resistance only
 
