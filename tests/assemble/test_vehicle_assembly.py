@@ -73,9 +73,9 @@ def test_every_shipped_vehicle_builds_and_stands_on_its_weight(name):
     assert vm.total_mass == pytest.approx(vm.static_loads.weight / G, rel=1e-12)
 
 
-def test_the_reference_vehicle_has_the_44_degrees_of_freedom_of_model_md(reference):
+def test_the_reference_vehicle_has_the_degrees_of_freedom_of_model_md(reference):
     vm, _ = reference
-    assert vm.dof == 44
+    assert vm.dof == 45  # MODEL.md §1's 44 and the engine's rotation (the drive-line)
     assert [u.chassis.kind for u in vm.units] == ["lumped", "lumped"]
 
 

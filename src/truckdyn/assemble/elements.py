@@ -46,10 +46,10 @@ ST_C, ST_CDOT, ST_F, ST_CBAR = range(4)
 N_STRUT_OUT = 4
 # columns of the tyre output (per tyre)
 (TY_FX, TY_FY, TY_FZ, TY_MX, TY_MY, TY_MZ, TY_RHO, TY_VX, TY_VSX, TY_VSY, TY_OMEGA, TY_GAMMA,
- TY_PX, TY_PY, TY_PZ) = range(15)  # fmt: skip
-N_TYRE_OUT = 15
+ TY_PX, TY_PY, TY_PZ, TY_RE) = range(16)  # fmt: skip
+N_TYRE_OUT = 16
 TYRE_OUT_NAMES = ("fx", "fy", "fz", "mx", "my", "mz", "rho", "vx", "vsx", "vsy", "omega",
-                  "gamma", "px", "py", "pz")  # fmt: skip
+                  "gamma", "px", "py", "pz", "re")  # fmt: skip
 TAU_LOW = 0.03
 """s, the tyres' low-speed damping time constant (:mod:`truckdyn.tyres.kernel`). The damper
 it makes, c = Kxκ τ / σκ at the contact, acts on the wheel's spin as c R² against its
@@ -190,7 +190,7 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
                 fext: np.ndarray, out: np.ndarray, force: np.ndarray,
                 rest: np.ndarray) -> None:  # fmt: skip
     """Adds every tyre's contact wrench to ``fext`` (after kinematics) from its contact
-    deflection ``state`` (nt, 2) [m] and steer angle ``steer`` (nt) [rad]; ``out`` (nt, 15)
+    deflection ``state`` (nt, 2) [m] and steer angle ``steer`` (nt) [rad]; ``out`` (nt, 16)
     receives the contact quantities (:data:`TYRE_OUT_NAMES`; forces in ISO-W [N, N m], point
     relative to ``d.origin``); ``force`` and ``rest`` (N_OUT,) are scratch."""
     for t in range(ea.ty_body.shape[0]):
@@ -248,4 +248,5 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         o[TY_FX], o[TY_FY], o[TY_FZ], o[TY_MX], o[TY_MY], o[TY_MZ] = fx, fy, fz, mx, my, mz
         o[TY_RHO], o[TY_VX], o[TY_VSX], o[TY_VSY] = rho, vx, vsx, vsy
         o[TY_OMEGA], o[TY_GAMMA], o[TY_PX], o[TY_PY], o[TY_PZ] = omega, gamma, px, py, pz
+        o[TY_RE] = re
 

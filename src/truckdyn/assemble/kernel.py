@@ -24,6 +24,7 @@ from .elements import (
     N_TYRE_OUT,
     TY_FZ,
     TY_GAMMA,
+    TY_RE,
     TY_VSX,
     TY_VSY,
     TY_VX,
@@ -39,7 +40,7 @@ class Work(NamedTuple):
     """Per-run vehicle arrays: states (``level`` [N] per strut, ``tyre_state`` (nt, 2) [m],
     the beam chassis' ``beam``), inputs (``steer`` per tyre [rad], generalised forces
     ``tau`` (nv), wrenches ``fext`` (nb, 6)) and outputs of the last force evaluation
-    (``struts`` (ns, 4), their points and forces on b (ns, 3), ``tyres`` (nt, 15));
+    (``struts`` (ns, 4), their points and forces on b (ns, 3), ``tyres`` (nt, 16));
     ``scratch`` is the tyre kernel's."""
 
     level: np.ndarray
@@ -111,12 +112,16 @@ def static_residual(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, x
 
 
 @njit(cache=True, error_model="numpy")
-def relax_tyres(ea: ElementArrays, x: Work, dt: float) -> None:
-    """Advances every tyre's contact deflection by ``dt`` [s] from the last evaluation."""
+def relax_tyres(m: ModelArrays, ea: ElementArrays, x: Work, dt: float, qdd: np.ndarray) -> None:
+    """Advances every tyre's contact deflection by ``dt`` [s] from the last evaluation, its
+    slip speed taken at the step's *new* wheel speed (Ω + dt·Ω̇): with the old one the
+    tyre–wheel oscillator is stepped explicitly and grows below V ≈ σκ ω_n² dt / 2 (about
+    3 m/s for a truck wheel at 1 ms); with the new one the pair is symplectic."""
     for t in range(ea.ty_body.shape[0]):
         o = x.tyres[t]
+        vsx = o[TY_VSX] - o[TY_RE] * dt * qdd[m.iv[ea.ty_body[t]]]
         relax(ea.ty_params[t], ea.ty_kind[t], ea.ty_version[t], x.tyre_state[t], o[TY_FZ],
-              o[TY_VX], o[TY_VSX], o[TY_VSY], o[TY_GAMMA], math.nan, dt)
+              o[TY_VX], vsx, o[TY_VSY], o[TY_GAMMA], math.nan, dt)
 
 
 @njit(cache=True, error_model="numpy")
@@ -138,7 +143,7 @@ def run_loop(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data, q: np.n
         for a in range(v.shape[0]):
             v[a] += dt * qdd[a]
         integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)
-        relax_tyres(ea, x, dt)
+        relax_tyres(m, ea, x, dt, qdd)
         levelling_step(ea, x.struts, x.level, dt)
         for a in range(v.shape[0]):
             if not np.isfinite(v[a]):

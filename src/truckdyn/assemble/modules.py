@@ -114,14 +114,29 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
     return name
 
 
+FLYWHEEL_MASS = 60.0
+"""kg of the engine's mass carried by its crankshaft-and-flywheel body (guess)."""
+
+
 def add_driveline(vb: VehicleBuilder, unit: str, dl: Driveline, chassis: str) -> str:
     """Engine and gearbox: a rigid body on a free joint at its mount, held by four linear
-    bushings (front and rear pairs) along the chassis axes."""
+    bushings (front and rear pairs) along the chassis axes, and the rotating engine (crank,
+    flywheel, clutch: ``engine_inertia``) on a revolute joint about x at its CG — the
+    drive-line's own degree of freedom, coupled to the driven wheels by the run's
+    drive-line (:mod:`truckdyn.run.inputs`). Its mass comes out of the engine body's."""
     name = f"{unit}.engine"
     mx, my, mz = dl.mount
-    vb.add_body(name, chassis, "free", vb.world(unit, mx, my, mz), mass=dl.mass,
-                cg=vb.world(unit, mx + dl.cg[0], my + dl.cg[1], mz + dl.cg[2]),
-                inertia=dl.inertia, unit=unit)
+    cg = vb.world(unit, mx + dl.cg[0], my + dl.cg[1], mz + dl.cg[2])
+    spin = dl.engine_inertia
+    own = (spin, 0.5 * spin, 0.5 * spin)
+    rest = tuple(a - b for a, b in zip(dl.inertia, own, strict=True))
+    if dl.mass <= FLYWHEEL_MASS or min(rest) <= 0.0 or 2.0 * max(rest) > sum(rest):
+        raise SpecError(f"{unit}.driveline: engine_inertia {spin:g} kg m² does not fit in the "
+                        f"engine's inertia {dl.inertia}; lower it or raise the inertia")
+    vb.add_body(name, chassis, "free", vb.world(unit, mx, my, mz), mass=dl.mass - FLYWHEEL_MASS,
+                cg=cg, inertia=rest, unit=unit)
+    vb.add_body(f"{unit}.crank", name, "revolute", cg, mass=FLYWHEEL_MASS, cg=cg,
+                inertia=own, unit=unit, axis=(1.0, 0.0, 0.0))
     for tag, pair in (("front", dl.front_mounts), ("rear", dl.rear_mounts)):
         for side, sgn in (("left", 1.0), ("right", -1.0)):
             at = vb.world(unit, mx + pair.x, my + sgn * pair.y, mz + pair.z)

@@ -3,14 +3,21 @@
 
 * Steering: road-wheel angle = steering-wheel angle / steering ratio on every tyre of a steer
   axle, clipped to ± ``max_angle_deg`` (Ackermann and compliance are not modelled yet).
-* Drive-line: engine speed ω_e = mean driven-wheel speed × gear ratio × final drive (held
-  within the torque map's speeds: below idle the clutch slips, at the map's idle torque);
-  engine torque from the map at ω_e and the throttle; wheel torque T_e i_g i_f × clutch,
-  split equally over the driven wheels (open differentials). The propshaft torque T_e i_g
-  reacts on the engine body (+) and on the driven axles (−) about the chassis x axis, which
-  twists the chassis (the tractor's roll when it pulls away). Gear −1 (automatic): up a gear
-  above 90 % of the map's highest speed, down below 110 % of its lowest, traction cut for
-  ``shift_time`` at each shift.
+* Drive-line: the rotating engine (its own body, ``engine_inertia``) turns at ω_e; the map
+  gives its torque at ω_e and the throttle (speeds held within the map; below the map's
+  lowest speed an idle governor adds ``IDLE_GAIN`` (ω_idle − ω_e)). Through the clutch and
+  the gears (ratio i = i_g i_f) it drives the wheels by a torsion spring and damper (the
+  shafts' ``shaft_stiffness``, ``shaft_damping``, at the wheels) on the twist
+  θ_e / i − θ̄_w − θ₀ (θ̄_w the driven wheels' mean angle): the wheels share its torque T
+  equally (open differentials) and the engine feels −T / i. The clutch (command 0..1)
+  passes at most its share of ``CLUTCH_CAPACITY`` × the map's highest torque; beyond, it
+  slips (θ₀ follows). A gear change keeps the twist. The propshaft torque T / i_f reacts on
+  the engine body (+) and on the driven axles (−) about the chassis x axis, which twists
+  the chassis (the tractor's roll when it pulls away). Gear −1 (automatic): up a gear above
+  90 % of the map's highest speed, down below 110 % of its lowest; fuel and clutch cut for
+  ``shift_time`` at each shift. (Without the engine's inertia, the map's steep fall near
+  the rated speed, times i², acted as a damper on the wheels far beyond what an explicit
+  1 ms step holds.)
 * Brakes: pedal → after the axle's ``dead_time`` and a first-order build-up of
   ``time_constant`` → torque gain × pressure on the axle, half per side, opposing the
   wheel's spin smoothly (ω / √(ω² + ω₀²), ω₀ = 0.1 rad/s, so a stopped wheel is not driven).
@@ -32,8 +39,12 @@ from truckdyn.multibody.model import Data
 SWA, THROTTLE, BRAKE, GEAR, CLUTCH = range(5)
 # input state: current gear, shift timer [s], engine speed [rad/s], engine torque [N m],
 # then per brake axle its pressure (0..1); then the pedal history (ring buffer)
-S_GEAR, S_SHIFT, S_OMEGA, S_TORQUE, S_RING = range(5)
-N_STATE = 5
+S_GEAR, S_SHIFT, S_OMEGA, S_TORQUE, S_RING, S_OFFSET, S_RATIO = range(7)
+N_STATE = 7
+CLUTCH_CAPACITY = 1.5
+"""Clutch torque capacity as a multiple of the map's highest torque."""
+IDLE_GAIN = 100.0
+"""N m s/rad, the idle governor's gain below the map's lowest speed."""
 BRAKE_OMEGA0 = 0.1
 """rad/s, the wheel speed below which a brake's torque fades to zero."""
 
@@ -44,13 +55,15 @@ class InputArrays(NamedTuple):
     steer_gain: np.ndarray  # float64[nt], road-wheel per steering-wheel angle
     steer_max: np.ndarray  # float64[nt], rad
     drive_iv: np.ndarray  # int64[nd], velocity index of each driven wheel's spin
+    drive_iq: np.ndarray  # int64[nd], its coordinate index
+    crank: np.ndarray  # int64[2], coordinate and velocity index of the engine's rotation
     drive_axle: np.ndarray  # int64[na], driven axle bodies (propshaft reaction)
     engine: np.ndarray  # int64[2], engine body (-1: none), the chassis body carrying it
     map_speed: np.ndarray  # float64[ns], rad/s
     map_throttle: np.ndarray  # float64[nth]
     map_torque: np.ndarray  # float64[nth, ns], N m
     ratios: np.ndarray  # float64[ng], gear ratios, first gear first
-    drive: np.ndarray  # float64[2], final drive ratio, shift time [s]
+    drive: np.ndarray  # float64[4], final drive ratio, shift time [s], shaft k, shaft c
     brake_axle: np.ndarray  # int64[nw], braked axle index of each braked wheel
     brake_iv: np.ndarray  # int64[nw], velocity index of the wheel's spin
     brake_gain: np.ndarray  # float64[nw], N m at full pressure
@@ -94,8 +107,76 @@ def engine_torque(ia: InputArrays, omega: float, throttle: float) -> float:
 
 
 @njit(cache=True)
-def apply_inputs(ia: InputArrays, d: Data, v: np.ndarray, cmd: np.ndarray, state: np.ndarray,
-                 dt: float, steer: np.ndarray, tau: np.ndarray,
+def _driveline(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np.ndarray,
+               state: np.ndarray, dt: float, tau: np.ndarray,
+               fext: np.ndarray) -> None:  # fmt: skip
+    """The drive-line's torques (see the module docstring)."""
+    nd = ia.drive_iv.shape[0]
+    theta_w, omega_w = 0.0, 0.0
+    for k in range(nd):
+        theta_w += q[ia.drive_iq[k]] / nd
+        omega_w += v[ia.drive_iv[k]] / nd
+    theta_e, omega_e = q[ia.crank[0]], v[ia.crank[1]]
+    gear = int(state[S_GEAR])
+    ng = ia.ratios.shape[0]
+    wanted = int(cmd[GEAR])
+    speeds = ia.map_speed
+    top = speeds[speeds.shape[0] - 1]
+    if wanted < 0:  # automatic
+        if omega_e > 0.9 * top and gear < ng:
+            gear += 1
+            state[S_SHIFT] = ia.drive[1]
+        elif omega_e < 1.1 * speeds[0] and gear > 1:
+            gear -= 1
+            state[S_SHIFT] = ia.drive[1]
+    elif wanted > 0 and wanted != gear:
+        gear = min(wanted, ng)
+        state[S_SHIFT] = ia.drive[1]
+    state[S_GEAR] = gear
+    ratio = 0.0 if wanted == 0 else ia.ratios[gear - 1] * ia.drive[0]
+    shifting = state[S_SHIFT] > 0.0
+    if shifting:
+        state[S_SHIFT] -= dt
+    torque = 0.0 if shifting else engine_torque(ia, omega_e, cmd[THROTTLE])
+    if omega_e < speeds[0]:
+        torque = max(torque, IDLE_GAIN * (speeds[0] - omega_e))
+    clutch = 0.0 if shifting else min(max(cmd[CLUTCH], 0.0), 1.0)
+    shaft = 0.0
+    if ratio > 0.0:
+        if ratio != state[S_RATIO] and state[S_RATIO] > 0.0:  # keep the twist over a shift
+            twist = theta_e / state[S_RATIO] - theta_w - state[S_OFFSET]
+            state[S_OFFSET] = theta_e / ratio - theta_w - twist
+        elif state[S_RATIO] <= 0.0:
+            state[S_OFFSET] = theta_e / ratio - theta_w
+        k_s, c_s = ia.drive[2], ia.drive[3]
+        rate = omega_e / ratio - omega_w
+        shaft = k_s * (theta_e / ratio - theta_w - state[S_OFFSET]) + c_s * rate
+        cap = clutch * CLUTCH_CAPACITY * ia.map_torque.max() * ratio
+        if abs(shaft) > cap:  # the clutch slips: the twist is held at its capacity
+            shaft = math.copysign(cap, shaft)
+            state[S_OFFSET] = theta_e / ratio - theta_w - (shaft - c_s * rate) / k_s
+    state[S_RATIO] = ratio
+    state[S_OMEGA], state[S_TORQUE] = omega_e, torque
+    tau[ia.crank[1]] += torque - (shaft / ratio if ratio > 0.0 else 0.0)
+    for k in range(nd):
+        tau[ia.drive_iv[k]] += shaft / nd
+    prop = shaft / ia.drive[0]
+    frame = ia.engine[1]
+    ex, ey, ez = d.R[frame, 0, 0], d.R[frame, 1, 0], d.R[frame, 2, 0]
+    if ia.engine[0] >= 0:
+        fext[ia.engine[0], 3] += prop * ex
+        fext[ia.engine[0], 4] += prop * ey
+        fext[ia.engine[0], 5] += prop * ez
+    share = prop / ia.drive_axle.shape[0]
+    for a in ia.drive_axle:
+        fext[a, 3] -= share * ex
+        fext[a, 4] -= share * ey
+        fext[a, 5] -= share * ez
+
+
+@njit(cache=True)
+def apply_inputs(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np.ndarray,
+                 state: np.ndarray, dt: float, steer: np.ndarray, tau: np.ndarray,
                  fext: np.ndarray) -> None:  # fmt: skip
     """The actuators' joint torques ``tau`` and wrenches ``fext`` (both overwritten) and the
     tyres' ``steer`` angles, from the driver's commands ``cmd`` (after kinematics); advances
@@ -107,53 +188,7 @@ def apply_inputs(ia: InputArrays, d: Data, v: np.ndarray, cmd: np.ndarray, state
         steer[t] = min(max(a, -ia.steer_max[t]), ia.steer_max[t])
     nd = ia.drive_iv.shape[0]
     if nd > 0:
-        spin = 0.0
-        for k in range(nd):
-            spin += v[ia.drive_iv[k]]
-        spin /= nd
-        gear = int(state[S_GEAR])
-        ng = ia.ratios.shape[0]
-        wanted = int(cmd[GEAR])
-        top = ia.map_speed[ia.map_speed.shape[0] - 1]
-        if wanted < 0:  # automatic
-            omega = abs(spin) * ia.ratios[gear - 1] * ia.drive[0]
-            if omega > 0.9 * top and gear < ng:
-                gear += 1
-                state[S_SHIFT] = ia.drive[1]
-            elif omega < 1.1 * ia.map_speed[0] and gear > 1:
-                gear -= 1
-                state[S_SHIFT] = ia.drive[1]
-        elif wanted != gear:
-            if wanted > 0:
-                state[S_SHIFT] = ia.drive[1]
-            gear = min(wanted, ng) if wanted > 0 else gear
-        state[S_GEAR] = gear
-        if wanted == 0:
-            ratio = 0.0
-        else:
-            ratio = ia.ratios[gear - 1] * ia.drive[0]
-        omega = abs(spin) * ratio
-        torque = engine_torque(ia, omega, cmd[THROTTLE]) if ratio > 0.0 else 0.0
-        if state[S_SHIFT] > 0.0:
-            state[S_SHIFT] -= dt
-            torque = 0.0
-        torque *= min(max(cmd[CLUTCH], 0.0), 1.0)
-        state[S_OMEGA], state[S_TORQUE] = omega, torque
-        wheel = torque * ratio / nd
-        for k in range(nd):
-            tau[ia.drive_iv[k]] += wheel
-        shaft = torque * (ratio / ia.drive[0] if ratio > 0.0 else 0.0)
-        frame = ia.engine[1]
-        ex, ey, ez = d.R[frame, 0, 0], d.R[frame, 1, 0], d.R[frame, 2, 0]
-        if ia.engine[0] >= 0:
-            fext[ia.engine[0], 3] += shaft * ex
-            fext[ia.engine[0], 4] += shaft * ey
-            fext[ia.engine[0], 5] += shaft * ez
-        share = shaft / ia.drive_axle.shape[0]
-        for a in ia.drive_axle:
-            fext[a, 3] -= share * ex
-            fext[a, 4] -= share * ey
-            fext[a, 5] -= share * ez
+        _driveline(ia, d, q, v, cmd, state, dt, tau, fext)
     nk = ia.brake_lag.shape[0]
     if nk > 0:
         ring = state.shape[0] - N_STATE - nk

@@ -135,7 +135,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
                 cmd[c] = pr.override[c]
         if stop_reached(limits, t, px, speed):
             return STOPPED, step - 1, -1
-        apply_inputs(ia, d, v, cmd, istate, dt, x.steer, x.tau, x.fext)
+        apply_inputs(ia, d, q, v, cmd, istate, dt, x.steer, x.tau, x.fext)
         accelerations(m, ea, d, q, v, x, qdd)
         if step % every == 0:
             _record(rec, step // every, t, q, v, cmd, istate, x, d, pr, ba)
@@ -152,7 +152,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         for a in range(v.shape[0]):
             v[a] += dt * qdd[a]
         integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)
-        relax_tyres(ea, x, dt)
+        relax_tyres(m, ea, x, dt, qdd)
         levelling_step(ea, x.struts, x.level, dt)
         for a in range(v.shape[0]):
             if not (abs(v[a]) < RUNAWAY):

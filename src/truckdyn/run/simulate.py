@@ -34,7 +34,7 @@ import numpy as np
 
 from truckdyn.assemble import VehicleModel, build_vehicle
 from truckdyn.assemble.kernel import copy_work
-from truckdyn.driver import build_driver
+from truckdyn.driver import build_driver, driver_step
 from truckdyn.io.result import Result, RunInfo
 from truckdyn.multibody import forward_kinematics
 from truckdyn.road import build_road
@@ -45,7 +45,7 @@ from truckdyn.spec.vehicle import Combination, load_vehicle
 from truckdyn.tyres import load_tyre, radii
 
 from . import loop
-from .inputs import InputArrays, new_input_state
+from .inputs import GEAR, S_GEAR, InputArrays, new_input_state
 
 Controller = Callable[["ControlView"], dict | None]
 DEFAULT_OUTPUT_HZ = 100.0
@@ -120,15 +120,19 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
                 brake_gain.append(0.5 * spec.brake.gain)
             lag.append((round(spec.brake.dead_time / dt), spec.brake.time_constant))
     motor = next((u for u in vm.combination.units if u.driveline is not None), None)
-    drive_iv, drive_axle, engine = [], [], [-1, 0]
+    drive_iv, drive_iq, drive_axle, engine, crank = [], [], [], [-1, 0], [0, 0]
     speed, throttle, torque, ratios, drive = np.array([0.0, 1.0]), np.array([0.0, 1.0]), \
-        np.zeros((2, 2)), np.array([1.0]), np.array([1.0, 0.0])
+        np.zeros((2, 2)), np.array([1.0]), np.array([1.0, 0.0, 1.0, 0.0])
     if motor is not None:
         dl = motor.driveline
         for name in dl.driven_axles:
             drive_axle.append(m.body_index(f"{motor.name}.{name}"))
-            drive_iv += [m.arrays.iv[m.joint_index(f"{motor.name}.{name}.{s}.wheel")]
-                         for s in ("left", "right")]
+            for s in ("left", "right"):
+                j = m.joint_index(f"{motor.name}.{name}.{s}.wheel")
+                drive_iv.append(m.arrays.iv[j])
+                drive_iq.append(m.arrays.iq[j])
+        j = m.joint_index(f"{motor.name}.crank")
+        crank = [m.arrays.iq[j], m.arrays.iv[j]]
         info = _unit(vm, motor.name)
         engine = [m.body_index(f"{motor.name}.engine"),
                   m.body_index(info.chassis.body_at(dl.mount[0]))]
@@ -138,7 +142,7 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
             ratios, shift = np.array(dl.gearbox.ratios), dl.gearbox.shift_time
         else:
             ratios, shift = np.array([dl.gearbox.ratio_max, dl.gearbox.ratio_min]), 0.0
-        drive = np.array([dl.final_drive, shift])
+        drive = np.array([dl.final_drive, shift, dl.shaft_stiffness, dl.shaft_damping])
     aero_body, aero = [], []
     for u in vm.combination.units:
         if u.aerodynamics is not None:
@@ -151,7 +155,8 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
         return np.array(x, dtype=np.int64).reshape(-1)
 
     ia = InputArrays(
-        steer_gain=gain, steer_max=limit, drive_iv=ints(drive_iv), drive_axle=ints(drive_axle),
+        steer_gain=gain, steer_max=limit, drive_iv=ints(drive_iv), drive_iq=ints(drive_iq),
+        crank=ints(crank), drive_axle=ints(drive_axle),
         engine=ints(engine), map_speed=speed, map_throttle=throttle,
         map_torque=np.ascontiguousarray(torque), ratios=ratios, drive=drive,
         brake_axle=ints(brake_axle), brake_iv=ints(brake_iv),
@@ -200,6 +205,30 @@ def _start(vm: VehicleModel, eq, speed: float) -> tuple[np.ndarray, np.ndarray, 
     return q, v, first.axles[0].x
 
 
+def _engage(vm: VehicleModel, ia: InputArrays, drv, dstate: np.ndarray, istate: np.ndarray,
+            v: np.ndarray, speed: float) -> None:  # fmt: skip
+    """The starting gear (the driver's, or for automatic the lowest that keeps the engine
+    below 85 % of its map's top speed) and the engine turning with the wheels, within its
+    map's speeds (idle in neutral)."""
+    if ia.drive_iv.size == 0:
+        return
+    cmd = np.zeros(5)
+    driver_step(drv, dstate.copy(), 0.0, 0.0, 0.0, 0.0, 0.0, speed, cmd)
+    wheel = float(np.mean(v[ia.drive_iv]))
+    gear = int(cmd[GEAR])
+    if gear == 0:
+        v[ia.crank[1]] = ia.map_speed[0]
+        return
+    if gear < 0:
+        fits = [g for g, r in enumerate(ia.ratios, 1)
+                if wheel * r * ia.drive[0] <= 0.85 * ia.map_speed[-1]]
+        gear = fits[0] if fits else len(ia.ratios)
+    gear = max(1, min(gear, len(ia.ratios)))
+    istate[S_GEAR] = gear
+    v[ia.crank[1]] = min(max(ia.map_speed[0], wheel * ia.ratios[gear - 1] * ia.drive[0]),
+                         ia.map_speed[-1])
+
+
 def _hash(c: Combination, man: Manoeuvre) -> dict[str, str]:
     """Content hashes of the resolved inputs (includes and tyre files followed)."""
     out = {}
@@ -232,6 +261,7 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
     istate = new_input_state(ia, ring)
     x = copy_work(eq.work, road)
     q, v, _ = _start(vm, eq, man.initial_speed)
+    _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     rate = output_rate_hz or man.output_rate_hz or DEFAULT_OUTPUT_HZ
     every = max(1, round(1.0 / (rate * dt)))
     n_steps = round(man.duration / dt)

@@ -378,6 +378,14 @@ class Driveline(Spec):
     gearbox: Gearbox
     final_drive: Positive
     driven_axles: list[Name] = Field(min_length=1)
+    engine_inertia: Positive = Field(
+        3.0, description="kg m², crankshaft, flywheel and clutch about the crank axis "
+        "(default: a 13 l diesel, guess)")
+    shaft_stiffness: Positive = Field(
+        2.0e5, description="N m/rad, torsional stiffness of the drive-line (shafts, "
+        "couplings) as seen at the driven wheels, all of them together (default: guess)")
+    shaft_damping: NonNegative = Field(
+        2.0e3, description="N m s/rad, at the driven wheels, all together (default: guess)")
 
 
 class Aerodynamics(Spec):
