@@ -99,3 +99,80 @@ def test_results_files_round_trip(rigid, tmp_path):
     assert np.array_equal(back["tractor.chassis.cg.vx"], r["tractor.chassis.cg.vx"])
     assert back.info.solver["dt"] == 1e-3
     assert math.isclose(back["time"][-1], 0.5)
+
+
+def _circle_fit(x: np.ndarray, y: np.ndarray) -> float:
+    """Radius of the least-squares circle through the points (Kåsa's algebraic fit)."""
+    A = np.column_stack([x, y, np.ones_like(x)])
+    c = np.linalg.lstsq(A, x**2 + y**2, rcond=None)[0]
+    return float(np.sqrt(c[2] + (c[0] ** 2 + c[1] ** 2) / 4.0))
+
+
+@pytest.fixture(scope="module")
+def slow_circle(rigid):
+    """1.5 m/s on a 25 m circle (the front axle's path), closed loop, 70 s."""
+    man = Manoeuvre.model_validate({
+        "schema_version": 1, "name": "slow_circle", "duration": 70.0, "initial_speed": 1.5,
+        "driver": {"steering": {"kind": "path_follower",
+                                "path": {"kind": "circle", "radius": 25.0, "direction": "left",
+                                         "entry_length": 5.0, "laps": 1.0}},
+                   "pedals": {"kind": "speed_controller", "speed": [[0.0, 1.5]]}},
+        "output_rate_hz": 20.0})
+    r = simulate(rigid, man)
+    assert r.info.status == "success"
+    return r, r["time"] > 50.0
+
+
+def test_a_slow_steady_circle_turns_at_v_over_r(slow_circle):
+    """Yaw rate = v/R and the accelerometer's lateral reading = v²/R cos φ + g sin φ (roll
+    φ) for the tractor's CG, its R fitted to its own path, within 1 %."""
+    r, late = slow_circle
+    radius = _circle_fit(r["tractor.chassis.cg.x"][late], r["tractor.chassis.cg.y"][late])
+    v = np.hypot(r["tractor.chassis.cg.vx"][late], r["tractor.chassis.cg.vy"][late]).mean()
+    assert r["tractor.chassis.cg.yaw_rate"][late].mean() == pytest.approx(v / radius, rel=0.01)
+    roll = r["tractor.chassis.cg.roll"][late].mean()
+    expected = v**2 / radius * math.cos(roll) + 9.81 * math.sin(roll)
+    assert r["tractor.chassis.cg.ay"][late].mean() == pytest.approx(expected, rel=0.01)
+
+
+def test_low_speed_offtracking_of_the_tractor_semitrailer(slow_circle, rigid):
+    """STANDARDS.md: the trailer axle group runs on R = √(R1² − L1² + c² − L2²) (R1 the steer
+    axle's path, L1 the wheelbase, c the fifth wheel ahead of the drive axle, L2 kingpin to
+    the tridem's centre): the offtracking R1 − R within 2 % (at 1.5 m/s the tyres' slip
+    angles are small: their outward drift scales with v²/R, about 1 % here)."""
+    r, late = slow_circle
+    c = rigid.combination
+    tractor, trailer = c.units
+    fw = c.couplings[0]
+    r1 = _circle_fit(r["tractor.steer.x"][late], r["tractor.steer.y"][late])
+    l1 = tractor.axles[1].x - tractor.axles[0].x
+    cc = tractor.axles[1].x - fw.x_towing
+    l2 = np.mean([a.x for a in trailer.axles]) - fw.x_towed
+    closed = math.sqrt(r1**2 - l1**2 + cc**2 - l2**2)
+    r2 = _circle_fit(r["trailer.axle2.x"][late], r["trailer.axle2.y"][late])
+    print(f"offtracking {r1 - r2:.4f} m, closed form {r1 - closed:.4f} m")
+    assert r1 - r2 == pytest.approx(r1 - closed, rel=0.02)
+
+
+def test_parked_on_a_ten_percent_grade_with_the_brakes_it_does_not_creep(rigid):
+    man = Manoeuvre.model_validate({
+        "schema_version": 1, "name": "parked", "duration": 60.0, "initial_speed": 0.0,
+        "road": {"grade": 0.10},
+        "driver": {"pedals": {"kind": "tables", "throttle": [[0.0, 0.0]],
+                              "brake": [[0.0, 1.0]]}, "gear": [[0.0, 0]]},
+        "output_rate_hz": 10.0})
+    r = simulate(rigid, man)
+    assert r.info.status == "success"
+    for axle in ("tractor.steer", "tractor.drive", "trailer.axle3"):  # the wheels stay put
+        x = r[f"{axle}.x"]
+        # m over the last 30 s; before, the air springs re-level on the slope and the braked
+        # tyres give a few mm as the chassis pitches
+        assert abs(x[-1] - x[300]) < 5e-4, axle
+
+
+def test_starting_from_rest_in_first_gear_pulls_away(rigid):
+    r = simulate(rigid, find_manoeuvre("acceleration_first_gear"))
+    vx = r["tractor.chassis.cg.vx"]
+    assert vx[0] == 0.0 and np.all(np.isfinite(vx))
+    assert 2.0 < vx.max() < 3.5  # ≈ 9 km/h in first gear
+    assert np.abs(r["tractor.chassis.cg.ay"]).max() < 1.5  # straight: no low-speed instability

@@ -19,8 +19,11 @@
   the rated speed, times i², acted as a damper on the wheels far beyond what an explicit
   1 ms step holds.)
 * Brakes: pedal → after the axle's ``dead_time`` and a first-order build-up of
-  ``time_constant`` → torque gain × pressure on the axle, half per side, opposing the
-  wheel's spin smoothly (ω / √(ω² + ω₀²), ω₀ = 0.1 rad/s, so a stopped wheel is not driven).
+  ``time_constant`` → capacity = torque gain × pressure on the axle, half per side. Each
+  brake holds its wheel like dry friction: a stiff torsion spring and damper
+  (:data:`BRAKE_STIFFNESS`, :data:`BRAKE_DAMPING`) to an anchor angle, its torque capped at
+  the capacity; beyond it the anchor slides with the wheel (the brake slips, its torque the
+  capacity against the spin). So a braked vehicle stops and stays parked without creeping.
 * Aerodynamic drag ½ ρ CdA u |u| against the unit's forward speed u, at ``height``.
 """
 
@@ -45,8 +48,10 @@ CLUTCH_CAPACITY = 1.5
 """Clutch torque capacity as a multiple of the map's highest torque."""
 IDLE_GAIN = 100.0
 """N m s/rad, the idle governor's gain below the map's lowest speed."""
-BRAKE_OMEGA0 = 0.1
-"""rad/s, the wheel speed below which a brake's torque fades to zero."""
+BRAKE_STIFFNESS = 2.0e5
+"""N m/rad, a stuck brake's torsional stiffness at its wheel."""
+BRAKE_DAMPING = 2.0e3
+"""N m s/rad, its damping."""
 
 
 class InputArrays(NamedTuple):
@@ -66,6 +71,7 @@ class InputArrays(NamedTuple):
     drive: np.ndarray  # float64[4], final drive ratio, shift time [s], shaft k, shaft c
     brake_axle: np.ndarray  # int64[nw], braked axle index of each braked wheel
     brake_iv: np.ndarray  # int64[nw], velocity index of the wheel's spin
+    brake_iq: np.ndarray  # int64[nw], its coordinate index
     brake_gain: np.ndarray  # float64[nw], N m at full pressure
     brake_lag: np.ndarray  # float64[nk, 2], dead time steps, time constant [s]
     aero_body: np.ndarray  # int64[nu], frame body of a unit with drag
@@ -73,8 +79,9 @@ class InputArrays(NamedTuple):
 
 
 def new_input_state(ia: InputArrays, ring: int) -> np.ndarray:
-    """Gear, shift timer, engine speed and torque, brake pressures, a pedal ring buffer."""
-    s = np.zeros(N_STATE + ia.brake_lag.shape[0] + ring + 1)
+    """Gear, shift timer, engine speed and torque, clutch offset and ratio, brake pressures,
+    brake anchors, a pedal ring buffer."""
+    s = np.zeros(N_STATE + ia.brake_lag.shape[0] + ia.brake_iv.shape[0] + ring + 1)
     s[S_GEAR] = 1.0
     s[S_RING] = 0.0
     return s
@@ -189,24 +196,29 @@ def apply_inputs(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np
     nd = ia.drive_iv.shape[0]
     if nd > 0:
         _driveline(ia, d, q, v, cmd, state, dt, tau, fext)
-    nk = ia.brake_lag.shape[0]
+    nk, nw = ia.brake_lag.shape[0], ia.brake_iv.shape[0]
     if nk > 0:
-        ring = state.shape[0] - N_STATE - nk
+        base = N_STATE + nk + nw
+        ring = state.shape[0] - base
         head = int(state[S_RING])
-        state[N_STATE + nk + head] = cmd[BRAKE]
+        state[base + head] = cmd[BRAKE]
         for k in range(nk):
             delay = int(ia.brake_lag[k, 0])
-            pedal = state[N_STATE + nk + (head - delay) % ring]
+            pedal = state[base + (head - delay) % ring]
             tc = ia.brake_lag[k, 1]
             p = state[N_STATE + k]
             p = pedal if tc <= 0.0 else p + (pedal - p) * (1.0 - math.exp(-dt / tc))
             state[N_STATE + k] = p
         state[S_RING] = (head + 1) % ring
-        for w in range(ia.brake_iv.shape[0]):
-            om = v[ia.brake_iv[w]]
-            p = state[N_STATE + ia.brake_axle[w]]
-            tau[ia.brake_iv[w]] -= ia.brake_gain[w] * p * om / math.sqrt(om * om
-                                                                          + BRAKE_OMEGA0**2)
+        for w in range(nw):
+            theta, om = q[ia.brake_iq[w]], v[ia.brake_iv[w]]
+            cap = ia.brake_gain[w] * state[N_STATE + ia.brake_axle[w]]
+            anchor = N_STATE + nk + w
+            torque = -BRAKE_STIFFNESS * (theta - state[anchor]) - BRAKE_DAMPING * om
+            if abs(torque) > cap:  # slipping: the anchor follows the wheel
+                torque = math.copysign(cap, torque)
+                state[anchor] = theta + (torque + BRAKE_DAMPING * om) / BRAKE_STIFFNESS
+            tau[ia.brake_iv[w]] += torque
     for u in range(ia.aero_body.shape[0]):
         i = ia.aero_body[u]
         px, py, pz, vx, vy, vz = body_point(d, i, ia.aero[u, 1], ia.aero[u, 2], ia.aero[u, 3])

@@ -11,7 +11,8 @@ an active suspension). A run that diverges or rolls over stops, and keeps every 
 to that point; its ``info.status`` and ``info.message`` say why.
 
 Channels (SI, body axes of the part they belong to unless said; see README for the list):
-``UNIT.chassis.cg.{x,y,z}`` (world), ``.{roll,pitch,yaw}`` (ZYX angles), ``.{vx,vy}``,
+``UNIT.chassis.cg.{x,y,z}`` and the axle centres' ``UNIT.AXLE.{x,y}`` (world),
+``.{roll,pitch,yaw}`` (ZYX angles), ``.{vx,vy}``,
 ``.{roll_rate,pitch_rate,yaw_rate}``, ``.{ax,ay,az}`` (an accelerometer: gravity included,
 1 g upwards at rest); ``UNIT.cabin.front_centre.{ax,ay,az}``, ``UNIT.cabin.{roll_rate,
 pitch_rate,yaw_rate}``; ``UNIT.AXLE.{left,right}.{fx,fy,fz}`` (tyre forces, ISO-W, summed
@@ -31,13 +32,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from truckdyn.assemble import VehicleModel, build_vehicle
 from truckdyn.assemble.kernel import copy_work
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.io.result import Result, RunInfo
 from truckdyn.multibody import forward_kinematics
-from truckdyn.road import build_road
+from truckdyn.road import build_road, road_point
 from truckdyn.spec.files import SpecError
 from truckdyn.spec.manoeuvre import Manoeuvre, load_manoeuvre, stop_limits
 from truckdyn.spec.statics import mass_properties
@@ -106,7 +108,7 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
     m = vm.model
     units = {u.name: u for u in vm.combination.units}
     gain, limit = np.zeros(len(vm.tyre_names)), np.zeros(len(vm.tyre_names))
-    brake_axle, brake_iv, brake_gain, lag = [], [], [], []
+    brake_axle, brake_iv, brake_iq, brake_gain, lag = [], [], [], [], []
     for a in vm.axles:
         spec = next(x for x in units[a.unit].axles if x.name == a.axle)
         if spec.steering is not None:
@@ -116,7 +118,9 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
         if spec.brake is not None:
             for side in ("left", "right"):
                 brake_axle.append(len(lag))
-                brake_iv.append(m.arrays.iv[m.joint_index(f"{a.unit}.{a.axle}.{side}.wheel")])
+                j = m.joint_index(f"{a.unit}.{a.axle}.{side}.wheel")
+                brake_iv.append(m.arrays.iv[j])
+                brake_iq.append(m.arrays.iq[j])
                 brake_gain.append(0.5 * spec.brake.gain)
             lag.append((round(spec.brake.dead_time / dt), spec.brake.time_constant))
     motor = next((u for u in vm.combination.units if u.driveline is not None), None)
@@ -159,7 +163,7 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
         crank=ints(crank), drive_axle=ints(drive_axle),
         engine=ints(engine), map_speed=speed, map_throttle=throttle,
         map_torque=np.ascontiguousarray(torque), ratios=ratios, drive=drive,
-        brake_axle=ints(brake_axle), brake_iv=ints(brake_iv),
+        brake_axle=ints(brake_axle), brake_iv=ints(brake_iv), brake_iq=ints(brake_iq),
         brake_gain=np.array(brake_gain, dtype=float),
         brake_lag=np.array(lag, dtype=float).reshape(-1, 2), aero_body=ints(aero_body),
         aero=np.array(aero, dtype=float).reshape(-1, 4),
@@ -184,16 +188,32 @@ def _sensors(vm: VehicleModel) -> list[_Sensor]:
         if u.cabin is not None:
             out.append(_Sensor(f"{u.name}.cabin.front_centre", f"{u.name}.cabin",
                                np.zeros(3)))
+        for a in u.axles:
+            body = f"{u.name}.{a.name}"
+            out.append(_Sensor(body, body, vm.local(body, u.name, a.x, 0.0, a.z)))
     return out
 
 
-def _start(vm: VehicleModel, eq, speed: float) -> tuple[np.ndarray, np.ndarray, float]:
-    """Equilibrium coordinates moved so the front axle is at x = 0, rolling at ``speed``."""
+def _start(vm: VehicleModel, eq, speed: float, road) -> tuple[np.ndarray, np.ndarray, float]:
+    """The flat-road equilibrium moved so the front axle is at x = 0 and turned onto the
+    road's grade and crossfall there (about the front axle's ground point), rolling at
+    ``speed``; on a slope the tyres and brakes take up the downhill load in the first
+    moments of the run."""
     m = vm.model
     q, v = eq.q.copy(), np.zeros(vm.dof)
     first = vm.combination.units[0]
     root = m.q_slice(m.joint_names[0])
     q[root.start] += first.axles[0].x
+    z0, slope_x, slope_y, _ = road_point(road, 0.0, 0.0)
+    if slope_x or slope_y or z0:
+        pitch, roll = -math.atan(slope_x), math.atan(slope_y)
+        turn = Rotation.from_euler("xy", [roll, pitch])  # roll about x, then pitch about y
+        p = q[root.start:root.start + 3]
+        q[root.start:root.start + 3] = turn.apply(p) + np.array([0.0, 0.0, z0])
+        w, x, y, z = q[root.start + 3:root.stop]
+        turned = turn * Rotation.from_quat([x, y, z, w])
+        x, y, z, w = turned.as_quat()
+        q[root.start + 3:root.stop] = w, x, y, z
     v[m.v_slice(m.joint_names[0]).start] = speed
     fz = eq.tyre_loads()
     units = {u.name: u for u in vm.combination.units}
@@ -260,7 +280,7 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
     ia, ring = input_arrays(vm, dt)
     istate = new_input_state(ia, ring)
     x = copy_work(eq.work, road)
-    q, v, _ = _start(vm, eq, man.initial_speed)
+    q, v, _ = _start(vm, eq, man.initial_speed, road)
     _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     rate = output_rate_hz or man.output_rate_hz or DEFAULT_OUTPUT_HZ
     every = max(1, round(1.0 / (rate * dt)))
@@ -360,6 +380,10 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
     cols = {name: c for c, name in enumerate(loop.SENSOR_COLUMNS)}
     for s, sensor in enumerate(sensors):
         values = rec.sensors[:n, s]
+        if sensor.name == sensor.body:  # an axle centre: its path
+            put(f"{sensor.name}.x", values[:, cols["x"]], "m")
+            put(f"{sensor.name}.y", values[:, cols["y"]], "m")
+            continue
         if sensor.name.endswith("chassis.cg"):
             for name in ("x", "y", "z"):
                 put(f"{sensor.name}.{name}", values[:, cols[name]], "m")
