@@ -16,7 +16,7 @@ import typer
 
 from truckdyn.analysis.cli import channels, compare
 from truckdyn.io.results import write_atomic, write_json
-from truckdyn.run.cli import run
+from truckdyn.run.cli import pbs, run
 from truckdyn.spec.vehicle_cli import schema, vehicle_app
 from truckdyn.steady.cli import srt, steady, steady_compare
 from truckdyn.tyres.cli import tyre_app
@@ -43,6 +43,7 @@ app.add_typer(vehicle_app, name="vehicle")
 app.add_typer(tyre_app, name="tyre")
 app.command("schema")(schema)
 app.command("run")(run)
+app.command("pbs")(pbs)
 app.command("channels")(channels)
 app.command("compare")(compare)
 app.command("steady")(steady)

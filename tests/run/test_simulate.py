@@ -9,7 +9,7 @@ import pytest
 from truckdyn.io.result import Result
 from truckdyn.run import prepare, simulate
 from truckdyn.spec.manoeuvre import Manoeuvre, find_manoeuvre, load_manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle
+from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
 
 
 @pytest.fixture(scope="module")
@@ -176,3 +176,27 @@ def test_starting_from_rest_in_first_gear_pulls_away(rigid):
     assert vx[0] == 0.0 and np.all(np.isfinite(vx))
     assert 2.0 < vx.max() < 3.5  # ≈ 9 km/h in first gear
     assert np.abs(r["tractor.chassis.cg.ay"]).max() < 1.5  # straight: no low-speed instability
+
+
+def test_the_pbs_report_has_every_measure_with_its_verdict(rigid, tmp_path):
+    import json
+
+    import typer
+    from typer.testing import CliRunner
+
+    from truckdyn.run.cli import pbs
+    from truckdyn.steady.rollover import rollover_threshold
+
+    app = typer.Typer()
+    app.command()(pbs)
+    app.command("other")(lambda: None)
+    out = tmp_path / "pbs.json"
+    res = CliRunner().invoke(app, ["pbs", "tractor_semitrailer_4x2", "--json", str(out)])
+    assert res.exit_code == 0, res.output
+    report = json.loads(out.read_text())
+    assert set(report) == {"srt", "ra", "hsto", "lssp", "ydc"}
+    srt = rollover_threshold(load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))).srt_g
+    assert report["srt"]["value"] == pytest.approx(srt)
+    assert 0.8 < report["ra"]["value"] < 2.0  # a tractor semi-trailer barely amplifies
+    assert report["lssp"]["value"] > 2.5  # wider than the vehicle
+    assert report["hsto"]["level"] in (1, 2, 3, 4, None)

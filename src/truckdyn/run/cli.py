@@ -128,3 +128,29 @@ def run(
     if not result.info.success:
         raise typer.Exit(1)
 
+
+
+def pbs(
+    vehicle: Annotated[str, typer.Argument(help="vehicle file, or a shipped vehicle's name")],
+    json_out: Annotated[Path | None, typer.Option("--json", help="write the report here")] = None,
+) -> None:
+    """Performance-Based Standards report: SRT, RA, HSTO, LSSP, YDC with their levels."""
+    from truckdyn.io.results import write_json
+    from truckdyn.run.pbs import pbs_report
+    from truckdyn.run.simulate import prepare
+    from truckdyn.spec.files import SpecError
+    from truckdyn.spec.vehicle_cli import vehicle_path
+
+    try:
+        vm = prepare(vehicle_path(vehicle))
+    except SpecError as err:
+        _fail(err)
+    report = pbs_report(vm)
+    for name, m in report.items():
+        value = "—" if m["value"] is None else f"{m['value']:.3f} {m['unit']}"
+        verdict = (f"level {m['level']}" if m["level"] is not None else "no level") \
+            if "level" in m else ("pass" if m["pass"] else "fail")
+        typer.echo(f"  {name.upper():5s} {value:>12s}  {verdict:9s} {m.get('limit', '')}")
+    if json_out is not None:
+        write_json(json_out, report)
+        typer.echo(f"wrote {json_out}")
