@@ -54,6 +54,7 @@ class _Strut:
     share: int
     level: float
     rate0: float
+    valve: int
 
 
 @dataclass
@@ -79,6 +80,7 @@ class VehicleBuilder:
     lash: list[tuple[str, float, float, float]] = field(default_factory=list)
     tyres: list[_Tyre] = field(default_factory=list)
     shares: list[str] = field(default_factory=list)
+    valves: list[str] = field(default_factory=list)
 
     def world(self, unit: str, s: float, y: float, z: float) -> np.ndarray:
         """World point (design pose) of the unit point (s, y, z)."""
@@ -105,12 +107,15 @@ class VehicleBuilder:
 
     def add_strut(self, name: str, a: str, b: str, at: np.ndarray, axis: str, sign: float, *,
                   preload: float = 0.0, spring=None, damper=None, stops=None,
-                  levelling: float = 0.0, share: str | None = None) -> None:  # fmt: skip
+                  levelling: float = 0.0, share: str | None = None,
+                  valve: str | None = None) -> None:  # fmt: skip
         """A strut between bodies a and b at the world point ``at`` (see :mod:`.elements`);
         ``spring``/``damper`` are spec laws or None, ``stops`` a spec BumpStops or None;
-        struts given the same ``share`` name share their load (interconnected air springs)."""
-        if share is not None and share not in self.shares:
-            self.shares.append(share)
+        struts given the same ``share`` name share their load (interconnected air springs),
+        levelled ones with the same ``valve`` name one levelling valve."""
+        for label, known in ((share, self.shares), (valve, self.valves)):
+            if label is not None and label not in known:
+                known.append(label)
         self.struts.append(_Strut(
             name, self.index(a), self.index(b), self.local(a, at), self.local(b, at),
             AXES[axis], float(sign), float(preload),
@@ -119,6 +124,7 @@ class VehicleBuilder:
             (stops.bump, stops.rebound, stops.rate) if stops is not None else (0.0, 0.0, 0.0),
             self.shares.index(share) if share is not None else -1, float(levelling),
             law_rate(spring) if spring is not None else 0.0,
+            self.valves.index(valve) if levelling > 0.0 and valve is not None else -1,
         ))  # fmt: skip
 
     def add_lash(self, joint: str, stiffness: float, damping: float, lash: float) -> None:
@@ -166,6 +172,7 @@ class VehicleBuilder:
             st_stops=arr([s.stops for s in st], (ns, 3)),
             st_share=arr([s.share for s in st], (ns,), np.int64),
             st_level=arr([s.level for s in st], (ns,)),
+            st_valve=arr([s.valve for s in st], (ns,), np.int64),
             st_rate0=arr([s.rate0 for s in st], (ns,)),
             tab=np.ascontiguousarray(tab),
             ls_iq=arr(ls_iq, (-1,), np.int64),

@@ -11,9 +11,11 @@
 * **Load sharing** (interconnected air springs of an axle group, one side): the spring law of
   every member acts on the members' mean compression c̄, so they carry equal forces whatever
   each one's compression (the tandem's or tridem's equal shares).
-* **Levelling** (air springs): the force offset follows dL/dt = k₀ c̄ / τ (k₀ the spring's
-  rate at c = 0; c̄ = c unless shared), so after a load change the ride height returns to the
-  design height with the time constant τ; integrated by the run loop (:func:`levelling_step`).
+* **Levelling** (air springs): one valve per axle (per axle group; one for a cabin) senses
+  the mean compression c̃ of its springs and moves every one's force offset by
+  dL/dt = k₀ c̃ / τ (k₀ the spring's rate at c = 0), so after a load change the ride height
+  returns to the design height with the time constant τ, while the roll in a steady turn
+  (left against right) is left alone; integrated by the run loop (:func:`levelling_step`).
 * **Lash spring**: a joint coordinate φ held by k (|φ| − lash) beyond a dead band ± lash and a
   damper c φ̇ (the fifth wheel's roll).
 * **Tyre**: a wheel body's tyre meets the road under its centre (:func:`truckdyn.road.road_point`:
@@ -72,6 +74,7 @@ class ElementArrays(NamedTuple):
     st_stops: np.ndarray  # float64[ns, 3], bump [m], rebound [m], rate [N/m] (0: none)
     st_share: np.ndarray  # int64[ns], load-sharing group (-1: none)
     st_level: np.ndarray  # float64[ns], levelling time constant [s] (0: none)
+    st_valve: np.ndarray  # int64[ns], levelling valve (-1: none)
     st_rate0: np.ndarray  # float64[ns], spring rate at the design pose [N/m]
     tab: np.ndarray  # float64[2, ntab], x row (compression [m] or rate [m/s]), force row [N]
     ls_iq: np.ndarray  # int64[nl], coordinate index
@@ -167,9 +170,17 @@ def strut_forces(ea: ElementArrays, d: Data, level: np.ndarray, mount: np.ndarra
 def levelling_step(ea: ElementArrays, strut_out: np.ndarray, level: np.ndarray,
                    dt: float) -> None:  # fmt: skip
     """Advances the levelling offsets [N] of the levelled struts by ``dt`` [s]."""
-    for e in range(level.shape[0]):
-        if ea.st_level[e] > 0.0:
-            level[e] += dt * ea.st_rate0[e] * strut_out[e, ST_CBAR] / ea.st_level[e]
+    ns = level.shape[0]
+    for e in range(ns):
+        g = ea.st_valve[e]
+        if g < 0:
+            continue
+        total, n = 0.0, 0
+        for k in range(ns):
+            if ea.st_valve[k] == g:
+                total += strut_out[k, ST_C]
+                n += 1
+        level[e] += dt * ea.st_rate0[e] * (total / n) / ea.st_level[e]
 
 
 @njit(cache=True, inline="always")

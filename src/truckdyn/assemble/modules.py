@@ -28,7 +28,8 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
     Wheel mass (per side) 2 I/R0² (a disc of the given spin inertia I), taken out of the
     unsprung mass with its roll inertia (m (track/2)²); the axle beam's pitch inertia is that
     of its mass at 0.15 m (a guess; nothing here depends on it). Air springs (with
-    levelling) of an axle in ``group`` share their load with the group's, side by side.
+    levelling) of an axle in ``group`` share their load with the group's, side by side, and
+    one levelling valve per group (or per axle).
     Returns the wheel bodies by side."""
     s = axle.suspension
     tyre = load_tyre(axle.tyre.path)
@@ -60,7 +61,8 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
                      vb.world(unit, axle.x, sgn * 0.5 * s.spring_spacing, s.roll_centre_height),
                      "z", 1.0, preload=sprung[side], spring=s.spring, stops=s.bump_stops,
                      levelling=s.levelling.time_constant if s.levelling else 0.0,
-                     share=f"{unit}.{group}.{side}" if group and s.levelling else None)
+                     share=f"{unit}.{group}.{side}" if group and s.levelling else None,
+                     valve=f"{unit}.{group or axle.name}")
         vb.add_strut(f"{name}.{side}.damper", chassis, name,
                      vb.world(unit, axle.x, sgn * 0.5 * s.damper_spacing, s.roll_centre_height),
                      "z", 1.0, damper=s.damper)
@@ -103,7 +105,8 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
             at = vb.world(unit, mx + corner.x, my + sgn * corner.y, mz + corner.z)
             vb.add_strut(f"{name}.{tag}_{side}", chassis, name, at, "z", -1.0,
                          preload=0.5 * share * cabin.mass * G, spring=corner.spring,
-                         damper=corner.damper, stops=corner.bump_stops, levelling=level)
+                         damper=corner.damper, stops=corner.bump_stops, levelling=level,
+                         valve=name)
             if tag == "front":
                 for axis in ("y", "x"):
                     vb.add_strut(f"{name}.{tag}_{side}.{axis}", chassis, name, at, axis, 1.0,
