@@ -2,9 +2,10 @@
 levelling advanced together, one semi-implicit Euler step of ``dt`` at a time, recording
 every ``every``-th step. Python is re-entered only between calls (a controller's rate).
 
-Each step: kinematics → the driver reads the tractor's front-axle centre (position, heading,
-forward speed) → actuators → joint accelerations → beam chassis (error estimate, re-solve)
-→ record → v += dt·a, q ⊕= dt·v → tyre deflections, levelling → stops. Status codes:
+Each step: the driver reads the tractor's front-axle centre (position, heading, forward
+speed) from the last evaluated kinematics (one step old) → actuators → joint accelerations
+→ beam chassis (error estimate, re-solve) → record → v += dt·a, q ⊕= dt·v → tyre
+deflections, levelling → stops. Status codes:
 :data:`RUNNING` (the call's steps done), :data:`STOPPED` (a stop condition of the
 manoeuvre), :data:`DIVERGED` (a state not finite, or beyond :data:`RUNAWAY` m/s),
 :data:`LIFTED` (every tyre of a unit off the ground: rollover).
@@ -122,9 +123,11 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
     returns (status, the last step recorded or done, the unit that lifted off or -1)."""
     fa, frame = pr.reference[0], pr.reference[1]
     lifted = np.zeros(pr.n_units)
+    kinematics(m, d, q, v)
     for step in range(step0, step0 + n_steps):
         t = step * dt
-        kinematics(m, d, q, v)
+        # the driver reads the last evaluated state (this step's, or the previous one's
+        # kinematics at the start of the call)
         rx, ry, _, vx, vy, _ = body_point(d, fa, 0.0, 0.0, 0.0)
         px, py = rx + d.origin[0], ry + d.origin[1]
         yaw = math.atan2(d.R[frame, 1, 0], d.R[frame, 0, 0])
