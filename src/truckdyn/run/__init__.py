@@ -1,5 +1,5 @@
 """Runs: a vehicle driven through a manoeuvre (:func:`simulate`), compiled end to end."""
 
-from .simulate import ControlView, prepare, simulate
+from .simulation import ControlView, prepare, simulate
 
 __all__ = ["ControlView", "prepare", "simulate"]

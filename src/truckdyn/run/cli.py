@@ -104,7 +104,7 @@ def run(
     """Simulate a vehicle through a manoeuvre; write the results (Parquet, CSV) and plots."""
     from rich.progress import Progress
 
-    from truckdyn.run.simulate import prepare, simulate
+    from truckdyn.run.simulation import prepare, simulate
     from truckdyn.spec.files import SpecError
     from truckdyn.spec.manoeuvre import find_manoeuvre, load_manoeuvre
     from truckdyn.spec.vehicle_cli import vehicle_path
@@ -137,7 +137,7 @@ def pbs(
     """Performance-Based Standards report: SRT, RA, HSTO, LSSP, YDC with their levels."""
     from truckdyn.io.results import write_json
     from truckdyn.run.pbs import pbs_report
-    from truckdyn.run.simulate import prepare
+    from truckdyn.run.simulation import prepare
     from truckdyn.spec.files import SpecError
     from truckdyn.spec.vehicle_cli import vehicle_path
 

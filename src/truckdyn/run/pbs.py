@@ -28,7 +28,7 @@ from truckdyn.spec.manoeuvre import find_manoeuvre
 from truckdyn.spec.statics import G
 from truckdyn.steady.rollover import rollover_threshold
 
-from .simulate import VehicleModel, simulate
+from .simulation import VehicleModel, simulate
 
 SRT_PASS_G = 0.35
 RA_PER_SRT = 5.7
