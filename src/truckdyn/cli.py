@@ -169,7 +169,7 @@ def demo(
     60 km/h double lane change of tractor_semitrailer_4x2 with beam chassis."""
     _flatbed_case(out)
     from truckdyn.run.cli import figures
-    from truckdyn.run.simulate import prepare, simulate
+    from truckdyn.run.simulation import prepare, simulate
     from truckdyn.spec.manoeuvre import find_manoeuvre
     from truckdyn.spec.vehicle import shipped_vehicle
 
