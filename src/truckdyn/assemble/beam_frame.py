@@ -446,7 +446,7 @@ def _segment_nodes(unit) -> np.ndarray:
 
 def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> BeamArrays:
     """The :class:`BeamArrays` of every ``beam`` unit of the assembled vehicle."""
-    from truckdyn.spec.statics import Body, frame_bodies
+    from truckdyn.spec.statics import Body, axle_supports, frame_bodies
 
     from .chassis import split_item
 
@@ -461,11 +461,9 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
         body.append(model.body_index(name))
         cs.append(vb.unit_x[u.name] - origin[0])
         zna.append(u.chassis.neutral_axis_height - origin[2])
-        supports = sorted(
-            ([towed[u.name].x_towed] if u.name in towed else [])
-            + [float(np.mean([a.x for a in u.axles if a.name in g.axles]))
-               for g in u.axle_groups]
-            + [a.x for a in u.axles if all(a.name not in g.axles for g in u.axle_groups)])
+        supports = sorted(([towed[u.name].x_towed] if u.name in towed else [])
+                          + [float(np.mean([u.axles[k].x for k in group]))
+                             for group in axle_supports(u)])
         refs.append((supports[0], supports[-1]))
         s = frame_nodes(u, (supports[0], supports[-1]))
         mids = 0.5 * (s[:-1] + s[1:])

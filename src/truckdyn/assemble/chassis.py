@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import Body, combine, frame_bodies
+from truckdyn.spec.statics import Body, combine, frame_bodies, lumped_splits, torsion_compliance
 from truckdyn.spec.vehicle import Unit
 
 from .builder import VehicleBuilder
@@ -42,16 +42,6 @@ class ChassisBodies:
             if station < end:
                 return name
         return self.names[-1]
-
-
-def spans(unit: Unit) -> list[float]:
-    """The stations where the chassis is cut into bodies (none unless lumped)."""
-    c = unit.chassis
-    if c.kind != "lumped":
-        return []
-    if c.lumped.split_stations is not None:
-        return list(c.lumped.split_stations)
-    return [c.length * k / c.lumped.bodies for k in range(1, c.lumped.bodies)]
 
 
 def split_item(item: Body, cuts: list[float]) -> list[Body]:
@@ -75,25 +65,13 @@ def split_item(item: Body, cuts: list[float]) -> list[Body]:
     return out
 
 
-def torsion_stiffness(gj, a: float, b: float) -> float:
-    """1 / ∫_a^b dx / GJ(x) [N m/rad] for GJ a number or a table [[x_from, GJ], ...]."""
-    rows = gj if isinstance(gj, list) else [[0.0, gj]]
-    starts = [r[0] for r in rows] + [np.inf]
-    compliance = 0.0
-    for (x0, value), x1 in zip(rows, starts[1:], strict=True):
-        lo, hi = max(a, x0), min(b, x1)
-        if hi > lo:
-            compliance += (hi - lo) / value
-    return 1.0 / compliance
-
-
 def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.ndarray,
                 removed: list[Body], **joint_options) -> ChassisBodies:  # fmt: skip
     """Adds the chassis bodies of ``unit``; the first on ``joint`` to ``parent`` with its
     frame origin at the world point ``at``. ``removed``: masses counted in the unit's file
     but carried by other bodies (a fifth-wheel plate), given as negative masses here."""
     c = unit.chassis
-    cuts = spans(unit)
+    cuts = list(lumped_splits(unit))
     ends = [*cuts, c.length]
     parts = [piece for item in frame_bodies(unit, tuple(cuts)) for piece in split_item(item, cuts)]
     parts += [Body(-b.mass, b.at, b.inertia) for b in removed]
@@ -118,5 +96,5 @@ def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.
             vb.add_body(name, names[k - 1], "revolute",
                         vb.world(unit.name, s0, 0.0, c.neutral_axis_height), mass=mp.mass,
                         cg=cg, inertia=mp.inertia, unit=unit.name, axis=(1.0, 0.0, 0.0),
-                        stiffness=torsion_stiffness(c.GJ, *centre))  # fmt: skip
+                        stiffness=1.0 / torsion_compliance(c.GJ, *centre))  # fmt: skip
     return ChassisBodies(unit.name, c.kind, tuple(names), tuple(ends))

@@ -73,6 +73,31 @@ def _box(mass: float, size: list[float]) -> tuple[float, float, float]:
     return mass / 12 * (ly**2 + lz**2), mass / 12 * (lx**2 + lz**2), mass / 12 * (lx**2 + ly**2)
 
 
+def lumped_splits(unit: Unit) -> np.ndarray:
+    """Stations (m) where a lumped chassis is split into bodies: ``lumped.split_stations``
+    or ``lumped.bodies`` equal spans (none for the other kinds)."""
+    c = unit.chassis
+    if c.kind != "lumped":
+        return np.zeros(0)
+    if c.lumped.split_stations is not None:
+        return np.array(c.lumped.split_stations, dtype=float)
+    return np.linspace(0.0, c.length, c.lumped.bodies + 1)[1:-1]
+
+
+def torsion_compliance(gj, a: float, b: float) -> float:
+    """∫ dx / GJ [rad/(N m)] between stations a and b, GJ a number or a piecewise-constant
+    table [[x_from, GJ], ...]: the twist per unit torque of that stretch of frame."""
+    a, b = min(a, b), max(a, b)
+    rows = gj if isinstance(gj, list) else [[0.0, gj]]
+    starts = [r[0] for r in rows] + [np.inf]
+    total = 0.0
+    for (x0, value), x1 in zip(rows, starts[1:], strict=True):
+        lo, hi = max(a, x0), min(b, x1)
+        if hi > lo:
+            total += (hi - lo) / value
+    return total
+
+
 def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
     """The frame's line mass on the neutral axis (one body per table row, cut again at the
     stations ``cuts``), the equipment and the payload: the masses fixed to the chassis."""
@@ -134,7 +159,7 @@ def combine(parts: list[Body]) -> MassProperties:
     return MassProperties(total, tuple(float(v) for v in cg), tuple(float(v) for v in inertia))
 
 
-def _supports(unit: Unit) -> list[list[int]]:
+def axle_supports(unit: Unit) -> list[list[int]]:
     """Axle indices of each support: declared groups, then the axles of no group."""
     index = {a.name: i for i, a in enumerate(unit.axles)}
     groups = [[index[n] for n in g.axles] for g in unit.axle_groups]
@@ -153,7 +178,7 @@ def static_axle_loads(c: Combination) -> StaticLoads:
         for b in bodies(u):
             rhs[2 * i] += b.mass * G
             rhs[2 * i + 1] += b.mass * G * b.at[0]
-        for group in _supports(u):
+        for group in axle_supports(u):
             col = np.zeros(n_eq)
             col[2 * i] = 1.0
             col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))

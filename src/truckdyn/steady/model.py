@@ -56,7 +56,15 @@ from numba import njit
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
 from truckdyn.core import beam as kernel
 from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, StaticLoads, _supports, bodies, static_axle_loads
+from truckdyn.spec.statics import (
+    G,
+    StaticLoads,
+    axle_supports,
+    bodies,
+    lumped_splits,
+    static_axle_loads,
+    torsion_compliance,
+)
 from truckdyn.spec.vehicle import CHASSIS_KINDS, Axle, Combination, Unit
 from truckdyn.tyres import load_tyre, radii, vertical_force
 
@@ -199,7 +207,7 @@ def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
         for b in bodies(u):
             rhs[2 * i] += b.mass
             rhs[2 * i + 1] += b.mass * b.at[0]
-        for group in _supports(u):
+        for group in axle_supports(u):
             col = np.zeros(n_eq)
             col[2 * i] = 1.0
             col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))
@@ -264,7 +272,7 @@ class _Bodies(_Chassis):
         K_el = np.zeros((self.n, self.n))
         for j in range(nb - 1):
             ref = [self._reference(k, edges[k], edges[k + 1]) for k in (j, j + 1)]
-            k = 1.0 / _compliance(c.GJ, ref[0], ref[1])
+            k = 1.0 / torsion_compliance(c.GJ, ref[0], ref[1])
             K_el[np.ix_([2 + j, 3 + j], [2 + j, 3 + j])] += k * np.array([[1, -1], [-1, 1]])
         self.K_el = K_el
         self.K_geo = np.zeros((self.n, self.n))
@@ -304,29 +312,6 @@ class _Bodies(_Chassis):
         w = qc[0] + qc[1] * (stations - self.x_ref)
         roll = qc[2 + np.searchsorted(self.splits, stations, side="right")]
         return {"vertical": w, "roll": roll}
-
-
-def lumped_splits(unit: Unit) -> np.ndarray:
-    """Stations (m) where a lumped chassis is split into bodies (none for other kinds)."""
-    c = unit.chassis
-    if c.kind != "lumped":
-        return np.zeros(0)
-    if c.lumped.split_stations is not None:
-        return np.array(c.lumped.split_stations, dtype=float)
-    return np.linspace(0.0, c.length, c.lumped.bodies + 1)[1:-1]
-
-
-def _compliance(gj, a: float, b: float) -> float:
-    """∫ dx / GJ from station a to b (GJ a number or a piecewise-constant table)."""
-    a, b = min(a, b), max(a, b)
-    rows = gj if isinstance(gj, list) else [[0.0, gj]]
-    xs = [r[0] for r in rows] + [math.inf]
-    total = 0.0
-    for (x0, v), x1 in zip(rows, xs[1:], strict=True):
-        lo, hi = max(a, x0), min(b, x1)
-        if hi > lo:
-            total += (hi - lo) / v
-    return total
 
 
 class _Beam(_Chassis):
