@@ -4,7 +4,7 @@ The case: a 12-tyre vehicle (every tyre its own operating point: loads 0.5–1.5
 |κ| ≤ 0.2, |α| ≤ 0.2 rad, |γ| ≤ 0.05 rad, 20 m/s), combined slip by Pacejka's weighting
 functions, limit checks on, all five forces and moments. MF 5.2 uses the shipped CityBus
 PAC2002 file, MF 6.1 MFeval's example ``MagicFormula61_Parameters.tir`` from
-``../shared/data/tyres/mfeval/`` beside the repository. ``kernel.steady`` is called from inside a
+``tests/data/tyres/mfeval/`` in the repository. ``kernel.steady`` is called from inside a
 compiled loop, as the simulation loop calls it; the time is the median over batches. The
 reference is the vectorised NumPy copy of the same equations
 (:mod:`truckdyn.tyres.reference`) on the same 12 points, in the same run.
@@ -24,8 +24,8 @@ from truckdyn.tyres.reference import mf_reference
 
 N_TYRES = 12
 BATCHES = 7
-SHARED = Path(__file__).resolve().parents[2] / "shared" / "data" / "tyres"
-MF61 = SHARED / "mfeval" / "MagicFormula61_Parameters.tir"
+ORACLE_TYRES = Path(__file__).resolve().parents[1] / "tests" / "data" / "tyres"
+MF61 = ORACLE_TYRES / "mfeval" / "MagicFormula61_Parameters.tir"
 
 
 @njit(cache=False)  # not cached: a cached copy would not see edits to the kernels it calls

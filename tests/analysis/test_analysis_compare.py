@@ -56,7 +56,8 @@ def test_identical_signals_agree(tmp_path):
     assert c.time[0] == pytest.approx(0.5) and c.time.size == T_MEAS.size
     for name, k in c.metrics.items():
         assert k.rms_error < 1e-12 and k.correlation == pytest.approx(1.0)
-        assert k.time_shift == 0.0 and k.relative_peak_error == pytest.approx(0.0, abs=1e-12)
+        assert k.time_shift == pytest.approx(0.0, abs=1e-12)  # FFT correlation: round-off only
+        assert k.relative_peak_error == pytest.approx(0.0, abs=1e-12)
         assert k.unit == UNITS[name]
     assert np.allclose(c.measured[AY], zero_phase_lowpass(c.time, signals(c.time)[AY]))
 

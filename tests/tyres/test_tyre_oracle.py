@@ -1,4 +1,5 @@
-"""Magic Formula steady state against MFeval (TYRES.md, ../shared/data/tyres/README.md).
+"""Magic Formula steady state against MFeval (docs/tyres.md; data and sources in
+tests/data/tyres/README.md).
 
 Every row of every oracle CSV is evaluated in one compiled call per file, with MFeval's
 settings (useMode 111: combined slip by Pacejka's weighting functions, no turn slip,
@@ -35,42 +36,42 @@ RTOL = 1e-9
 FLOOR = 1e-12
 
 
-def _files(shared):
-    return json.loads((shared / "oracle" / "manifest.json").read_text())["files"]
+def _files(data):
+    return json.loads((data / "oracle" / "manifest.json").read_text())["files"]
 
 
-def _tyre(shared, tir: str):
-    """The tyre of an oracle file: truck tyres from the package, car tyres from shared/."""
+def _tyre(data, tir: str):
+    """The tyre of an oracle file: truck tyres from the package, car tyres from tests/data."""
     if tir.startswith("chrono/"):
         return load_tir(shipped_tyre_path(tir.removeprefix("chrono/")))
-    return load_tir(shared / tir)
+    return load_tir(data / tir)
 
 
-def test_every_oracle_file_is_covered(shared_tyres):
-    csvs = sorted(p.name for p in (shared_tyres / "oracle").glob("*.mfeval.csv"))
-    assert csvs == sorted(_files(shared_tyres))
+def test_every_oracle_file_is_covered(oracle_tyres):
+    csvs = sorted(p.name for p in (oracle_tyres / "oracle").glob("*.mfeval.csv"))
+    assert csvs == sorted(_files(oracle_tyres))
     assert len(csvs) == 8
 
 
 @pytest.mark.parametrize("name", ["335_65R22_5_G275MSA_40psi", "335_65R22_5_G275MSA_60psi",
                                   "335_65R22_5_G275MSA_70psi", "335_65R22_5_G275MSA_95psi",
                                   "CityBus_Pac02Tire"])
-def test_shipped_tyres_are_byte_identical(shared_tyres, name):
+def test_shipped_tyres_are_byte_identical(oracle_tyres, name):
     shipped = shipped_tyre_path(name).read_bytes()
-    assert shipped == (shared_tyres / "chrono" / f"{name}.tir").read_bytes()
+    assert shipped == (oracle_tyres / "chrono" / f"{name}.tir").read_bytes()
     readme = (shipped_tyre_path(name).parent / "README.md").read_text()
     assert hashlib.sha256(shipped).hexdigest() in readme
     assert (shipped_tyre_path(name).parent / "LICENSE-chrono.txt").is_file()
 
 
-def test_against_mfeval(shared_tyres):
+def test_against_mfeval(oracle_tyres):
     failures = []
     checked = 0
-    for csv, info in sorted(_files(shared_tyres).items()):
-        d = np.genfromtxt(shared_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
+    for csv, info in sorted(_files(oracle_tyres).items()):
+        d = np.genfromtxt(oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
                           encoding="utf-8")
         assert len(d) == info["rows"] == 484
-        tyre = _tyre(shared_tyres, info["tir"])
+        tyre = _tyre(oracle_tyres, info["tir"])
         if "QSY3" not in tyre.given:
             tyre.params[P.QSY3], tyre.params[P.QSY4] = 4e-4, 4e-5  # MFeval's substitutes
         got = steady_state(tyre, d["in_Fz"], d["in_kappa"], d["in_alpha"], d["in_gamma"],
@@ -90,7 +91,7 @@ def test_against_mfeval(shared_tyres):
     assert checked == 8 * 484 * len(CHANNELS)
 
 
-def test_limit_checks_can_be_switched_off(shared_tyres):
+def test_limit_checks_can_be_switched_off(oracle_tyres):
     """Outside the FEDA ranges (κ ≤ 0, |α| ≲ 0.2) the clipped and unclipped forces differ,
     and MFeval's clipped values are only reproduced with the checks on."""
     tyre = load_tir(shipped_tyre_path("335_65R22_5_G275MSA_40psi"))
@@ -129,16 +130,16 @@ def _compare_reference(tyre, rng, n, mf_reference):
                                    err_msg=f"{tyre.name} {key}")
 
 
-def test_numpy_reference_matches_kernel_mf6(shared_tyres):
+def test_numpy_reference_matches_kernel_mf6(oracle_tyres):
     from truckdyn.tyres.reference import mf_reference
 
     rng = np.random.default_rng(8)
     for name in ("MagicFormula61_Parameters", "MagicFormula62_Parameters"):
-        _compare_reference(load_tir(shared_tyres / "mfeval" / f"{name}.tir"), rng, 3000,
+        _compare_reference(load_tir(oracle_tyres / "mfeval" / f"{name}.tir"), rng, 3000,
                            mf_reference)
 
 
-def test_radii_and_relaxation_against_mfeval(shared_tyres):
+def test_radii_and_relaxation_against_mfeval(oracle_tyres):
     """Effective rolling radius on every file; deflection and loaded radius on the MF 6.1
     example (the README: MFeval 4.0 and 4.3 differ in Rl, ρ for the 6.2 and 5.2 files, and
     give ρ = 0 for PacejkaBook, which has no valid vertical data for MFeval); relaxation
@@ -148,10 +149,10 @@ def test_radii_and_relaxation_against_mfeval(shared_tyres):
     from truckdyn.tyres.model import radii
 
     failures = []
-    for csv, info in sorted(_files(shared_tyres).items()):
-        d = np.genfromtxt(shared_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
+    for csv, info in sorted(_files(oracle_tyres).items()):
+        d = np.genfromtxt(oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
                           encoding="utf-8")
-        tyre = _tyre(shared_tyres, info["tir"])
+        tyre = _tyre(oracle_tyres, info["tir"])
         fz = np.minimum(d["in_Fz"], tyre["FZMAX"])
         gamma = np.clip(d["in_gamma"], tyre["CAMMIN"], tyre["CAMMAX"])
         got = radii(tyre, fz, d["omega"], d["Fx"], d["Fy"], gamma, d["P"])
@@ -202,9 +203,9 @@ def test_friction_ellipse_method():
         steady_state(tyre, fz, 0.0, 0.1, combined="pacejka")["fy"][0], rel=1e-12)
 
 
-def test_road_friction_scales_the_peaks_not_the_stiffness(shared_tyres):
+def test_road_friction_scales_the_peaks_not_the_stiffness(oracle_tyres):
     for tyre in (load_tir(shipped_tyre_path("CityBus_Pac02Tire")),
-                 load_tir(shared_tyres / "mfeval" / "MagicFormula61_Parameters.tir")):
+                 load_tir(oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir")):
         fz = tyre["FNOMIN"]
         kappa = np.linspace(-0.6, 0.6, 24001)
         alpha = np.linspace(-0.6, 0.6, 24001)
@@ -221,12 +222,12 @@ def test_road_friction_scales_the_peaks_not_the_stiffness(shared_tyres):
             assert wet["kxk"][0] == dry["kxk"][0] and wet["kya"][0] == dry["kya"][0]
 
 
-def test_inflation_pressure_mf6(shared_tyres):
+def test_inflation_pressure_mf6(oracle_tyres):
     """MF 6.x pressure: NaN means INFLPRES; with the limit checks on, pressures beyond
     [PRESMIN, PRESMAX] act as the bound; the pressure changes the forces (the oracle runs at
     the nominal pressure only, so its terms are checked against the NumPy copy above);
     MF 5.2 ignores it."""
-    tyre = load_tir(shared_tyres / "mfeval" / "MagicFormula61_Parameters.tir")
+    tyre = load_tir(oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir")
     args = (tyre["FNOMIN"], [0.05, -0.1], [0.03, 0.12], 0.01, 15.0)
     default = steady_state(tyre, *args)
     at_inflpres = steady_state(tyre, *args, pressure=tyre["INFLPRES"])
