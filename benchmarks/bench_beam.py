@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from truckdyn.chassis.beam import BeamChassis, BeamLoadCase, PointLoad, Support
-from truckdyn.core.beam import solve_supports
+from truckdyn.chassis.kernel import solve_supports
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "chassis"))
 from pynite_chassis import build_pynite_chassis

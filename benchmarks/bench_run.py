@@ -2,7 +2,7 @@
 kind — real-time factor (simulated time ÷ wall time of ``simulate``, equilibrium and results
 included, compiled cache warm, the default 4 ms step), the beam chassis' re-solve fraction,
 and the largest relative error of the peak channels against a tight-tolerance adaptive run
-(:func:`truckdyn.run.reference.adaptive_run`, rtol = atol = 1e-7; lumped chassis). Its own
+(:func:`truckdyn.run.adaptive.adaptive_run`, rtol = atol = 1e-7; lumped chassis). Its own
 error, ``dlc_reference_error``, is its difference from a fixed 0.05 ms run: two independent
 ways to the converged answer. With beam chassis the reference is a fixed 0.1 ms run.
 """
@@ -13,10 +13,10 @@ import time
 
 import numpy as np
 
+from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
-from truckdyn.run.reference import adaptive_run
-from truckdyn.spec.manoeuvre import find_manoeuvre, load_manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle
+from truckdyn.run.adaptive import adaptive_run
 
 PEAKS = ("tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.chassis.cg.yaw_rate",
          "tractor.cabin.roll_rate", "trailer.articulation")

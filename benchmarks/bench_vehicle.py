@@ -12,7 +12,7 @@ import numpy as np
 
 from truckdyn.assemble import build_vehicle
 from truckdyn.assemble.kernel import accelerations
-from truckdyn.spec.vehicle import shipped_vehicle
+from truckdyn.describe.vehicle import shipped_vehicle
 
 NAME = "tractor_semitrailer_4x2"
 

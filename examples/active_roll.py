@@ -7,10 +7,10 @@ Run: .venv/bin/python examples/active_roll.py  (writes active_roll.png here)
 
 import numpy as np
 
+from truckdyn.describe.manoeuvre import find_manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.io.result import save_figure
 from truckdyn.run import prepare, simulate
-from truckdyn.spec.manoeuvre import find_manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle
 
 vehicle = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "rigid")
 manoeuvre = find_manoeuvre("double_lane_change_60kmh")

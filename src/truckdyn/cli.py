@@ -15,18 +15,19 @@ import numpy as np
 import typer
 
 from truckdyn.analysis.cli import channels, compare
-from truckdyn.io.results import write_atomic, write_json
+from truckdyn.assemble.cli import schema, vehicle_app
+from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
-from truckdyn.spec.vehicle_cli import schema, vehicle_app
 from truckdyn.steady.cli import srt, steady, steady_compare
 from truckdyn.tyres.cli import tyre_app
 
 app = typer.Typer(
     help=(
         "truckdyn: simulator of heavy commercial vehicles.\n\n"
-        "Start with `truckdyn demo`, which solves the shipped flatbed semi-trailer chassis and "
-        "writes a JSON summary and a plot. `truckdyn chassis --help` lists the chassis tools. "
-        "Units are SI, axes ISO 8855 (x forward, y left, z up)."
+        "Start with `truckdyn demo`, which solves the flatbed semi-trailer chassis in a turn and "
+        "runs the reference tractor semi-trailer through the 60 km/h double lane change, "
+        "writing the results and their figures. `truckdyn run --help` runs any vehicle through "
+        "any manoeuvre. Units are SI, axes ISO 8855 (x forward, y left, z up)."
     ),
     no_args_is_help=True,
     add_completion=False,
@@ -91,8 +92,8 @@ def _summary(name: str, d) -> str:
 
 def _solve_case(case: Path, stations: list[float] | None):
     from truckdyn.chassis.beam import BeamInputError, BeamSolveError
-    from truckdyn.spec.chassis_case import load_case
-    from truckdyn.spec.files import SpecError
+    from truckdyn.chassis.case import load_case
+    from truckdyn.describe.files import SpecError
 
     try:
         chassis, loads, options = load_case(case)
@@ -109,7 +110,7 @@ def _write_outputs(d, name: str, json_out: Path | None, plot_out: Path | None) -
     if json_out is not None:
         typer.echo(f"wrote {write_json(json_out, d.to_dict())}")
     if plot_out is not None:
-        from truckdyn.io.plots import plot_chassis_deformation
+        from truckdyn.chassis.plots import plot_chassis_deformation
 
         plot_chassis_deformation(d, plot_out, title=name)
         typer.echo(f"wrote {plot_out}")
@@ -144,8 +145,8 @@ def chassis_identify(
     ] = None,
 ) -> None:
     """Identify EI (bending test) or GJ (torsion test) from a field test."""
-    from truckdyn.spec.field_test import describe, identify_file
-    from truckdyn.spec.files import SpecError
+    from truckdyn.chassis.field_tests import describe, identify_file
+    from truckdyn.describe.files import SpecError
 
     try:
         result = identify_file(test)
@@ -168,10 +169,10 @@ def demo(
     """Run the flagship cases: the flatbed semi-trailer chassis in a 0.2 g turn, then the
     60 km/h double lane change of tractor_semitrailer_4x2 with beam chassis."""
     _flatbed_case(out)
+    from truckdyn.describe.manoeuvre import find_manoeuvre
+    from truckdyn.describe.vehicle import shipped_vehicle
     from truckdyn.run.cli import figures
     from truckdyn.run.simulation import prepare, simulate
-    from truckdyn.spec.manoeuvre import find_manoeuvre
-    from truckdyn.spec.vehicle import shipped_vehicle
 
     vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "beam")
     result = simulate(vm, find_manoeuvre("double_lane_change_60kmh"))

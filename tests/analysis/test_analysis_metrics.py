@@ -34,7 +34,7 @@ def test_load_transfer_ratio_of_an_axle_and_of_a_unit():
 
 def test_rigid_vehicle_rolls_over_at_half_track_over_cg_height():
     """Quasi-static rigid vehicle in a ramp turn: F_R,L = m g / 2 ± m a_y h / T, so |LTR|
-    reaches 1 at a_y / g = T / (2 h) (STANDARDS.md closed form)."""
+    reaches 1 at a_y / g = T / (2 h) (docs/standards.md closed form)."""
     mass, track, h = 30e3, 1.8, 1.5
     ay = np.linspace(0.0, 0.8, 4001) * G
     right = mass * G / 2 + mass * ay * h / track
@@ -84,7 +84,7 @@ def test_rearward_amplification_and_its_validity():
 
 def lane_change_path(t: np.ndarray, a: float = 0.15 * G, f: float = 0.4) -> np.ndarray:
     """Lateral position under one period of a(t) = a sin(2π f t), then straight on:
-    y = a t / (2π f) − a sin(2π f t) / (2π f)², ending at a / (2π f²) (STANDARDS.md)."""
+    y = a t / (2π f) − a sin(2π f t) / (2π f)², ending at a / (2π f²) (docs/standards.md)."""
     w = 2 * np.pi * f
     tt = np.minimum(t, 1.0 / f)
     return a * tt / w - a * np.sin(w * tt) / w**2
@@ -155,7 +155,7 @@ def test_yaw_damping_of_a_damped_sinusoid_by_both_formulas(zeta):
     assert r.zeta_half == pytest.approx(zeta, rel=0.01)
     assert r.zeta_full == pytest.approx(zeta, rel=0.01)
     assert np.all(np.sign(r.peak_values[:-1]) != np.sign(r.peak_values[1:]))
-    # the trap STANDARDS.md warns of: the full-cycle formula on half-cycle peaks gives ~ζ/2
+    # the trap docs/standards.md warns of: the full-cycle formula on half-cycle peaks gives ~ζ/2
     assert m.zeta_from_full_cycle_ratio(r.ratio_half) == pytest.approx(zeta / 2, rel=0.05)
 
 
@@ -210,7 +210,7 @@ def tractor_semitrailer_turn(turn_deg: float, r1=12.5, l1=3.8, c=0.5, l2=7.5, tr
         k3 = rates(th + h / 2, psi + h / 2 * k2)
         k4 = rates(th + h, psi + h * k3)
         psi = psi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    # steady state (STANDARDS.md): rear axle on √(r1² − l1²), semitrailer axle on
+    # steady state (docs/standards.md): rear axle on √(r1² − l1²), semitrailer axle on
     # √(r1² − l1² + c² − l2²); the outer steer wheel at (l1, −track/2) from the rear axle
     rear = math.sqrt(r1**2 - l1**2)
     steady = math.hypot(l1, rear + track / 2) - (math.sqrt(rear**2 + c**2 - l2**2) - track / 2)

@@ -9,7 +9,7 @@ from truckdyn.assemble import build_vehicle, vehicle_info
 from truckdyn.assemble.beam_frame import CY, CZ, DPHI, DV, DW, PL, PV, TX, march
 from truckdyn.assemble.vehicle import run
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, solve
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 
 
 def _flatbed(**chassis):

@@ -9,12 +9,12 @@ import typer
 from typer.testing import CliRunner
 
 from truckdyn.assemble import build_vehicle, vehicle_info
+from truckdyn.assemble.cli import vehicle_app
 from truckdyn.assemble.elements import ST_CBAR
 from truckdyn.assemble.vehicle import run
-from truckdyn.spec.files import SpecError, read_yaml
-from truckdyn.spec.statics import G
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
-from truckdyn.spec.vehicle_cli import vehicle_app
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError, read_yaml
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.tyres import load_tyre, radii, vertical_force
 from truckdyn.tyres.params import P
 
@@ -75,7 +75,7 @@ def test_every_shipped_vehicle_builds_and_stands_on_its_weight(name):
 
 def test_the_reference_vehicle_has_the_degrees_of_freedom_of_model_md(reference):
     vm, _ = reference
-    assert vm.dof == 45  # MODEL.md §1's 44 and the engine's rotation (the drive-line)
+    assert vm.dof == 45  # the reference's 44 and the engine's rotation (the drive-line)
     assert [u.chassis.kind for u in vm.units] == ["lumped", "lumped"]
 
 

@@ -1,4 +1,5 @@
-"""The beam chassis against closed-form Euler–Bernoulli answers (MODEL.md §2.2–2.3).
+"""The beam chassis against closed-form Euler–Bernoulli answers
+(docs/physics.md, bending and torsion).
 
 Sign conventions (ISO 8855, stations x rearward from the front end): w up, load fz up,
 sagging moment positive, twist right-hand about forward x. Every case puts loads and

@@ -8,9 +8,9 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
+from truckdyn.chassis.case import load_case
 from truckdyn.cli import app, shipped_chassis
-from truckdyn.spec.chassis_case import load_case
-from truckdyn.spec.files import SpecError, read_yaml
+from truckdyn.describe.files import SpecError, read_yaml
 
 GOOD = """\
 schema_version: 1

@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from truckdyn.chassis.beam import BeamSolveError
-from truckdyn.spec.chassis_case import load_case
-from truckdyn.spec.files import SpecError
+from truckdyn.chassis.case import load_case
+from truckdyn.describe.files import SpecError
 
 BASE = yaml.safe_load("""
 schema_version: 1

@@ -1,4 +1,4 @@
-"""Identification of chassis stiffness from field tests (MODEL.md §4).
+"""Identification of chassis stiffness from field tests (docs/physics.md, field tests).
 
 Round trips: field tests are synthesised with truckdyn's own beam solver (BeamChassis,
 piecewise EI/GJ, rigid supports at the suspension centres, loads and stations between
@@ -28,6 +28,7 @@ import yaml
 from scipy.linalg import block_diag
 
 from truckdyn.chassis.beam import BeamChassis, PointLoad, Support
+from truckdyn.chassis.field_tests import describe, identify_file
 from truckdyn.chassis.identify import (
     BendingLoad,
     BendingLoadCase,
@@ -42,9 +43,9 @@ from truckdyn.chassis.identify import (
     torque_from_load_cells,
     twist_from_shim,
 )
-from truckdyn.spec.chassis_case import ChassisCase
-from truckdyn.spec.field_test import BendingTest, TorsionTest, describe, identify_file
-from truckdyn.spec.files import SpecError, load
+from truckdyn.describe.chassis_case import ChassisCase
+from truckdyn.describe.field_tests import BendingTest, TorsionTest
+from truckdyn.describe.files import SpecError, load
 
 DATA = Path(__file__).resolve().parents[2] / "src" / "truckdyn" / "data" / "chassis"
 BENDING_FILE = DATA / "flatbed_bending_test.yaml"

@@ -5,10 +5,11 @@ import numpy as np
 import pytest
 from numba import njit
 
+from truckdyn.constants import G
+from truckdyn.describe.driver import PBSTurn90
+from truckdyn.describe.manoeuvre import Stop, stop_limits
 from truckdyn.driver import N_OUT, Driver, build_driver, driver_step, path_of, stop_reached
 from truckdyn.driver import paths as dp
-from truckdyn.driver.spec import G, PBSTurn90
-from truckdyn.spec.manoeuvre import Stop, stop_limits
 
 RATIO, L = 20.0, 4.0
 DT = 1e-3

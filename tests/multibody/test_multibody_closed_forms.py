@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from truckdyn.constants import G
 from truckdyn.multibody import (
     TreeBuilder,
     forward_dynamics,
@@ -15,8 +16,6 @@ from truckdyn.multibody import (
     static_equilibrium,
 )
 from truckdyn.multibody.examples import tractor_semitrailer
-
-G = 9.81
 
 
 def zero_crossing_period(t: np.ndarray, x: np.ndarray) -> float:

@@ -5,9 +5,10 @@ import numpy as np
 import pytest
 from scipy.signal import welch
 
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.road import ISO8608_CLASSES
 from truckdyn.road import Road, build_road, load_road, road_point
-from truckdyn.road.iso8608 import ISO8608_CLASSES, band_variance, displacement_psd
-from truckdyn.spec.files import SpecError
+from truckdyn.road.iso8608 import band_variance, displacement_psd
 
 
 def road(**keys):

@@ -9,9 +9,9 @@ from functools import cache
 import numpy as np
 import pytest
 
+from truckdyn.describe.manoeuvre import load_manoeuvre, shipped_manoeuvre, shipped_manoeuvres
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
-from truckdyn.spec.manoeuvre import load_manoeuvre, shipped_manoeuvre, shipped_manoeuvres
-from truckdyn.spec.vehicle import shipped_vehicle
 
 VEHICLES = sorted(p.stem for p in shipped_vehicle("x").parent.glob("*.yaml"))
 MAY_ROLL = {"ramp_steer_rollover", "steady_circle_iso14792"}

@@ -1,4 +1,4 @@
-"""The figure set of each validation manoeuvre (MODEL.md §6), the generic fallback, and the
+"""The figure set of each validation manoeuvre (docs/validation.md), the generic fallback, and the
 measured overlay (solid) on the simulation (dashed), both filtered alike."""
 
 import math
@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from truckdyn.analysis.figures import build_figures, figures, manoeuvre_kind
 from truckdyn.cli import app
+from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.io.result import Result, RunInfo
 from truckdyn.run import prepare, simulate
-from truckdyn.run.figures import build_figures, figures, manoeuvre_kind
-from truckdyn.spec.manoeuvre import find_manoeuvre, load_manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle
 
 ALWAYS = {"trajectory.png", "articulation.png", "chassis_deformation.png"}
 SUSPENSION = ["tractor.steer.left.suspension", "tractor.steer.right.suspension",

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
-from truckdyn.run.reference import adaptive_run
-from truckdyn.spec.manoeuvre import find_manoeuvre, load_manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle
+from truckdyn.run.adaptive import adaptive_run
 
 CHANNELS = ("tractor.chassis.cg.ay", "tractor.chassis.cg.yaw_rate", "trailer.articulation")
 

@@ -6,12 +6,12 @@ import math
 import numpy as np
 import pytest
 
+from truckdyn.constants import G
+from truckdyn.describe.manoeuvre import Manoeuvre, find_manoeuvre, load_manoeuvre
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.io.result import Result
 from truckdyn.run import prepare, simulate
 from truckdyn.run.simulation import DEFAULT_DT
-from truckdyn.spec.manoeuvre import Manoeuvre, find_manoeuvre, load_manoeuvre
-from truckdyn.spec.statics import G
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.tyres import load_tyre, steady_state
 
 
@@ -197,7 +197,7 @@ def _offtracking_closed_form(vm, r1: float, v: float) -> float:
       Σ C_κ s_tw²/2; the steer axle takes the rest of the lateral force at whatever δ);
       linear and at v → 0, s_0 = L1 − (s_k F R − K_tw)/(L1 C_r) = 3.564 m, not L1 = 3.80 m.
 
-    Geometry then as STANDARDS.md's closed form with those stations: R² = R1² − s_0² +
+    Geometry then as docs/standards.md's closed form with those stations: R² = R1² − s_0² +
     (s_k − s_0)² − d_0² + (d_c − d_0)². At R = 25 m the tridem's outer axles slip by ~3°,
     beyond the tyres' linear range, so the forces are the .tir files' steady curves
     (linear equal-stiffness wheelbases give 1.504 m, 3 % high); a_y = v²/R1 (the v² terms,
@@ -254,7 +254,7 @@ def _offtracking_closed_form(vm, r1: float, v: float) -> float:
 
 def test_low_speed_offtracking_of_the_tractor_semitrailer(slow_circle, rigid):
     """The tridem's middle axle runs on the radius of :func:`_offtracking_closed_form` (each
-    unit's equivalent wheelbase): the offtracking R1 − R within 1 % (STANDARDS.md's
+    unit's equivalent wheelbase): the offtracking R1 − R within 1 % (docs/standards.md's
     R = √(R1² − L1² + c² − L2²) with the tridem's centre, which leaves out the tridem's
     scrub and the drive axle's slip under the kingpin force it causes, is 1.7 % off, two
     larger errors of opposite sign)."""
@@ -317,7 +317,7 @@ def test_the_pbs_report_has_every_measure_with_its_verdict(rigid, tmp_path):
 
 def test_switching_every_chassis_to_a_kind_a_unit_cannot_take_names_the_unit_and_keys():
     """The truck's turntable dolly has no EI or GJ: a clear error, not a failed solve."""
-    from truckdyn.spec.files import SpecError
+    from truckdyn.describe.files import SpecError
 
     with pytest.raises(SpecError, match=r"unit turntable: chassis kind beam needs EI_vertical"):
         prepare(shipped_vehicle("truck_full_trailer"), "beam")

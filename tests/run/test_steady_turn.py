@@ -1,7 +1,7 @@
 """Steady turning of the tractor–semitrailer in the linear range against the linear
 single-track (bicycle) model: road-wheel steer angle and articulation within 1 %.
 
-The linear model (derived here; STANDARDS.md gives its two-axle-per-unit special case,
+The linear model (derived here; docs/standards.md gives its two-axle-per-unit special case,
 δ = L1/R + K a_y/g, Γ = (L2 + c)/R + (W_r/C_r − W_t/C_t) a_y/g): per unit, lateral force
 and yaw moment balance in steady turning (yaw rate r, forward speed v, ρ = r/v = 1/R,
 a_y = v²ρ on every point), every axle on its own (the tridem's three axles at their own
@@ -46,9 +46,9 @@ import math
 import numpy as np
 import pytest
 
+from truckdyn.describe.manoeuvre import Manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
-from truckdyn.spec.manoeuvre import Manoeuvre
-from truckdyn.spec.vehicle import shipped_vehicle, with_chassis
 from truckdyn.steady.model import steady_state as steady_turn
 from truckdyn.tyres import load_tyre, radii, steady_state
 

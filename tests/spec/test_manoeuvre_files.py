@@ -6,16 +6,16 @@ import shutil
 import numpy as np
 import pytest
 
-from truckdyn.driver import N_OUT, build_driver, driver_step, path_of
-from truckdyn.road import build_road, road_point
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.manoeuvre import (
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.manoeuvre import (
     find_manoeuvre,
     load_manoeuvre,
     manoeuvres_dir,
     shipped_manoeuvre,
     shipped_manoeuvres,
 )
+from truckdyn.driver import N_OUT, build_driver, driver_step, path_of
+from truckdyn.road import build_road, road_point
 
 SHIPPED = [
     "acceleration_first_gear", "double_lane_change_60kmh", "emergency_braking_60kmh",

@@ -11,10 +11,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import static_axle_loads
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
-from truckdyn.spec.vehicle_cli import schema, vehicle_app
+from truckdyn.assemble.cli import schema, vehicle_app
+from truckdyn.assemble.statics import static_axle_loads
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 
 # registered as the lead registers them in truckdyn.cli
 app = typer.Typer()

@@ -5,10 +5,16 @@ from pathlib import Path
 
 import pytest
 
-from truckdyn.spec.chassis_case import ChassisCase
-from truckdyn.spec.files import SpecError, load
-from truckdyn.spec.statics import mass_properties, static_axle_loads
-from truckdyn.spec.vehicle import COUPLINGS, FORCE_LAWS, GEARBOXES, load_vehicle, shipped_vehicle
+from truckdyn.assemble.statics import mass_properties, static_axle_loads
+from truckdyn.describe.chassis_case import ChassisCase
+from truckdyn.describe.files import SpecError, load
+from truckdyn.describe.vehicle import (
+    COUPLINGS,
+    FORCE_LAWS,
+    GEARBOXES,
+    load_vehicle,
+    shipped_vehicle,
+)
 
 SHIPPED = [
     "tractor_semitrailer_4x2", "flatbed", "tractor_semitrailer_6x4", "truck_full_trailer",
@@ -351,7 +357,7 @@ def test_a_beam_chassis_needs_its_stiffnesses(vehicles):
 
 
 def test_mass_properties_of_the_shipped_files_match_the_sheet():
-    """VEHICLE-DATA.md §1.2, §1.3, §1.9, §3.1. Whole-unit roll inertia is left out: the
+    """docs/vehicle-data.md §1.2, §1.3, §1.9, §3.1. Whole-unit roll inertia is left out: the
     axles' roll inertia here (mass at half-track, an upper bound) is not the sheet's."""
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     tractor, trailer = c.units

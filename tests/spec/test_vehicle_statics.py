@@ -6,9 +6,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, static_axle_loads
-from truckdyn.spec.vehicle import Combination, load_vehicle, shipped_vehicle
+from truckdyn.assemble.statics import static_axle_loads
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Combination, load_vehicle, shipped_vehicle
 
 MODULES = shipped_vehicle("flatbed").parent / "modules"
 
@@ -27,7 +28,7 @@ units:
       - {name: rear, x: 5.0, include: MODULES/drive_axle.yaml, unsprung_mass: 1000.0}
 """
 
-# VEHICLE-DATA.md §1.2 and §1.9 mass items exactly as the sheet's hand calculation lists them
+# docs/vehicle-data.md §1.2 and §1.9 mass items exactly as the sheet's hand calculation lists them
 # (x behind the front axle at station 1.44; behind the kingpin at station 1.60)
 SHEET_4X2 = """\
 schema_version: 1
@@ -86,7 +87,7 @@ def test_a_two_axle_rigid_unit_against_the_hand_calculation(tmp_path):
 
 def test_the_sheets_worked_example_for_the_4x2_and_tridem(tmp_path):
     loads = static_axle_loads(load_vehicle(write(tmp_path, SHEET_4X2)))
-    r_tridem = (4850 * 5.40 + 1650 * 7.63 + 25800 * 5.20) / 7.63  # VEHICLE-DATA.md §4
+    r_tridem = (4850 * 5.40 + 1650 * 7.63 + 25800 * 5.20) / 7.63  # docs/vehicle-data.md §4
     f_kp = 32300 - r_tridem
     curb_moment = -1300 * 0.40 + 1500 * 0.50 + 3200 * 1.50 + 1100 * 3.80  # §1.2, ≈ 9 209 (§4)
     r_drive = (curb_moment + f_kp * 3.06) / 3.80
@@ -98,7 +99,7 @@ def test_the_sheets_worked_example_for_the_4x2_and_tridem(tmp_path):
     assert round(got[("tractor", "steer")]) == 7152 and round(r_drive) == 10182
 
 
-# VEHICLE-DATA.md §4 axle-load table (kg): steer, drive group, trailer group 1, group 2
+# docs/vehicle-data.md §4 axle-load table (kg): steer, drive group, trailer group 1, group 2
 SHEET_TABLE = {
     "tractor_semitrailer_4x2": [7152, 10182, 22666],
     "tractor_semitrailer_6x4": [6762, 13676, 23562],
@@ -135,7 +136,7 @@ def test_shipped_static_loads_balance_and_stay_within_the_limits(name):
     total = math.fsum(a.fz_left + a.fz_right for a in loads.axles)
     assert abs(total / loads.weight - 1.0) < 1e-9
     assert all(a.fz_left == a.fz_right > 0 for a in loads.axles)
-    # VEHICLE-DATA.md §4 limits: steer 7.5 t, driven axle 11.5 t, other single axle 10 t,
+    # docs/vehicle-data.md §4 limits: steer 7.5 t, driven axle 11.5 t, other single axle 10 t,
     # tandem 19 t, tridem 24 t; kingpin 12 t
     limits = {"steer": 7500, "drive": 11500, "trailer": 10000}
     kinds = {(u.name, a.name): a.kind for u in c.units for a in u.axles}

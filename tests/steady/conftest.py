@@ -5,7 +5,7 @@ import shutil
 import pytest
 from steady_vehicles import truck_file
 
-from truckdyn.spec.vehicle import load_vehicle
+from truckdyn.describe.vehicle import load_vehicle
 
 
 @pytest.fixture
@@ -19,7 +19,7 @@ def truck(tmp_path):
 @pytest.fixture
 def shipped_copy(tmp_path):
     """A copy of the shipped vehicle folder (to damage files in)."""
-    from truckdyn.spec.vehicle import shipped_vehicle
+    from truckdyn.describe.vehicle import shipped_vehicle
 
     target = tmp_path / "vehicles"
     shutil.copytree(shipped_vehicle("flatbed").parent, target)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import yaml
 
-from truckdyn.spec.vehicle import shipped_tyres
+from truckdyn.describe.vehicle import shipped_tyres
 
 TRACK = 2.0
 CG_HEIGHT = 1.6

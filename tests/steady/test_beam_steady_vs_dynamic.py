@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 from test_steady_vs_dynamic import ramp_with, trailer_ay
 
-from truckdyn.spec.statics import G
+from truckdyn.constants import G
 from truckdyn.steady.model import steady_state
 
 

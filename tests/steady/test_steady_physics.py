@@ -1,4 +1,4 @@
-"""The steady-state model against closed forms (STANDARDS.md), conservation and symmetry."""
+"""The steady-state model against closed forms (docs/standards.md), conservation and symmetry."""
 
 import math
 
@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from steady_vehicles import CG_HEIGHT, ROLL_CENTRE, SPRUNG_MASS, TRACK, cabin
 
-from truckdyn.spec.statics import G, mass_properties
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle, with_chassis
+from truckdyn.assemble.statics import mass_properties
+from truckdyn.constants import G
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.steady.model import SteadyModel, lumped_splits, steady_state
 from truckdyn.steady.rollover import rollover_threshold
 

@@ -8,7 +8,7 @@ included) less g sin φ cos θ, over cos φ (φ roll, θ pitch): the CG's accele
 unit's heading, the a_y the steady model applies. Not v·ψ̇: the trailer's body sideslip β
 grows through the ramp (tyre slip), so v·ψ̇ = a_y − v β̇ reads high (2.3 % at 0.1 g, 2.7 % at
 0.3 g, 3.7 % at 0.35 g at this rate; more at faster ones). SRT on the ramp is the PBS
-reading (STANDARDS.md): a_y where the trailer's load transfer ratio (all its wheels) reaches
+reading (docs/standards.md): a_y where the trailer's load transfer ratio (all its wheels) reaches
 1; the steady model's SRT is the loss of its stable equilibrium, a little after the last
 trailer axle lifts. Angles in rad, accelerations in m/s² (g in the SRT).
 
@@ -27,10 +27,10 @@ import numpy as np
 import pytest
 
 from truckdyn.analysis.metrics import load_transfer_ratio, static_rollover_threshold_from_ramp
+from truckdyn.constants import G
+from truckdyn.describe.manoeuvre import find_manoeuvre
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
-from truckdyn.spec.manoeuvre import find_manoeuvre
-from truckdyn.spec.statics import G
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.steady.model import SteadyModel, steady_state
 from truckdyn.steady.rollover import rollover_threshold
 
@@ -128,7 +128,7 @@ def lumped_ramp():
 
 
 def _station(c, body: str) -> float:
-    from truckdyn.spec.statics import lumped_splits
+    from truckdyn.assemble.statics import lumped_splits
 
     unit, name = body.split(".")
     u = c.unit(unit)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from truckdyn.tyres import TyreSet, load_tyre, steady_state
-from truckdyn.tyres.simple import FialaTyre, LinearTyre
+from truckdyn.tyres.model import FialaTyre, LinearTyre
 
 MF = load_tyre("CityBus_Pac02Tire")
 FZ = MF["FNOMIN"]

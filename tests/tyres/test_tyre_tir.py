@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from truckdyn.spec.files import SpecError
+from truckdyn.describe.files import SpecError
 from truckdyn.tyres import TyreFileError, load_tir, shipped_tyre_path, steady_state
 from truckdyn.tyres.params import P
 
@@ -32,10 +32,10 @@ def test_error_type_is_truckdyns():
     assert issubclass(TyreFileError, SpecError)
 
 
-def test_unit_conversion_mm_kn_deg_kpa(shared_tyres):
+def test_unit_conversion_mm_kn_deg_kpa(oracle_tyres):
     """The MF 6.1 example rewritten in mm, kN, degrees, kPa, grams and milliseconds reads to
     the same SI parameters and the same forces."""
-    src = (shared_tyres / "mfeval" / "MagicFormula61_Parameters.tir").read_text()
+    src = (oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir").read_text()
     si = load_tir("si.tir", src)
     scale = {  # key: factor from SI to the new units
         "UNLOADED_RADIUS": 1e3, "WIDTH": 1e3, "RIM_RADIUS": 1e3,

@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 
 from truckdyn.tyres import TyreSet, load_tyre, steady_state
-from truckdyn.tyres.model import radii, vertical_force
-from truckdyn.tyres.simple import FialaTyre
+from truckdyn.tyres.model import FialaTyre, radii, vertical_force
 
 MF = load_tyre("CityBus_Pac02Tire")
 FZ = MF["FNOMIN"]

@@ -11,8 +11,8 @@ from typing import Annotated
 import typer
 
 from truckdyn.analysis.filters import DEFAULT_CUTOFF_HZ
+from truckdyn.io.files import write_json
 from truckdyn.io.result import Result, ResultError
-from truckdyn.io.results import write_json
 
 
 def _fail(message: str) -> None:

@@ -1,4 +1,4 @@
-"""Simulated against measured signals, treated the same way (MODEL.md §6).
+"""Simulated against measured signals, treated the same way (docs/validation.md).
 
 A measurement CSV has a header line, then one row per sample: the first column ``time`` (s,
 strictly increasing, uniformly sampled), the others named like result channels

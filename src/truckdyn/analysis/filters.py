@@ -1,4 +1,4 @@
-"""Zero-phase low-pass filtering of uniformly sampled signals (MODEL.md §6).
+"""Zero-phase low-pass filtering of uniformly sampled signals (docs/validation.md).
 
 The reference validation filtered measured and simulated signals "causally and anti-causally"
 with a second-order Butterworth low-pass at 45 Hz: the same digital filter run forward, then

@@ -1,6 +1,6 @@
 """Heavy-vehicle performance measures from time histories (plain NumPy arrays in, numbers out).
 
-Definitions follow ``shared/docs/STANDARDS.md``, which restates the Australian
+Definitions follow ``docs/standards.md``, which restates the Australian
 Performance-Based Standards (PBS, NTC Standards and Vehicle Assessment Rules, 2008), SAE J2179 /
 ISO 14791 (lane change, rearward amplification) and the pulse-steer yaw-damping procedure.
 Units SI (m, s, m/s², N); lateral positions are world y (ISO 8855, left positive) with the
@@ -15,10 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: standard gravity (m/s²), for accelerations in g
-G = 9.80665
+from truckdyn.constants import G
 
-#: PBS pass levels (NTC 2008 rules, STANDARDS.md): the largest value allowed (m) at levels 1..4
+#: standard gravity (m/s²), for accelerations in g
+
+#: PBS pass levels (NTC 2008 rules, docs/standards.md): the largest value allowed (m) at levels 1..4
 PBS_MAX_BY_LEVEL = {"hsto": (0.6, 0.8, 1.0, 1.2), "lssp": (7.4, 8.7, 10.6, 13.7),
                     "tasp": (2.9, 3.0, 3.1, 3.3)}
 
@@ -79,7 +80,7 @@ def load_transfer_ratio(fz_left: np.ndarray | Sequence[np.ndarray],
                         fz_right: np.ndarray | Sequence[np.ndarray]) -> np.ndarray:
     """Load transfer ratio LTR = (ΣFz_right − ΣFz_left) / (ΣFz_right + ΣFz_left).
 
-    STANDARDS.md (closed forms; PBS SRT is read where the rearmost roll-coupled unit's LTR
+    docs/standards.md (closed forms; PBS SRT is read where the rearmost roll-coupled unit's LTR
     reaches 1). One axle: its left and right tyre forces; a unit or a roll-coupled group: a
     sequence of the left and of the right forces of all its axles (summed). +1 when all
     load is on the right wheels (a left turn), −1 on the left; NaN where no load at all.
@@ -129,7 +130,7 @@ def wheel_lift_off(time: np.ndarray, fz: Mapping[str, np.ndarray],
 
 def static_rollover_threshold_from_ramp(ay: np.ndarray, ltr: np.ndarray, g: float = G) -> float:
     """SRT (g) from a slowly increasing turn: |a_y| / g where |LTR| of the rearmost
-    roll-coupled unit first reaches 1 (PBS SRT, STANDARDS.md), interpolated; NaN if it never
+    roll-coupled unit first reaches 1 (PBS SRT, docs/standards.md), interpolated; NaN if it never
     does."""
     ay = np.abs(np.asarray(ay, dtype=float))
     ltr = np.abs(np.asarray(ltr, dtype=float))
@@ -147,7 +148,7 @@ def static_rollover_threshold_from_ramp(ay: np.ndarray, ltr: np.ndarray, g: floa
 def roll_coupled_group_acceleration(ay_units: Sequence[np.ndarray], masses: Sequence[float],
                                     cg_heights: Sequence[float]) -> np.ndarray:
     """Lateral acceleration of a roll-coupled group of units: Σ m_i h_i a_y,i / Σ m_i h_i
-    (PBS, STANDARDS.md), m_i the units' masses (kg), h_i their CG heights above ground (m)."""
+    (PBS, docs/standards.md), m_i the units' masses (kg), h_i their CG heights above ground (m)."""
     a = np.asarray(ay_units, dtype=float)
     if a.ndim != 2 or not len(masses) == len(cg_heights) == a.shape[0]:
         raise MetricError(f"expected one acceleration history per unit and one mass and CG "
@@ -181,7 +182,7 @@ def rearward_amplification(time: np.ndarray, ay_rear: np.ndarray, ay_steer: np.n
     ``ay_rear`` is the rearmost roll-coupled unit's lateral acceleration (for a group of
     units, :func:`roll_coupled_group_acceleration`), ``ay_steer`` the steer axle's. The run
     is valid only if the peak lateral acceleration reaches ``min_peak_g`` (0.15 g,
-    STANDARDS.md); which signal's peak is checked is ``checked`` = ``"steer"`` (the input
+    docs/standards.md); which signal's peak is checked is ``checked`` = ``"steer"`` (the input
     the manoeuvre sets; default) or ``"rear"``, since the sources read differently. This is
     the time-domain RA, not the frequency-domain gain of a linear model.
     """
@@ -200,7 +201,7 @@ def rearward_amplification(time: np.ndarray, ay_rear: np.ndarray, ay_steer: np.n
 
 def high_speed_transient_offtracking(y_steer: np.ndarray, y_last: np.ndarray) -> float:
     """HSTO (m): overshoot of the last axle's lateral path beyond the steer axle's final
-    lateral offset, in the single lane change (PBS HSTO, STANDARDS.md).
+    lateral offset, in the single lane change (PBS HSTO, docs/standards.md).
 
     ``y_steer`` and ``y_last`` are the lateral positions (world y) of the steer axle's and
     the last axle's centres over the run; the steer axle's final offset is its last sample,
@@ -243,7 +244,7 @@ def _by_arc_length(path: np.ndarray, ds: float) -> np.ndarray:
 def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
                      max_width: float = 30.0, ds: float = 0.05,
                      block: int = 256) -> SweptPath:
-    """Low-speed swept path width (PBS LSSP, STANDARDS.md) from point paths in world x, y.
+    """Low-speed swept path width (PBS LSSP, docs/standards.md) from point paths in world x, y.
 
     ``paths`` are the trajectories (arrays of shape (n, 2), m) of the points that bound the
     swept path: outer and inner wheels, body corners. At each point of the reference path
@@ -300,14 +301,14 @@ def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
 # -- yaw damping ----------------------------------------------------------------------------
 def zeta_from_half_cycle_ratio(a_bar: float) -> float:
     """ζ = ln Ā / √(π² + ln² Ā), Ā the mean ratio of successive HALF-cycle peak magnitudes
-    (STANDARDS.md, pulse steer). Do not pass a full-cycle ratio."""
+    (docs/standards.md, pulse steer). Do not pass a full-cycle ratio."""
     la = math.log(a_bar)
     return la / math.sqrt(math.pi**2 + la**2)
 
 
 def zeta_from_full_cycle_ratio(a_bar: float) -> float:
     """ζ = ln Ā / √(4π² + ln² Ā), Ā the mean ratio of peaks one FULL cycle apart
-    (STANDARDS.md). Applied to a half-cycle ratio it would give about ζ/2."""
+    (docs/standards.md). Applied to a half-cycle ratio it would give about ζ/2."""
     la = math.log(a_bar)
     return la / math.sqrt(4.0 * math.pi**2 + la**2)
 
@@ -371,7 +372,7 @@ def oscillation_peaks(time: np.ndarray, x: np.ndarray, t_start: float | None = N
 def yaw_damping(time: np.ndarray, x: np.ndarray, *, t_start: float | None = None,
                 min_fraction: float = 0.05, max_peaks: int | None = None,
                 ay: np.ndarray | None = None, max_ay: float = 2.0) -> YawDamping:
-    """Yaw damping coefficient (PBS YDC, STANDARDS.md) of the rearmost unit's yaw rate or
+    """Yaw damping coefficient (PBS YDC, docs/standards.md) of the rearmost unit's yaw rate or
     articulation angle ``x`` after a pulse steer, by both formulas.
 
     Peaks from :func:`oscillation_peaks` (the first ``max_peaks`` of them if given);

@@ -1,5 +1,5 @@
 """Sensor post-processing of time histories: measurement noise and displacement
-normalisation, as the reference validation (MODEL.md §6) treated its signals.
+normalisation, as the reference validation (docs/validation.md) treated its signals.
 
 Noise: white Gaussian, zero mean, of a given rms per channel. Each channel draws from its
 own stream, seeded by the seed and the channel's name, so a channel's noise is the same
@@ -24,7 +24,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-#: noise rms of the reference measurement by unit (MODEL.md §6): about 1 mm on
+#: noise rms of the reference measurement by unit (docs/validation.md): about 1 mm on
 #: displacements, 0.025 °/s on angular rates, 0.1 m/s² on accelerations
 REFERENCE_NOISE_RMS = {"m": 1e-3, "rad/s": math.radians(0.025), "m/s^2": 0.1}
 

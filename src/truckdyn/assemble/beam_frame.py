@@ -1,4 +1,4 @@
-"""The beam chassis inside the multibody model (MODEL.md §2.6, floating frame).
+"""The beam chassis inside the multibody model (floating frame; docs/physics.md).
 
 A unit whose chassis is ``beam`` is one body of the tree, its *floating frame*, carrying
 the whole unit's frame masses. Each step, after the dynamics:
@@ -41,7 +41,7 @@ the whole unit's frame masses. Each step, after the dynamics:
    are not passed to it, and the joint dampers see no twist rate (the beam is quasi-static).
 
 Stations s run rearward from the chassis front; twist φ is about the frame's forward x axis,
-dφ/ds = −T/GJ with T the torque ahead of the station (as in :mod:`truckdyn.core.beam`).
+dφ/ds = −T/GJ with T the torque ahead of the station (as in :mod:`truckdyn.chassis.kernel`).
 """
 
 from __future__ import annotations
@@ -51,6 +51,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from truckdyn.describe.files import SpecError
 from truckdyn.multibody.dynamics import (
     body_point_acceleration,
     bushing_force,
@@ -58,7 +59,6 @@ from truckdyn.multibody.dynamics import (
     rnea_passes,
 )
 from truckdyn.multibody.model import Data, ModelArrays
-from truckdyn.spec.files import SpecError
 
 # columns of the nodal loads: vertical force, couple about y, lateral force, couple about z,
 # torque about x [N, N m], frame axes
@@ -590,7 +590,7 @@ def _frame_rotations(model, frames: list[int], c: list[float]) -> dict[str, np.n
 
 def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> BeamArrays:
     """The :class:`BeamArrays` of every ``beam`` unit of the assembled vehicle."""
-    from truckdyn.spec.statics import Body, axle_supports, frame_bodies
+    from truckdyn.assemble.statics import Body, axle_supports, frame_bodies
 
     from .chassis import split_item
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from truckdyn.constants import G
 from truckdyn.multibody.model import TreeBuilder
 from truckdyn.tyres.model import flags_for, tables_of, two_sided_slip_range
 
@@ -71,7 +72,7 @@ class _Tyre:
 class VehicleBuilder:
     """Collects bodies (through a :class:`TreeBuilder`), struts, lash springs and tyres."""
 
-    tree: TreeBuilder = field(default_factory=lambda: TreeBuilder(gravity=(0.0, 0.0, -9.81)))
+    tree: TreeBuilder = field(default_factory=lambda: TreeBuilder(gravity=(0.0, 0.0, -G)))
     unit_x: dict[str, float] = field(default_factory=dict)
     origin: dict[str, np.ndarray] = field(default_factory=dict)
     body_unit: dict[str, str] = field(default_factory=dict)

@@ -1,15 +1,15 @@
-"""A unit's chassis as bodies of the tree, by kind (MODEL.md §3).
+"""A unit's chassis as bodies of the tree, by kind (docs/physics.md, chassis kinds).
 
 * ``rigid``: one body carrying the frame, the equipment and the payload.
 * ``lumped``: one body per span between ``lumped.split_stations`` (or ``lumped.bodies``
   equal spans), joined by torsion joints (revolute about x on the neutral axis). The joint
   between spans i and i+1 has the stiffness of the frame between the spans' midpoints
-  (:func:`~truckdyn.spec.statics.lumped_joint_stiffness`, the steady model's too): the
+  (:func:`~truckdyn.assemble.statics.lumped_joint_stiffness`, the steady model's too): the
   relative roll of the two spans' mean sections of a uniformly twisted beam. A mass item
   spread along x is shared between the spans it covers
-  (:func:`~truckdyn.spec.statics.split_item`).
+  (:func:`~truckdyn.assemble.statics.split_item`).
 * ``beam``: one floating-frame body as for ``rigid``; the beam's deformation relative to it
-  is the deformable chassis' (MODEL.md §2.6).
+  is the deformable chassis' (docs/physics.md, beam in the multibody model).
 
 Every module attaches to the body of the span holding its mount station (:func:`body_at`).
 """
@@ -20,8 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import (
+from truckdyn.assemble.statics import (
     Body,
     combine,
     frame_bodies,
@@ -29,7 +28,8 @@ from truckdyn.spec.statics import (
     lumped_splits,
     split_item,
 )
-from truckdyn.spec.vehicle import Unit
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Unit
 
 from .builder import VehicleBuilder
 

@@ -1,4 +1,4 @@
-"""Coupling builders: how a towed unit's chassis hangs on the towing unit (MODEL.md §1).
+"""Coupling builders: how a towed unit's chassis hangs on the towing unit (docs/physics.md).
 
 * ``fifth_wheel``: the plate pitches and the kingpin yaws (a pitch + yaw joint at the
   kingpin on the towing chassis, carrying the plate), and the trailer rolls on the plate
@@ -19,8 +19,8 @@ import math
 
 import numpy as np
 
-from truckdyn.spec.statics import Body
-from truckdyn.spec.vehicle import Coupling, Unit
+from truckdyn.assemble.statics import Body
+from truckdyn.describe.vehicle import Coupling, Unit
 
 from .builder import VehicleBuilder
 from .chassis import ChassisBodies, add_chassis

@@ -1,17 +1,18 @@
 """Module builders: each adds its bodies, joints and force elements at its one mount on a
-chassis body (MODEL.md §1). Positions come from the spec in unit coordinates.
+chassis body (docs/physics.md, modular vehicle). Positions come from the spec in unit coordinates.
 
 Preloads make the design pose (the file's heights) the static state: every spring carries
-its share of the static loads (:func:`truckdyn.spec.statics.static_axle_loads`; a cabin's
+its share of the static loads (:func:`truckdyn.assemble.statics.static_axle_loads`; a cabin's
 corners by its own weight and CG) there, so the equilibrium finder only settles the tyres,
 the mounts and the compliant parts.
 """
 
 from __future__ import annotations
 
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import AxleLoad, G
-from truckdyn.spec.vehicle import Axle, Cabin, Driveline, LinearLaw
+from truckdyn.assemble.statics import AxleLoad
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Axle, Cabin, Driveline, LinearLaw
 from truckdyn.tyres import load_tyre
 from truckdyn.tyres.params import P
 

@@ -14,12 +14,13 @@ from pathlib import Path
 
 import numpy as np
 
+from truckdyn.assemble.statics import StaticLoads, static_axle_loads
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Combination, load_vehicle
 from truckdyn.multibody import Model, modes, static_equilibrium
 from truckdyn.multibody.model import Data
 from truckdyn.road import Road, build_road
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import G, StaticLoads, static_axle_loads
-from truckdyn.spec.vehicle import Combination, load_vehicle
 from truckdyn.tyres import radii
 from truckdyn.tyres.model import TyreModel
 

@@ -1,4 +1,4 @@
-"""The deformable chassis as a beam of N segments (MODEL.md §2): the user-facing API.
+"""The deformable chassis as a beam of N segments (docs/physics.md): the user-facing API.
 
 Stations ``x`` run from the chassis front end (0) rearward to its rear end (``length``).
 Forces, moments, deflections and twist are in the unit's ISO 8855 axes (x forward, y left,
@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from truckdyn.chassis import kernel
 from truckdyn.chassis.layout import ItemBuilder, LoadLayout, influence, locate
-from truckdyn.core import beam as kernel
 
 
 class BeamInputError(ValueError):
@@ -194,7 +194,7 @@ class Support:
 class PointLoad:
     """Forces (N) and moments (N m) at station ``x``, applied at (``y``, ``z``) in the unit
     frame (``z`` None = on the neutral axis). A vertical force above the neutral axis rolls
-    with the chassis (roll feedback, MODEL.md §2.4)."""
+    with the chassis (roll feedback, docs/physics.md)."""
 
     x: float
     fz: float = 0.0
@@ -287,7 +287,7 @@ class Deformation:
 
 @dataclass(frozen=True)
 class ResolveCheck:
-    """The error estimate of MODEL.md §2.5: residuals of a kept solution under new loads."""
+    """The error estimate (docs/physics.md): residuals of a kept solution under new loads."""
 
     force: float  # N, |ΣF| of the new loads with the kept reactions
     moment: float  # N m, |ΣM| about the front end
@@ -701,7 +701,7 @@ class BeamChassis:
         segment_load: str = "uniform",
         roll_feedback: bool = True,
     ) -> ResolveCheck:
-        """Error estimate (MODEL.md §2.5): keep ``deformation`` under new loads, or re-solve?
+        """Error estimate (docs/physics.md): keep ``deformation`` under new loads, or re-solve?
 
         The kept reactions and twist are put against the new loads: the force (N) and
         moment (N m, about the front end) they leave unbalanced, and how far the supports

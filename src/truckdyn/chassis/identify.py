@@ -1,4 +1,4 @@
-"""Chassis stiffness from field tests (MODEL.md §4): EI from a bending test, GJ from a
+"""Chassis stiffness from field tests (docs/physics.md): EI from a bending test, GJ from a
 torsion test, whole chassis or per section.
 
 Stations ``x`` (m) run from the chassis front end rearward, as in chassis case files.
@@ -7,7 +7,7 @@ a deflection (m) is the z displacement, negative where the chassis sags; a roll 
 (rad) is positive by the right-hand rule about forward x (left side up). EI in N m²,
 GJ in N m²/rad. Every error is an :class:`IdentificationError` whose message starts with
 the key path of the offending value (``load_cases[0].gauges[2].deflection``); the keys are
-those of the field-test files (:mod:`truckdyn.spec.field_test`) and of the arguments here.
+those of the field-test files (:mod:`truckdyn.describe.field_tests`) and of the arguments here.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """Load layout of a beam chassis: its load items bucketed into segments, and their
-influence at the supports (MODEL.md §2.2: the response to each unit load, precomputed per
+influence at the supports (docs/physics.md, bending: the response to each unit load, precomputed per
 geometry, so that a re-solve is one pass over the loads and a small solve).
 
 Planes: 0 vertical bending, 1 lateral bending, 2 torsion. Item kinds and stations as in
-:mod:`truckdyn.core.beam`.
+:mod:`truckdyn.chassis.kernel`.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from truckdyn.core import beam as kernel
+from truckdyn.chassis import kernel
 
 if TYPE_CHECKING:
     from truckdyn.chassis.beam import BeamChassis

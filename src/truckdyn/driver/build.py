@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from truckdyn.describe.driver import Driver
 from truckdyn.driver import kernel as k
 from truckdyn.driver.kernel import DriverArrays
 from truckdyn.driver.paths import PATH_BUILDERS, offset_path
-from truckdyn.driver.spec import Driver
 
 
 def _path_arrays(points: np.ndarray, wheelbase: float) -> np.ndarray:

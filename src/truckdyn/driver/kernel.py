@@ -205,7 +205,7 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
 @njit(cache=True)
 def stop_reached(limits: np.ndarray, t: float, x: float, speed: float) -> bool:
     """Whether a manoeuvre's stop condition holds: ``limits`` = [min_time s, speed_below m/s,
-    speed_above m/s, x_above m] (see ``truckdyn.spec.manoeuvre.stop_limits``)."""
+    speed_above m/s, x_above m] (see ``truckdyn.describe.manoeuvre.stop_limits``)."""
     if t < limits[0]:
         return False
     return speed < limits[1] or speed > limits[2] or x > limits[3]

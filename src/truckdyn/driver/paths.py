@@ -14,7 +14,7 @@ from itertools import pairwise
 
 import numpy as np
 
-from truckdyn.driver import spec as ds
+from truckdyn.describe import driver as ds
 
 SPACING = 0.25  # m between path points (chord error on a 12.5 m radius: 0.6 mm)
 RUN_OUT = 60.0  # m of straight path after the last lane

@@ -29,12 +29,13 @@ import json
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass, field
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from truckdyn.io.results import write_atomic
+from truckdyn.io.files import write_atomic
 
 FORMAT = 1
 METADATA_KEY = b"truckdyn.result"
@@ -94,9 +95,7 @@ def file_sha256(path: str | Path) -> str:
 
 
 def _version() -> str:
-    import truckdyn
-
-    return truckdyn.__version__
+    return metadata.version("truckdyn")
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 Build a tree, freeze it, run it::
 
-    b = TreeBuilder()                                  # gravity (0, 0, -9.81) m/s², ISO 8855
+    b = TreeBuilder()                                  # gravity (0, 0, −G) m/s², ISO 8855
     b.add_body("frame", "world", "free", mass=6000.0, inertia=(3e3, 2e4, 2e4),
                translation=(0.0, 0.0, 1.0))
     for k, (x, y) in enumerate([(2.0, 0.9), (2.0, -0.9), (-2.0, 0.9), (-2.0, -0.9)]):

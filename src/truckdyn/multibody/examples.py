@@ -1,9 +1,11 @@
 """Reference trees for tests and benchmarks: the 44-DOF tractor + 3-axle semi-trailer of
-MODEL.md §1 and random trees of any size."""
+docs/physics.md, modular vehicle and random trees of any size."""
 
 from __future__ import annotations
 
 import numpy as np
+
+from truckdyn.constants import G
 
 from .dynamics import forward_kinematics
 from .joints import JOINT_KINDS
@@ -23,7 +25,8 @@ def _wheel(mass: float, radius: float, width: float) -> np.ndarray:
 
 
 def tractor_semitrailer(springs: bool = True) -> Model:
-    """The reference 4x2 tractor with a 3-axle semi-trailer as a 44-DOF tree (MODEL.md §1).
+    """The reference 4x2 tractor with a 3-axle semi-trailer as a 44-DOF tree
+    (docs/physics.md).
 
     Tractor: front frame on a free joint (6), rear frame on a torsion joint (1), cabin (6) and
     engine/gearbox (6) on free joints, steer and drive axles on bounce + roll (2 + 2), two steer
@@ -95,7 +98,7 @@ def tractor_semitrailer(springs: bool = True) -> Model:
 
 
 def random_tree(n_bodies: int, rng: np.random.Generator, kinds: tuple[str, ...] | None = None,
-                gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)) -> Model:  # fmt: skip
+                gravity: tuple[float, float, float] = (0.0, 0.0, -G)) -> Model:  # fmt: skip
     """A random tree of ``n_bodies`` bodies: random parents (one in twenty on the world), joint
     types (all of :data:`JOINT_KINDS` unless ``kinds``; body 0 always free), placements, axes,
     masses, centres of mass and physically valid inertias, and random joint springs/dampers."""

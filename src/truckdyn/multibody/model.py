@@ -15,6 +15,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from truckdyn.constants import G
+
 from .joints import FREE, JOINT_KINDS
 
 WORLD = "world"
@@ -299,7 +301,7 @@ class _Bushing:
 class TreeBuilder:
     """Builds a tree of rigid bodies, parents first; :meth:`build` freezes it into a Model."""
 
-    def __init__(self, gravity: Sequence[float] = (0.0, 0.0, -9.81)) -> None:
+    def __init__(self, gravity: Sequence[float] = (0.0, 0.0, -G)) -> None:
         self._gravity = _vec3(gravity, "gravity")
         self._bodies: list[_Body] = []
         self._index: dict[str, int] = {}

@@ -5,8 +5,8 @@
 the compiled ``road_point(road, x, y) -> (z, dz_dx, dz_dy, mu)``.
 """
 
+from truckdyn.describe.road import Road, load_road
 from truckdyn.road.build import build_road
 from truckdyn.road.kernel import RoadArrays, road_point
-from truckdyn.road.spec import Road, load_road
 
 __all__ = ["Road", "RoadArrays", "build_road", "load_road", "road_point"]

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from truckdyn.describe.road import ISO8608Profile, Road
 from truckdyn.road.iso8608 import sample_profiles
 from truckdyn.road.kernel import RoadArrays, pack_road
-from truckdyn.road.spec import ISO8608Profile, Road
 
 TRACKS = ("left", "right")
 

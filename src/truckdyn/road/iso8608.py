@@ -13,10 +13,6 @@ import numpy as np
 
 N0 = 0.1  # cycles/m, the reference spatial frequency of ISO 8608
 
-#: Gd(n0) of the ISO 8608 classes [m³] at n0: the geometric mean of each class's band
-#: (A: 16e-6 … H: 262144e-6, a factor of 4 from one class to the next).
-ISO8608_CLASSES = {c: 16e-6 * 4.0**i for i, c in enumerate("ABCDEFGH")}
-
 
 def displacement_psd(n: np.ndarray, gd_n0: float, waviness: float = 2.0) -> np.ndarray:
     """Gd(n) [m³] at spatial frequencies ``n`` [cycles/m]."""

@@ -1,6 +1,6 @@
 """``truckdyn run VEHICLE MANOEUVRE -o RESULTS.parquet [--plot DIR [--measured CSV]] [--csv]``:
 a run from the command line, with a progress bar, its results file(s) and the figures of its
-manoeuvre (:mod:`truckdyn.run.figures`)."""
+manoeuvre (:mod:`truckdyn.analysis.figures`)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from truckdyn.run.figures import figures
+from truckdyn.analysis.figures import figures
 
 __all__ = ["figures", "pbs", "run"]
 
@@ -36,13 +36,13 @@ def run(
     """Simulate a vehicle through a manoeuvre; write the results (Parquet, CSV) and plots."""
     from rich.progress import Progress
 
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
+    from truckdyn.describe.vehicle import find_vehicle
     from truckdyn.run.simulation import prepare, simulate
-    from truckdyn.spec.files import SpecError
-    from truckdyn.spec.manoeuvre import find_manoeuvre, load_manoeuvre
-    from truckdyn.spec.vehicle_cli import vehicle_path
 
     try:
-        vm = prepare(vehicle_path(vehicle), chassis)
+        vm = prepare(find_vehicle(vehicle), chassis)
         man = load_manoeuvre(find_manoeuvre(manoeuvre))
     except SpecError as err:
         _fail(err)
@@ -82,14 +82,14 @@ def pbs(
     json_out: Annotated[Path | None, typer.Option("--json", help="write the report here")] = None,
 ) -> None:
     """Performance-Based Standards report: SRT, RA, HSTO, LSSP, YDC with their levels."""
-    from truckdyn.io.results import write_json
-    from truckdyn.run.pbs import pbs_report
+    from truckdyn.analysis.pbs import pbs_report
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.vehicle import find_vehicle
+    from truckdyn.io.files import write_json
     from truckdyn.run.simulation import prepare
-    from truckdyn.spec.files import SpecError
-    from truckdyn.spec.vehicle_cli import vehicle_path
 
     try:
-        vm = prepare(vehicle_path(vehicle))
+        vm = prepare(find_vehicle(vehicle))
     except SpecError as err:
         _fail(err)
     report = pbs_report(vm)

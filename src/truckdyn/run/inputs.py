@@ -1,5 +1,5 @@
 """The vehicle's actuators in the compiled step: steering, drive-line, brakes, aerodynamic drag
-(MODEL.md §1), from the driver's commands (:mod:`truckdyn.driver`).
+(docs/physics.md, modular vehicle), from the driver's commands (:mod:`truckdyn.driver`).
 
 * Steering: road-wheel angle = steering-wheel angle / steering ratio on every tyre of a steer
   axle, clipped to ± ``max_angle_deg`` (Ackermann and compliance are not modelled yet).

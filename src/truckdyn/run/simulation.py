@@ -37,16 +37,16 @@ from scipy.spatial.transform import Rotation
 from truckdyn.assemble import VehicleModel, build_vehicle
 from truckdyn.assemble.elements import TY_RE
 from truckdyn.assemble.kernel import Work, copy_work
+from truckdyn.assemble.statics import mass_properties
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.manoeuvre import Manoeuvre, load_manoeuvre, stop_limits
+from truckdyn.describe.vehicle import Combination, load_vehicle, with_chassis
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.driver.kernel import DriverArrays
 from truckdyn.io.result import Result, RunInfo
 from truckdyn.multibody import forward_kinematics
 from truckdyn.multibody.model import Data
 from truckdyn.road import build_road, road_point
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.manoeuvre import Manoeuvre, load_manoeuvre, stop_limits
-from truckdyn.spec.statics import mass_properties
-from truckdyn.spec.vehicle import Combination, load_vehicle, with_chassis
 
 from . import loop
 from .inputs import GEAR, S_GEAR, InputArrays, new_input_state
@@ -420,12 +420,6 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
             raise ValueError(f"controller: no strut {name!r}; struts: "
                              f"{', '.join(vm.strut_names)}")
         x.active[vm.strut_names.index(name)] = float(force)
-
-
-def _euler(R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """ZYX angles (roll, pitch, yaw) of body → world rotations (n, 3, 3)."""
-    return (np.arctan2(R[:, 2, 1], R[:, 2, 2]), -np.arcsin(np.clip(R[:, 2, 0], -1.0, 1.0)),
-            np.arctan2(R[:, 1, 0], R[:, 0, 0]))
 
 
 def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 if TYPE_CHECKING:
-    from truckdyn.spec.vehicle import Combination
+    from truckdyn.describe.vehicle import Combination
 
 VehicleArg = Annotated[str, typer.Argument(help="vehicle file (YAML), or a shipped vehicle's name")]
 JsonOpt = Annotated[Path | None, typer.Option("--json", help="write the result as JSON here")]
@@ -36,8 +36,8 @@ def _fail(message: str, code: int) -> None:
 
 
 def _vehicle(name: str, chassis: list[str] | None) -> Combination:
-    from truckdyn.spec.files import SpecError
-    from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle, with_chassis
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 
     path = Path(name)
     if not path.exists() and shipped_vehicle(name).is_file():
@@ -64,7 +64,7 @@ def _accel(value: float, name: str) -> float:
 
 
 def _model(c: Combination):
-    from truckdyn.spec.files import SpecError
+    from truckdyn.describe.files import SpecError
     from truckdyn.steady.model import SteadyModel
 
     try:
@@ -75,7 +75,7 @@ def _model(c: Combination):
 
 def describe_steady(r) -> str:
     """The text ``truckdyn steady`` prints."""
-    from truckdyn.spec.statics import G
+    from truckdyn.constants import G
 
     lines = [f"steady turn at a_y = {r.ay / G:.4f} g (roll deg, right side down +)",
              f"  {'unit':<14} {'chassis':<7} {'front':>7} {'rear':>7} {'twist':>7}"]
@@ -101,8 +101,8 @@ def steady(
     chassis: ChassisOpt = None,
 ) -> None:
     """Solve a steady turn: roll along every chassis, twist, tyre loads and LTR per axle."""
-    from truckdyn.io.results import write_json
-    from truckdyn.spec.statics import G
+    from truckdyn.constants import G
+    from truckdyn.io.files import write_json
     from truckdyn.steady.model import SteadyStateError, steady_state
 
     if (ay is None) == (radius is None or speed is None):
@@ -131,7 +131,7 @@ def steady(
 
 def srt(vehicle: VehicleArg, json_out: JsonOpt = None, chassis: ChassisOpt = None) -> None:
     """Static rollover threshold: each axle's lift-off, the SRT and the tilt-table angle."""
-    from truckdyn.io.results import write_json
+    from truckdyn.io.files import write_json
     from truckdyn.steady.rollover import rollover_threshold
 
     c = _vehicle(vehicle, chassis)
@@ -156,10 +156,10 @@ def steady_compare(
     plot: PlotOpt = None,
 ) -> None:
     """Rigid, lumped and beam chassis of one unit on the same vehicle: roll, twist, the roll
-    error at each suspension and the axle-steer error it causes (MODEL.md §5)."""
-    from truckdyn.io.results import write_json
-    from truckdyn.spec.files import SpecError
-    from truckdyn.spec.statics import G
+    error at each suspension and the axle-steer error it causes (docs/physics.md)."""
+    from truckdyn.constants import G
+    from truckdyn.describe.files import SpecError
+    from truckdyn.io.files import write_json
     from truckdyn.steady.compare import compare_chassis, describe_comparison
     from truckdyn.steady.model import SteadyStateError
 
@@ -180,7 +180,7 @@ def steady_compare(
     if json_out is not None:
         typer.echo(f"wrote {write_json(json_out, d)}")
     if plot is not None:
-        from truckdyn.spec.vehicle import with_chassis
+        from truckdyn.describe.vehicle import with_chassis
         from truckdyn.steady.plots import plot_roll_sweep
         from truckdyn.steady.rollover import rollover_threshold
 

@@ -1,4 +1,4 @@
-"""Rigid against deformable chassis on the same vehicle (MODEL.md §5): roll at the front and
+"""Rigid against deformable chassis on the same vehicle (docs/physics.md): roll at the front and
 rear of a unit, its twist, the roll each model puts at every suspension, and the axle-steer
 error that a rigid model's roll error causes through roll steer.
 
@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from truckdyn.spec.statics import G
-from truckdyn.spec.vehicle import Combination, with_chassis
+from truckdyn.constants import G
+from truckdyn.describe.vehicle import Combination, with_chassis
 from truckdyn.steady.model import SteadyResult, steady_state
 
 

@@ -1,17 +1,18 @@
-"""Steady-state turning of a whole combination: the static vehicle model of MODEL.md §5.
+"""Steady-state turning of a whole combination: the static vehicle model
+(docs/physics.md, steady-state turning).
 
 The model is the static laden state of the vehicle file (every spring at its design
-position, tyre and spring loads those of :func:`truckdyn.spec.statics.static_axle_loads`,
+position, tyre and spring loads those of :func:`truckdyn.assemble.statics.static_axle_loads`,
 equal shares within axle groups) plus the increments a steady lateral acceleration ``a_y``
 (m/s², ISO y: positive = left turn, the vehicle rolls right side down) causes. Small angles;
-SI units; roll positive right side down (MODEL.md conventions).
+SI units; roll positive right side down (docs/physics.md conventions).
 
 Per unit, one chassis of the kind its file gives:
 
 - ``rigid``: one body (heave, pitch, roll);
 - ``lumped``: rigid in bending, bodies split at ``chassis.lumped`` stations, joined by torsion
   springs ``1 / ∫ dx/GJ`` over the frame between the spans' midpoints
-  (:func:`~truckdyn.spec.statics.lumped_joint_stiffness`, the time simulation's joints);
+  (:func:`~truckdyn.assemble.statics.lumped_joint_stiffness`, the time simulation's joints);
 - ``beam``: the beam of :mod:`truckdyn.chassis.beam`, condensed onto its mount stations
   (axles, couplings): the reactions on rigid mounts are affine in the mount displacements,
   so unit base displacements give the exact stiffness, roll feedback included.
@@ -26,7 +27,7 @@ compression of the group's springs on that side, its preload and stops on its ow
 Lateral forces: each unit's lateral inertia is carried by its axles and couplings as the
 vertical load is (force and yaw balance, equal shares within groups; every coupling passes a
 lateral force, none a yaw moment). The force from an axle acts on the chassis at the axle's
-roll centre, a coupling's at its height. Roll feedback (MODEL.md §2.4): a rigid or lumped
+roll centre, a coupling's at its height. Roll feedback (docs/physics.md): a rigid or lumped
 chassis body rolls about the neutral axis, where its torsion joints are (as in the time
 simulation): a mass at height z adds ``m g (z − z_na) φ``, the load an axle's roll centre
 (height h) carries into the body ``−W (h − z_na) φ``, a coupling's load likewise at its
@@ -73,11 +74,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
-from truckdyn.core import beam as kernel
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.statics import (
-    G,
+from truckdyn.assemble.statics import (
     StaticLoads,
     axle_supports,
     bodies,
@@ -86,7 +83,11 @@ from truckdyn.spec.statics import (
     lumped_splits,
     static_axle_loads,
 )
-from truckdyn.spec.vehicle import Axle, Combination, Unit
+from truckdyn.chassis import kernel
+from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Axle, Combination, Unit
 from truckdyn.tyres import load_tyre, radii, vertical_force
 
 PENALTY = 1.0e12
@@ -172,7 +173,7 @@ def _tyre_law(axle: Axle, load: float, cache: dict) -> Law:
 
 
 def _lash_law(stiffness: float, lash: float) -> Law:
-    """Roll moment through a coupling free within ±``lash`` (rad; VEHICLE-DATA.md quotes
+    """Roll moment through a coupling free within ±``lash`` (rad; docs/vehicle-data.md quotes
     the fifth wheel's lash as ±0.5°)."""
     h = lash
     if h == 0.0:
@@ -851,7 +852,7 @@ def _sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float,
     An equipment or payload item is spread uniformly over :func:`item_length` about its CG
     (a box over its length; one given by its inertia over the bar of its second moment
     along x), as the time simulation shares it between lumped bodies
-    (:func:`~truckdyn.spec.statics.split_item`); pieces beyond the chassis ends keep
+    (:func:`~truckdyn.assemble.statics.split_item`); pieces beyond the chassis ends keep
     their mass at the end. The cabin and the drive-line are points (they load the chassis
     through their mounts)."""
     c = u.chassis
@@ -916,7 +917,7 @@ class AxleResult:
 
     @property
     def ltr(self) -> float:
-        """Load transfer ratio (right − left) / (right + left) (STANDARDS.md)."""
+        """Load transfer ratio (right − left) / (right + left) (docs/standards.md)."""
         return (self.fz_right - self.fz_left) / (self.fz_right + self.fz_left)
 
 

@@ -12,8 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from truckdyn.io.results import write_atomic
-from truckdyn.spec.statics import G
+from truckdyn.constants import G
+from truckdyn.io.files import write_atomic
 from truckdyn.steady.model import SteadyResult
 
 

@@ -1,6 +1,6 @@
 """Static rollover threshold (SRT), wheel lift-off and the tilt-table variant.
 
-SRT (STANDARDS.md, PBS): the steady lateral acceleration (in g) at which the combination
+SRT (docs/standards.md, PBS): the steady lateral acceleration (in g) at which the combination
 loses its stable equilibrium — the roll stiffness left once the inner wheels have lifted is
 exhausted, the load transfer ratio of the unit that rolls over at 1. Every force law of the
 model (:mod:`truckdyn.steady.model`) is piecewise linear and its loads are linear in a_y, so
@@ -23,9 +23,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from truckdyn.core import beam as kernel
-from truckdyn.spec.statics import G
-from truckdyn.spec.vehicle import Combination
+from truckdyn.chassis import kernel
+from truckdyn.constants import G
+from truckdyn.describe.vehicle import Combination
 from truckdyn.steady.model import (
     SteadyModel,
     SteadyResult,

@@ -1,7 +1,7 @@
 """Tyres: Magic Formula (MF 5.2 / PAC2002, MF 6.1 / 6.2) read from ``.tir`` files, linear and
 Fiala models, vertical force, relaxation and a standstill-safe transient formulation.
 
-Axes ISO-W (contact point, x forward, y left, z up), SI units, radians (TYRES.md §3.7).
+Axes ISO-W (contact point, x forward, y left, z up), SI units, radians (docs/tyres.md).
 
     tyre = load_tyre("CityBus_Pac02Tire")            # a shipped file, or any path
     r = steady_state(tyre, fz=35e3, kappa=-0.05, alpha=0.04, gamma=0.0, vx=20.0)
@@ -16,6 +16,8 @@ parameter rows (:mod:`.params`); :mod:`.reference` is a slow NumPy copy used as 
 """
 
 from .model import (
+    FialaTyre,
+    LinearTyre,
     TyreSet,
     flags_for,
     load_tyre,
@@ -25,7 +27,6 @@ from .model import (
     steady_state,
     vertical_force,
 )
-from .simple import FialaTyre, LinearTyre
 from .tir import MagicFormulaTyre, TyreFileError, load_tir, read_tir
 
 __all__ = [

@@ -215,7 +215,7 @@ def evaluate(
                          ] = False,
 ) -> None:
     """Steady-state combined-slip forces and moments at the points of a CSV."""
-    from truckdyn.io.results import write_atomic
+    from truckdyn.io.files import write_atomic
 
     tyre = _load(file)
     try:

@@ -1,6 +1,6 @@
 """Compiled Magic Formula kernels: MF 5.2 / PAC2002 and MF 6.1 / 6.2, steady state.
 
-The equations are those of TYRES.md §3 (as implemented by MFeval 4.3 with ``useMode`` 111:
+The equations are those of docs/tyres.md (as implemented by MFeval 4.3 with ``useMode`` 111:
 combined slip, no turn slip, α* = α). One kernel serves both families; the version only
 switches the terms that differ (pressure, camber stiffness, Mz combination, My).
 
@@ -38,7 +38,7 @@ FX, FY, MZ, MX, MY, FZ_USED, KXK, KYA, MUX, MUY, TRAIL, MZR = range(12)
 N_OUT = 12
 OUT_NAMES = ("fx", "fy", "mz", "mx", "my", "fz_used", "kxk", "kya", "mux", "muy", "t", "mzr")
 
-EPS = 1e-6  # ε of the stiffness divisions (TYRES.md §3)
+EPS = 1e-6  # ε of the stiffness divisions (docs/tyres.md)
 EPS_V = 1e-6  # ε of the contact-speed division in cos α'
 
 
@@ -205,7 +205,7 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
             )
         fy = gyk * fy0 + svyk
 
-    # aligning moment (TYRES.md §3.4)
+    # aligning moment (docs/tyres.md)
     cos_a = math.cos(alpha)
     cos_ap = vx / (abs(vx) / abs(cos_a) + EPS_V)  # Vc = |Vcx|·sqrt(1 + tan²α)
     sgn_vx = _sgn(vx)

@@ -1,7 +1,7 @@
 """Python facade over the compiled tyre kernels: steady-state evaluation of one tyre or of all
 tyres of a vehicle in one compiled call.
 
-Inputs are SI and ISO-W (TYRES.md §3.7): ``fz`` [N], ``kappa`` [-] (κ > 0 driving, −1
+Inputs are SI and ISO-W (docs/tyres.md): ``fz`` [N], ``kappa`` [-] (κ > 0 driving, −1
 locked), ``alpha`` [rad] (tan α = Vcy/|Vcx|), ``gamma`` [rad], ``vx`` [m/s] (longitudinal speed
 of the contact point, default the file's LONGVL), ``pressure`` [Pa] (default INFLPRES; MF 6.x
 only), ``mu`` [-] road friction scale (1 = the road the file was measured on).
@@ -10,6 +10,7 @@ only), ``mu`` [-] road friction scale (1 = the road the file was measured on).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Literal, Protocol
@@ -18,7 +19,7 @@ import numpy as np
 
 from . import kernel, vertical
 from .mf import ELLIPSE, LIMITS, MIRROR, N_OUT, OUT_NAMES
-from .params import P
+from .params import DEFAULTS, KIND_FIALA, KIND_LINEAR, PARAM_NAMES, P
 from .tir import MagicFormulaTyre, TyreFileError, load_tir
 from .vertical import N_VERT, VERT_NAMES
 
@@ -226,3 +227,83 @@ def vertical_force(tyre: TyreModel, rho, rho_dot=0.0, omega=0.0, fx=0.0, fy=0.0,
     out = np.empty(n)
     vertical.vertical_forces(params, version, tabs, counts, index, *cols, out)
     return out
+
+
+# ------------------------------------------------ simple models' parameter sets
+
+
+@dataclass(frozen=True, eq=False)
+class _SimpleTyre:
+    """Common part of the simple models: a parameter vector in the shared layout."""
+
+    params: np.ndarray
+    version = 0
+    tyreside = "UNKNOWN"
+    fe_method = False
+
+    @classmethod
+    def of(cls, *, fnomin: float, kx: float, ky: float, mu_x: float, mu_y: float,
+           unloaded_radius: float, vertical_stiffness: float, vertical_damping: float = 0.0,
+           trail: float = 0.0, rolling_resistance: float = 0.0, slide: float = 1.0,
+           relaxation_x: float = 0.0, relaxation_y: float = 0.0, longvl: float = 16.7,
+           vxlow: float = 1.0):
+        """A model from its parameters (SI; stiffnesses at load ``fnomin``, signed as in ISO-W)."""
+        values = {"FNOMIN": fnomin, "SIMPLE_KX": kx, "SIMPLE_KY": ky, "SIMPLE_MUX": mu_x,
+                  "SIMPLE_MUY": mu_y, "UNLOADED_RADIUS": unloaded_radius,
+                  "VERTICAL_STIFFNESS": vertical_stiffness, "VERTICAL_DAMPING": vertical_damping,
+                  "SIMPLE_TRAIL": trail, "SIMPLE_RR": rolling_resistance, "SIMPLE_SLIDE": slide,
+                  "SIMPLE_SIGMA_X": relaxation_x, "SIMPLE_SIGMA_Y": relaxation_y,
+                  "LONGVL": longvl, "VXLOW": vxlow}
+        for name, value in (("fnomin", fnomin), ("mu_x", mu_x), ("mu_y", mu_y),
+                            ("unloaded_radius", unloaded_radius),
+                            ("vertical_stiffness", vertical_stiffness), ("longvl", longvl)):
+            if not value > 0:
+                raise ValueError(f"{name} must be positive, got {value}")
+        if not 0.0 < slide <= 1.0:
+            raise ValueError(f"slide must be in (0, 1], got {slide}")
+        params = np.array([DEFAULTS[n] for n in PARAM_NAMES], dtype=float)
+        for name, value in values.items():
+            params[P[name]] = float(value)
+        return cls(params)
+
+    @classmethod
+    def from_mf(cls, tyre, fz: float | None = None):
+        """Parameters derived from a Magic Formula tyre at load ``fz`` (default FNOMIN): the
+        MF's slopes dFx/dκ, dFy/dα and the trail −dMz/dFy at zero slip, its peak friction
+        μx, μy, its vertical, rolling-resistance and relaxation data; so both have the same
+        slopes at small slip at that load (the MF's offsets SHx, SVy, … are not carried)."""
+        fz = tyre["FNOMIN"] if fz is None else float(fz)
+        h = 1e-7
+        r = steady_state(tyre, fz, [-h, h, 0.0, 0.0], [0.0, 0.0, -h, h], 0.0,
+                         combined="pacejka", limits=False)
+        fnom = tyre["FNOMIN"]
+        kx = (r["fx"][1] - r["fx"][0]) / (2 * h)
+        ky = (r["fy"][3] - r["fy"][2]) / (2 * h)
+        dmz = (r["mz"][3] - r["mz"][2]) / (2 * h)
+        vert = vertical_parameters(tyre)
+        return cls.of(
+            fnomin=fnom, kx=kx * fnom / fz, ky=ky * fnom / fz,
+            mu_x=abs(r["mux"][0]), mu_y=abs(r["muy"][0]),
+            unloaded_radius=tyre["UNLOADED_RADIUS"],
+            vertical_stiffness=tyre["VERTICAL_STIFFNESS"],
+            vertical_damping=tyre["VERTICAL_DAMPING"], trail=-dmz / ky if ky != 0 else 0.0,
+            rolling_resistance=-r["my"][0] / (tyre["UNLOADED_RADIUS"] * fz),
+            relaxation_x=vert["sigma_x"], relaxation_y=vert["sigma_y"],
+            longvl=tyre["LONGVL"], vxlow=tyre["VXLOW"],
+        )
+
+    def __getitem__(self, name: str) -> float:
+        return float(self.params[P[name]])
+
+
+class LinearTyre(_SimpleTyre):
+    """Linear tyre with a friction-ellipse cap (see the module docstring)."""
+
+    kind = KIND_LINEAR
+
+
+class FialaTyre(_SimpleTyre):
+    """Fiala brush tyre (see the module docstring)."""
+
+    kind = KIND_FIALA
+

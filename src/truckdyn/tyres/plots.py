@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from truckdyn.io.results import write_atomic
+from truckdyn.io.files import write_atomic
 
 
 def plot_curves(curves: dict, path: str | Path, title: str = "") -> Path:

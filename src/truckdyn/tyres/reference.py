@@ -1,4 +1,4 @@
-"""A slow, readable, vectorised NumPy copy of the Magic Formula steady state (TYRES.md §3).
+"""A slow, readable, vectorised NumPy copy of the Magic Formula steady state (docs/tyres.md).
 
 Used only as a test oracle for the compiled kernel and as the benchmark's reference; it
 covers the default path (limit checks on, Pacejka combined slip, no mirroring) of

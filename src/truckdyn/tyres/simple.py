@@ -1,9 +1,10 @@
-"""Simple tyre models with the Magic Formula's interface: linear and Fiala (TYRES.md §5).
+"""Simple tyre models with the Magic Formula's interface, linear and Fiala: their compiled
+kernel (the parameter sets: :class:`truckdyn.tyres.model.LinearTyre`, ``FialaTyre``).
 
 Both are load-proportional: at load Fz the slip stiffness is ``kx·Fz/FNOMIN`` [N per unit
 slip] and the cornering stiffness ``ky·Fz/FNOMIN`` [N/rad], with signs as in a Magic Formula
 file (ISO-W: ``ky`` < 0 means α > 0 gives Fy < 0), so that parameters derived from an MF file
-(:meth:`LinearTyre.from_mf`, :meth:`FialaTyre.from_mf`) give the MF's forces at small slip
+(``LinearTyre.from_mf``, ``FialaTyre.from_mf``) give the MF's forces at small slip
 and nominal load. The peak force is μ·Fz (μx, μy, times the road's friction scale).
 
 * Linear: Fx = Kx·κ, Fy = Ky·α, capped together on the friction ellipse of radii μx·Fz,
@@ -20,13 +21,11 @@ Both: My = −fr·R0·Fz (rolling resistance coefficient fr, sign flips with vx)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-import numpy as np
 from numba import njit
 
 from .mf import FX, FY, FZ_USED, KXK, KYA, MUX, MUY, MY, MZ, N_OUT, TRAIL
-from .params import DEFAULTS, KIND_FIALA, KIND_LINEAR, PARAM_NAMES, P
+from .params import KIND_LINEAR, P
 
 
 @njit(cache=True, inline="always")
@@ -82,82 +81,3 @@ def simple_point(q, kind, fz, kappa, alpha, vx, mu, out):
     out[MUX] = mux
     out[MUY] = muy
     out[TRAIL] = t0
-
-
-@dataclass(frozen=True, eq=False)
-class _SimpleTyre:
-    """Common part of the simple models: a parameter vector in the shared layout."""
-
-    params: np.ndarray
-    version = 0
-    tyreside = "UNKNOWN"
-    fe_method = False
-
-    @classmethod
-    def of(cls, *, fnomin: float, kx: float, ky: float, mu_x: float, mu_y: float,
-           unloaded_radius: float, vertical_stiffness: float, vertical_damping: float = 0.0,
-           trail: float = 0.0, rolling_resistance: float = 0.0, slide: float = 1.0,
-           relaxation_x: float = 0.0, relaxation_y: float = 0.0, longvl: float = 16.7,
-           vxlow: float = 1.0):
-        """A model from its parameters (SI; stiffnesses at load ``fnomin``, signed as in ISO-W)."""
-        values = {"FNOMIN": fnomin, "SIMPLE_KX": kx, "SIMPLE_KY": ky, "SIMPLE_MUX": mu_x,
-                  "SIMPLE_MUY": mu_y, "UNLOADED_RADIUS": unloaded_radius,
-                  "VERTICAL_STIFFNESS": vertical_stiffness, "VERTICAL_DAMPING": vertical_damping,
-                  "SIMPLE_TRAIL": trail, "SIMPLE_RR": rolling_resistance, "SIMPLE_SLIDE": slide,
-                  "SIMPLE_SIGMA_X": relaxation_x, "SIMPLE_SIGMA_Y": relaxation_y,
-                  "LONGVL": longvl, "VXLOW": vxlow}
-        for name, value in (("fnomin", fnomin), ("mu_x", mu_x), ("mu_y", mu_y),
-                            ("unloaded_radius", unloaded_radius),
-                            ("vertical_stiffness", vertical_stiffness), ("longvl", longvl)):
-            if not value > 0:
-                raise ValueError(f"{name} must be positive, got {value}")
-        if not 0.0 < slide <= 1.0:
-            raise ValueError(f"slide must be in (0, 1], got {slide}")
-        params = np.array([DEFAULTS[n] for n in PARAM_NAMES], dtype=float)
-        for name, value in values.items():
-            params[P[name]] = float(value)
-        return cls(params)
-
-    @classmethod
-    def from_mf(cls, tyre, fz: float | None = None):
-        """Parameters derived from a Magic Formula tyre at load ``fz`` (default FNOMIN): the
-        MF's slopes dFx/dκ, dFy/dα and the trail −dMz/dFy at zero slip, its peak friction
-        μx, μy, its vertical, rolling-resistance and relaxation data; so both have the same
-        slopes at small slip at that load (the MF's offsets SHx, SVy, … are not carried)."""
-        from .model import steady_state, vertical_parameters
-
-        fz = tyre["FNOMIN"] if fz is None else float(fz)
-        h = 1e-7
-        r = steady_state(tyre, fz, [-h, h, 0.0, 0.0], [0.0, 0.0, -h, h], 0.0,
-                         combined="pacejka", limits=False)
-        fnom = tyre["FNOMIN"]
-        kx = (r["fx"][1] - r["fx"][0]) / (2 * h)
-        ky = (r["fy"][3] - r["fy"][2]) / (2 * h)
-        dmz = (r["mz"][3] - r["mz"][2]) / (2 * h)
-        vert = vertical_parameters(tyre)
-        return cls.of(
-            fnomin=fnom, kx=kx * fnom / fz, ky=ky * fnom / fz,
-            mu_x=abs(r["mux"][0]), mu_y=abs(r["muy"][0]),
-            unloaded_radius=tyre["UNLOADED_RADIUS"],
-            vertical_stiffness=tyre["VERTICAL_STIFFNESS"],
-            vertical_damping=tyre["VERTICAL_DAMPING"], trail=-dmz / ky if ky != 0 else 0.0,
-            rolling_resistance=-r["my"][0] / (tyre["UNLOADED_RADIUS"] * fz),
-            relaxation_x=vert["sigma_x"], relaxation_y=vert["sigma_y"],
-            longvl=tyre["LONGVL"], vxlow=tyre["VXLOW"],
-        )
-
-    def __getitem__(self, name: str) -> float:
-        return float(self.params[P[name]])
-
-
-class LinearTyre(_SimpleTyre):
-    """Linear tyre with a friction-ellipse cap (see the module docstring)."""
-
-    kind = KIND_LINEAR
-
-
-class FialaTyre(_SimpleTyre):
-    """Fiala brush tyre (see the module docstring)."""
-
-    kind = KIND_FIALA
-

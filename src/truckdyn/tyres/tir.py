@@ -1,6 +1,6 @@
 """Reader of TNO/ADAMS tyre property files (``.tir``) into validated SI parameter sets.
 
-The format ("Tiem Orbit" / MDI property file, TYRES.md §3.6): ``[SECTION]`` headers,
+The format ("Tiem Orbit" / MDI property file, docs/tyres.md): ``[SECTION]`` headers,
 ``KEY = value`` lines, ``$`` comments (anywhere outside quotes), ``!`` header comments,
 quoted strings, and tables (``[SHAPE]``, ``[BOTTOMING_CURVE]``, ``[DEFLECTION_LOAD_CURVE]``)
 whose rows are numbers, optionally under a ``{col col}`` header. CRLF and mixed line ends are
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from truckdyn.spec.files import SpecError
+from truckdyn.describe.files import SpecError
 
 from .params import DEFAULTS, PARAM_NAMES, REQUIRED, P
 

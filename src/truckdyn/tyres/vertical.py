@@ -1,5 +1,5 @@
 """Compiled vertical tyre model: force from deflection, loaded and effective rolling radius,
-relaxation lengths (TYRES.md §3.5, MF-Tyre / MFeval equations).
+relaxation lengths (docs/tyres.md, MF-Tyre / MFeval equations).
 
 Deflection ρ [m] is the radial compression at the contact point (ρ ≤ 0: off the ground).
 

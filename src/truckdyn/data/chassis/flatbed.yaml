@@ -1,7 +1,7 @@
 # Flatbed semi-trailer chassis, 13.6 m, kingpin + air-sprung tridem, two lumped payloads,
-# in a steady 0.2 g left turn (the study of MODEL.md §5, below the jounce-bumper range).
+# in a steady 0.2 g left turn (the study of docs/physics.md, steady-state turning, below the jounce-bumper range).
 #
-# Where the numbers come from (shared/docs/VEHICLE-DATA.md §1.9, §1.10, §2; "found" =
+# Where the numbers come from (docs/vehicle-data.md §1.9, §1.10, §2; "found" =
 # stated by a source, "derived" = computed from found values, "guess" = typical value):
 # - length 13.6 m, kingpin 1.60 m behind the front, tridem 6.32 / 7.63 / 8.94 m behind the
 #   kingpin (found: EU limits, LHV, Krone via Chrono) -> stations 7.92 / 9.23 / 10.54 m.
@@ -17,7 +17,7 @@
 #   spread evenly over 13.6 m (a simplification: landing legs and gear are lumped in).
 # - neutral axis 1.05 m above ground: deck at 1.30 m (LHV) less half the 0.50 m beam depth.
 # - payloads: two 10 t blocks (guess: 2 x 10 t keeps the tridem at 18.6 t and the kingpin at
-#   5.6 t, within 24 t and 12 t), centred 1 m and 11 m from the rear end (MODEL.md §5) ->
+#   5.6 t, within 24 t and 12 t), centred 1 m and 11 m from the rear end (docs/physics.md, steady-state turning) ->
 #   stations 12.6 and 2.6 m; 1.0 m tall on the deck -> centre 1.80 m above ground.
 #   In a 0.2 g left turn each carries its weight and an inertia load of -0.2 m g along y.
 # - kingpin support: vertical and lateral rigid (the tractor is not part of this case); roll

@@ -1,4 +1,4 @@
-# Validation manoeuvre (MODEL.md §6): from standstill in first gear to about 9 km/h, then the
+# Validation manoeuvre (docs/validation.md): from standstill in first gear to about 9 km/h, then the
 # clutch is disengaged (pedal pressed), so that the drive torque that twists the
 # chassis drops away. The reference test's pedal histories are not known to us: the times and
 # the 0.5 throttle below are guesses; in first gear the engine's speed limit holds the truck near

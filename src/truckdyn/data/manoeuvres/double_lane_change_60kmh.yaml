@@ -1,4 +1,4 @@
-# Validation manoeuvre (MODEL.md §6): double lane change at about 60 km/h, open loop on a
+# Validation manoeuvre (docs/validation.md): double lane change at about 60 km/h, open loop on a
 # steering-wheel angle table with peaks of about +-100 deg, like the measured one.
 # SYNTHETIC table, not a measurement: the curvature of the ISO 3888-1 lane-centre path
 # (lanes from x = 15 m, offset 3.5 m between centre lines) at 60 km/h, times a 4 m wheelbase and

@@ -1,4 +1,4 @@
-# Validation manoeuvre (MODEL.md §6): emergency braking from 60 km/h to standstill with a
+# Validation manoeuvre (docs/validation.md): emergency braking from 60 km/h to standstill with a
 # constant pedal. Full pedal reached 0.2 s after the start at t = 1 s, clutch disengaged with it
 # (times are guesses). The run goes on after the stop so that the pitch motion settles.
 schema_version: 1

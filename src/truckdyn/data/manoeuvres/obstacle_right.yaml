@@ -1,4 +1,4 @@
-# Validation manoeuvre (MODEL.md §6): a trapezium obstacle under the right wheels only, at a
+# Validation manoeuvre (docs/validation.md): a trapezium obstacle under the right wheels only, at a
 # nearly constant speed. 30 km/h is a guess (the reference speed is not known to us). The run
 # stops when the front axle is 50 m past the bump: the last trailer axle (about 14 m behind the
 # front axle on the shipped tractor-semitrailers) has crossed it and the response has decayed.

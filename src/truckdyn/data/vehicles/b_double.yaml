@@ -1,5 +1,5 @@
 # B-double, 25.25 m, 60 t: 6x4 tractor + link trailer (tridem, rear fifth wheel) + 3-axle
-# semi-trailer (VEHICLE-DATA.md §3.3; source key and confidence on each line). The tractor is
+# semi-trailer (docs/vehicle-data.md §3.3; source key and confidence on each line). The tractor is
 # the part of tractor_semitrailer_6x4; the axles are the same modules throughout.
 # Static axle loads 6 743 / 13 447 / 20 894 / 18 916 kg, kingpins 10.9 / 5.8 t (§4).
 schema_version: 1

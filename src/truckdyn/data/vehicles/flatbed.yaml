@@ -1,5 +1,5 @@
 # The flatbed semi-trailer of src/truckdyn/data/chassis/flatbed.yaml (beam chassis, two 10 t
-# blocks) behind the reference 4x2 tractor. Numbers: VEHICLE-DATA.md §1 (tractor, fifth
+# blocks) behind the reference 4x2 tractor. Numbers: docs/vehicle-data.md §1 (tractor, fifth
 # wheel) and §2 (flatbed); each part file names its sources (found / derived / guess).
 schema_version: 1
 name: flatbed

@@ -1,6 +1,6 @@
 # Reference 4x2 tractor + 3-axle curtain-sider semi-trailer, 40 t, air-sprung: the 44-DOF
-# vehicle of MODEL.md §1 (lumped chassis: tractor 2 masses, trailer 3 masses).
-# Numbers from shared/docs/VEHICLE-DATA.md §1 (each part file names its sources: found /
+# vehicle of docs/physics.md, modular vehicle (lumped chassis: tractor 2 masses, trailer 3 masses).
+# Numbers from docs/vehicle-data.md §1 (each part file names its sources: found /
 # derived / guess). Static axle loads 7 152 / 10 182 / 3 x 7 555 kg (§4).
 schema_version: 1
 name: tractor_semitrailer_4x2

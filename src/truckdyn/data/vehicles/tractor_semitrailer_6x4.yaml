@@ -1,5 +1,5 @@
 # 6x4 tractor + the same 3-axle curtain-sider, 44 t in combined transport: payload 28.2 t
-# 5.0 m behind the kingpin (VEHICLE-DATA.md §3.1 and §4; numbers of the parts: their files).
+# 5.0 m behind the kingpin (docs/vehicle-data.md §3.1 and §4; numbers of the parts: their files).
 # The trailer part is the 4x2 combination's, with only its payload replaced here.
 schema_version: 1
 name: tractor_semitrailer_6x4

@@ -1,4 +1,4 @@
-# Rigid 6x2 truck + 2-axle drawbar trailer (turntable), 18.75 m, 40 t (VEHICLE-DATA.md §3.2;
+# Rigid 6x2 truck + 2-axle drawbar trailer (turntable), 18.75 m, 40 t (docs/vehicle-data.md §3.2;
 # source key and confidence on each line). Same cabin, engine and axle modules as the
 # tractors. The drawbar trailer is two units: its turntable front axle (a dolly on a hinged
 # drawbar) and its body, which sits on the turntable and the rear axle.

@@ -1,4 +1,4 @@
-# A trapezium bump under the right track only (MODEL.md §6). The reference obstacle's size is
+# A trapezium bump under the right track only (docs/validation.md). The reference obstacle's size is
 # not known to us: 5 cm high, 0.5 m ramps and a 0.5 m plateau are guesses of a typical test bump.
 schema_version: 1
 name: obstacle_right

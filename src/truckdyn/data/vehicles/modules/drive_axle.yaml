@@ -1,5 +1,5 @@
 # Drive axle module: 11.5 t air-sprung drive axle with twin tyres.
-# Numbers from shared/docs/VEHICLE-DATA.md (§1.1, §1.2, §1.4, §1.8); source key and
+# Numbers from docs/vehicle-data.md (§1.1, §1.2, §1.4, §1.8); source key and
 # confidence on each line (found / derived / guess). Station x and name: where it is mounted.
 schema_version: 1
 kind: drive

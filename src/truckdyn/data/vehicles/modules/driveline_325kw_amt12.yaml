@@ -1,5 +1,5 @@
 # Drive-line: 12.7 L 325 kW engine with a 12-speed AMT, as one mass on four bushings.
-# Numbers from shared/docs/VEHICLE-DATA.md §1.2, §1.3, §1.6, §1.8 (VECTO generic 4x2
+# Numbers from docs/vehicle-data.md §1.2, §1.3, §1.6, §1.8 (VECTO generic 4x2
 # tractor, VEC). Positions relative to the mount, which the unit gives: the centre of the
 # front bushing pair (§1.6: at the front axle, z 0.85; rear pair 1.30 m behind, z 0.95).
 # The unit gives driven_axles.

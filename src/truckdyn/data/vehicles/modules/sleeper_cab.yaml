@@ -1,4 +1,4 @@
-# Sleeper cabin on four air corners. Numbers from shared/docs/VEHICLE-DATA.md §1.2, §1.3, §1.5
+# Sleeper cabin on four air corners. Numbers from docs/vehicle-data.md §1.2, §1.3, §1.5
 # (source key and confidence on each line). Positions relative to the mount, which the unit
 # gives: the centre of the front corner pair (§1.5: front corners 1.00 m ahead of the front
 # axle, rear corners 0.70 m behind it, at +-0.525 m; cab CG 1.0 m above the corners).

@@ -1,5 +1,5 @@
 # Steer axle module: 7.5 t rigid beam on parabolic leaf springs, single tyres.
-# Numbers from shared/docs/VEHICLE-DATA.md (§1.1, §1.2, §1.4, §1.8); each line says its source
+# Numbers from docs/vehicle-data.md (§1.1, §1.2, §1.4, §1.8); each line says its source
 # key and confidence: found = stated by the source, derived = computed from found values,
 # guess = typical value. The axle's station x and name are given where it is mounted.
 schema_version: 1

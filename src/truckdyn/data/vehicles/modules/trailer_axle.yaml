@@ -1,5 +1,5 @@
 # Trailer axle module: 9 t air-sprung trailer axle (BPW-type), single wide tyres.
-# Numbers from shared/docs/VEHICLE-DATA.md (§1.8, §1.9, §1.10); source key and confidence on
+# Numbers from docs/vehicle-data.md (§1.8, §1.9, §1.10); source key and confidence on
 # each line (found / derived / guess). Station x and name: where it is mounted.
 schema_version: 1
 kind: trailer

@@ -1,5 +1,5 @@
 # 3-axle curtain-sider semi-trailer, 13.6 m, air-sprung tridem, 25.8 t payload (40 t
-# combination). Numbers from shared/docs/VEHICLE-DATA.md §1.9, §1.10, §2 (source key and
+# combination). Numbers from docs/vehicle-data.md §1.9, §1.10, §2 (source key and
 # confidence on each line). Stations x from the front of the body: kingpin 1.60 m (found,
 # LHV), tridem 1.60 + 6.32 / 7.63 / 8.94 = 7.92 / 9.23 / 10.54 m (found, CHK).
 # Tare 6 500 kg (guess, in range): 3 axles of 550 kg + chassis and body 4 850 kg at 5.40 m
@@ -8,7 +8,7 @@ schema_version: 1
 kind: semitrailer
 description: 13.6 m curtain-sider, air-sprung tridem 1.31 m, 25.8 t payload
 chassis:
-  kind: lumped                  # three masses, two torsion joints (MODEL.md §1)
+  kind: lumped                  # three masses, two torsion joints (docs/physics.md, modular vehicle)
   length: 13.6                  # (found, EU1)
   EI_vertical: [[0.0, 1.98e7], [2.0, 9.3e7]]  # light H500 beams, 0.25 m gooseneck over 2 m (derived / guess, §2)
   EI_lateral: 1.5e8             # frame with deck and outriggers (guess, §2)
@@ -16,7 +16,7 @@ chassis:
   mass_per_length: 84.0         # two light main beams (derived, §2)
   neutral_axis_height: 1.05     # deck 1.30 m (LHV) less half the 0.50 m beam depth
   # torsion joints at the thirds of kingpin -> tridem centre (guess, §1.10). Each joint is
-  # the frame between its spans' midpoints (2.07, 5.42, 10.14 m; MODEL.md §3, spec.statics
+  # the frame between its spans' midpoints (2.07, 5.42, 10.14 m; docs/physics.md, chassis kinds, spec.statics
   # lumped_joint_stiffness): 299 and 211 kN m/rad, 124 in series (the frame kingpin ->
   # tridem: 131 over 7.63 m, §1.10). Not §1.10's "393 per third": two such joints in series
   # are 196, the two end thirds rigid.

@@ -1,6 +1,6 @@
 # Flatbed semi-trailer, 13.6 m, tridem, two 10 t blocks: the trailer of the chassis case
 # src/truckdyn/data/chassis/flatbed.yaml, with the same chassis numbers (keep them equal; see
-# the sources there and VEHICLE-DATA.md §2). Stations x from the front end: kingpin 1.60 m,
+# the sources there and docs/vehicle-data.md §2). Stations x from the front end: kingpin 1.60 m,
 # tridem 7.92 / 9.23 / 10.54 m (found: EU1, LHV, CHK).
 # Tare 5 798 kg: main beams, deck and gear spread as 305 kg/m (guess, as the case file) and
 # three trailer axles of 550 kg (guess, §1.9).
@@ -19,7 +19,7 @@ chassis:
   beam: {segments: 136}
 payload:
   # two 10 t blocks, 1.0 m tall on the 1.30 m deck, centres 1 m and 11 m from the rear end
-  # (guess, as the case file; MODEL.md §5); footprint 1.0 x 2.4 m (guess, not in the sheet)
+  # (guess, as the case file; docs/physics.md, steady-state turning); footprint 1.0 x 2.4 m (guess, not in the sheet)
   - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
   - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
 axles:

@@ -1,5 +1,5 @@
-# 4x2 tractor (DAF-type, 7.7 t curb), the reference tractor of MODEL.md §1.
-# Numbers from shared/docs/VEHICLE-DATA.md §1.1-§1.8 (source key and confidence on each line:
+# 4x2 tractor (DAF-type, 7.7 t curb), the reference tractor of docs/physics.md, modular vehicle.
+# Numbers from docs/vehicle-data.md §1.1-§1.8 (source key and confidence on each line:
 # found / derived / guess). Stations x from the front bumper: front axle 1.44 m (derived,
 # §1.1), drive axle 1.44 + 3.80 = 5.24 m (wheelbase found, LHV), fifth wheel 4.50 m (in the
 # combination file). Curb 7 700 kg with CG 1.196 m behind the front axle, as in §1.2.
@@ -15,7 +15,7 @@ chassis:
   mass_per_length: 52.0         # the two rails (derived, §1.7)
   neutral_axis_height: 0.95     # frame height (guess: the frame-mass CG height of §1.2)
   # torsion joint at mid-wheelbase (guess, §1.7): the frame between the spans' midpoints
-  # (1.67, 4.79 m; MODEL.md §3) is 256 kN m/rad (§1.7: 210 over the 3.80 m wheelbase)
+  # (1.67, 4.79 m; docs/physics.md, chassis kinds) is 256 kN m/rad (§1.7: 210 over the 3.80 m wheelbase)
   lumped: {split_stations: [3.34]}
   beam: {segments: 62}
 masses:

@@ -1,4 +1,4 @@
-# 6x4 tractor, 9.3 t curb, tandem drive (VEHICLE-DATA.md §3.1, numbers restated from PBS;
+# 6x4 tractor, 9.3 t curb, tandem drive (docs/vehicle-data.md §3.1, numbers restated from PBS;
 # source key and confidence on each line). Same cabin, engine and axle modules as the 4x2.
 # Stations from the front bumper: front axle 1.44 m (as the 4x2, guess), drive axles
 # 1.44 + 3.00 = 4.44 and 1.44 + 4.37 = 5.81 m (found, PBS), fifth wheel 4.84 m (combination).

@@ -22,14 +22,18 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
-from truckdyn.road.iso8608 import ISO8608_CLASSES
-from truckdyn.spec.files import finite_number, pairs_table
-from truckdyn.spec.tree import Spec, kinds, validate_tree
+from truckdyn.describe.files import finite_number, pairs_table
+from truckdyn.describe.tree import Spec, kinds, validate_tree
 
 Number = float  # strict: an int is taken, a bool or a string is not
 Positive = Annotated[Number, Field(gt=0)]
 NonNegative = Annotated[Number, Field(ge=0)]
 Side = Literal["left", "right", "both"]
+
+
+#: Gd(n0) of the ISO 8608 road classes [m³] at n0 = 0.1 cycles/m: the geometric mean of each
+#: class's band (A: 16e-6 … H: 262144e-6, a factor of 4 from one class to the next).
+ISO8608_CLASSES = {c: 16e-6 * 4.0**i for i, c in enumerate("ABCDEFGH")}
 
 
 def _ordered(rows: list[list[float]], strict: bool) -> list[list[float]]:

@@ -3,7 +3,8 @@
 Bad input prints one line per problem, each naming the file, the key and what is wrong, and
 exits with 2. ``truckdyn schema`` writes JSON Schemas that editors use to check a file as it
 is typed: put ``# yaml-language-server: $schema=schemas/vehicle.schema.json`` at its top.
-The spec modules are imported when a command runs, so that ``truckdyn --help`` stays quick.
+The describe and compile modules are imported when a command runs, so that ``truckdyn --help``
+stays quick.
 """
 
 from __future__ import annotations
@@ -17,8 +18,8 @@ import typer
 if TYPE_CHECKING:
     from pydantic import BaseModel
 
-    from truckdyn.spec.statics import StaticLoads
-    from truckdyn.spec.vehicle import Combination
+    from truckdyn.assemble.statics import StaticLoads
+    from truckdyn.describe.vehicle import Combination
 
 vehicle_app = typer.Typer(
     help=(
@@ -36,7 +37,8 @@ def _fail(message: str) -> None:
 
 def describe(c: Combination, loads: StaticLoads) -> str:
     """The summary ``vehicle check`` prints: units, masses, axles, static axle loads."""
-    from truckdyn.spec.statics import G, mass_properties
+    from truckdyn.assemble.statics import mass_properties
+    from truckdyn.constants import G
 
     lines = [f"vehicle: {c.name or c.source} ({c.source})",
              "units (CG: station from the chassis front, height above ground):"]
@@ -67,31 +69,21 @@ def check(
     ],
 ) -> None:
     """Validate a vehicle file and print its units, masses and static axle loads."""
-    from truckdyn.spec.files import SpecError
-    from truckdyn.spec.statics import static_axle_loads
-    from truckdyn.spec.vehicle import load_vehicle
+    from truckdyn.assemble.statics import static_axle_loads
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.vehicle import load_vehicle
 
     try:
-        combination = load_vehicle(vehicle_path(file))
+        combination = load_vehicle(file)
         loads = static_axle_loads(combination)
     except SpecError as err:
         _fail(str(err))
     typer.echo(describe(combination, loads))
 
 
-def vehicle_path(file: str) -> Path:
-    """A path, or the path of the shipped vehicle of that name."""
-    from truckdyn.spec.vehicle import shipped_vehicle
-
-    path = Path(file)
-    if not path.exists() and shipped_vehicle(file).is_file():
-        path = shipped_vehicle(file)
-    return path
-
-
 def info_text(info: dict) -> str:
     """What ``vehicle info`` prints of :func:`truckdyn.assemble.vehicle_info`'s result."""
-    from truckdyn.spec.statics import G
+    from truckdyn.constants import G
 
     lines = [f"degrees of freedom: {info['dof']}", f"total mass: {info['total_mass']:.1f} kg",
              "units:"]
@@ -119,11 +111,12 @@ def info(
     """Assemble a vehicle, find its static equilibrium and print DOF, masses, static axle
     loads and natural frequencies (modes with a frequency above 0.01 Hz, lowest first)."""
     from truckdyn.assemble import build_vehicle, vehicle_info
-    from truckdyn.io.results import write_json
-    from truckdyn.spec.files import SpecError
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.vehicle import find_vehicle
+    from truckdyn.io.files import write_json
 
     try:
-        figures = vehicle_info(build_vehicle(vehicle_path(file)))
+        figures = vehicle_info(build_vehicle(find_vehicle(file)))
     except SpecError as err:
         _fail(str(err))
     except RuntimeError as err:
@@ -139,7 +132,7 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
     """JSON Schema of ``model`` for editors: every mapping may instead be an ``include``
     (then its other keys are optional). A part file carries ``schema_version`` and may
     leave out any top-level key, which the including file then gives (an axle's x)."""
-    from truckdyn.spec.tree import SCHEMA_VERSION
+    from truckdyn.describe.tree import SCHEMA_VERSION
 
     schema = model.model_json_schema()
     for node in [schema, *schema.get("$defs", {}).values()]:
@@ -161,8 +154,8 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
 def write_schemas(out: Path) -> list[Path]:
     """Write the JSON Schemas of vehicle files, of the part files they include (unit, axle,
     cabin, drive-line) and of chassis case files."""
-    from truckdyn.spec.chassis_case import ChassisCase
-    from truckdyn.spec.vehicle import Axle, Cabin, Combination, Driveline, Unit
+    from truckdyn.describe.chassis_case import ChassisCase
+    from truckdyn.describe.vehicle import Axle, Cabin, Combination, Driveline, Unit
 
     out.mkdir(parents=True, exist_ok=True)
     parts = {"unit": Unit, "axle": Axle, "cabin": Cabin, "driveline": Driveline}

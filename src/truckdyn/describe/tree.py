@@ -11,7 +11,7 @@ from typing import Annotated, Any, TypeVar, Union, get_args
 
 from pydantic import Discriminator, Tag, ValidationError, model_validator
 
-from truckdyn.spec.files import (
+from truckdyn.describe.files import (
     SpecError,
     StrictModel,
     describe_error,

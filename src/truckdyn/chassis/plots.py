@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from truckdyn.chassis.beam import Deformation
-from truckdyn.io.results import write_atomic
+from truckdyn.io.files import write_atomic
 
 
 def plot_chassis_deformation(d: Deformation, path: str | Path, title: str = "") -> Path:

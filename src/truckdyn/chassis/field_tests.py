@@ -1,49 +1,11 @@
-"""Field-test files (``schema_version: 1``): a chassis bending or torsion test, and what
-it identifies (MODEL.md §4, :mod:`truckdyn.chassis.identify`).
-
-Stations ``x`` are in m from the chassis front end rearward, as in chassis case files.
-ISO 8855 signs (x forward, y left, z up): loads ``fz`` in N, negative downward;
-``deflection`` in m, the z displacement a gauge reads, negative where the chassis sags;
-roll angles positive left side up, in rad (``roll``) or degrees (``roll_deg``).
-
-A bending test::
-
-    schema_version: 1
-    test: bending
-    chassis_length: 13.6          # m
-    supports: [1.6, 9.23]         # m, the two suspension centres it rests on, front first
-    sections: [0.0, 2.0]          # m, x_from of each section of constant EI (default [0.0])
-    load_cases:
-      - name: mid-span            # optional
-        loads: [{x: 5.0, fz: -50000.0}]
-        gauges:                   # a gauge at a suspension centre sets the reference line;
-          - {x: 1.6, deflection: 0.0}         # a centre without one is taken as not moving
-          - {x: 5.0, deflection: -0.00489}
-
-A torsion test (shim under one wheel at one support, load cells under that wheel pair)::
-
-    schema_version: 1
-    test: torsion
-    chassis_length: 13.6          # m
-    supports: [1.6, 9.23]         # m, the two stations held in roll, front first
-    track: 2.065                  # m, lateral spacing of the wheels (load cells, shim)
-    shim_at: rear                 # front or rear: the support with the shimmed wheel
-    shim_side: left               # left or right
-    shim_height: 0.08             # m
-    load_cell_change: 3401.0      # N, rise of the force under the shimmed wheel
-    inclinometers:                # optional: roll angles along the chassis
-      - {x: 1.6, roll_deg: 0.0}
-    sections: [0.0, 3.5]          # m, x_from of each section of constant GJ (default [0.0])
-"""
+"""Field tests identified: EI from a bending test, GJ from a torsion test (the files' schema:
+:mod:`truckdyn.describe.field_tests`; the formulas: :mod:`truckdyn.chassis.identify`)."""
 
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
-from typing import Any, Literal
-
-from pydantic import Field, model_validator
+from typing import Any
 
 from truckdyn.chassis.identify import (
     BendingLoad,
@@ -58,73 +20,8 @@ from truckdyn.chassis.identify import (
     torque_from_load_cells,
     twist_from_shim,
 )
-from truckdyn.spec.files import SpecError, StrictModel, read_yaml, validate
-
-Number = float | int
-Pair = list[Number]
-
-
-class BendingLoadSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    fz: Number = Field(description="N, ISO z: negative downward")
-
-
-class GaugeSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    deflection: Number = Field(description="m, ISO z displacement: negative when sagging")
-
-
-class LoadCaseSpec(StrictModel):
-    name: str = ""
-    loads: list[BendingLoadSpec] = Field(min_length=1)
-    gauges: list[GaugeSpec] = Field(min_length=1)
-
-
-class _FieldTest(StrictModel):
-    """What every field-test file has: the chassis, its two supports, its sections."""
-
-    schema_version: Literal[1]
-    name: str = ""
-    description: str = ""
-    chassis_length: Number = Field(gt=0, description="m")
-    supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
-    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
-
-
-class BendingTest(_FieldTest):
-    test: Literal["bending"]
-    load_cases: list[LoadCaseSpec] = Field(min_length=1)
-
-
-class InclinometerSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    roll: Number | None = Field(None, description="rad, ISO: positive left side up")
-    roll_deg: Number | None = Field(None, description="degrees, the same angle")
-
-    @model_validator(mode="after")
-    def _one_angle(self) -> InclinometerSpec:
-        if (self.roll is None) == (self.roll_deg is None):
-            raise ValueError("give the angle once: roll (rad) or roll_deg (degrees)")
-        return self
-
-    @property
-    def radians(self) -> float:
-        return float(self.roll) if self.roll is not None else math.radians(self.roll_deg)
-
-
-class TorsionTest(_FieldTest):
-    test: Literal["torsion"]
-    track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
-    shim_at: Literal["front", "rear"]
-    shim_side: Literal["left", "right"]
-    shim_height: Number = Field(gt=0, description="m")
-    load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
-    inclinometers: list[InclinometerSpec] = Field(default_factory=list)
-
-
-_TESTS: dict[str, type[BendingTest | TorsionTest]] = {
-    "bending": BendingTest, "torsion": TorsionTest,
-}
+from truckdyn.describe.field_tests import BendingTest, TorsionTest, read_field_test
+from truckdyn.describe.files import SpecError
 
 BENDING_FORMULA = (
     "simply supported at the suspension centres, deflection relative to the line joining "
@@ -148,17 +45,7 @@ def identify_file(path: str | Path) -> dict[str, Any]:
     inclinometers, ``GJ_sections`` (table), ``sections``, ``fit``; ``formula``. Errors are
     :class:`SpecError` naming the file and the key path.
     """
-    data = read_yaml(path)
-    if not isinstance(data, dict):
-        raise SpecError(f"{path}: expected a mapping of keys at the top level")
-    kind = data.get("test")
-    if kind not in _TESTS:
-        raise SpecError(
-            f"{path}: test: "
-            + ("required key is missing" if kind is None else f"unknown test {kind!r}")
-            + " (expected bending or torsion)"
-        )
-    spec = validate(_TESTS[kind], data, path)
+    spec = read_field_test(path)
     head = {"file": str(path), "test": spec.test, "name": spec.name}
     try:
         if isinstance(spec, BendingTest):

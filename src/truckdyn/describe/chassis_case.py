@@ -1,6 +1,8 @@
 """Chassis case files (``schema_version: 1``): a beam chassis, its supports and a load case.
 
-Keys and units are those of the README's "Chassis case files": stations ``x`` in m from the
+The schema only; :func:`truckdyn.chassis.case.load_case` builds the chassis and its loads.
+
+Keys and units: ``docs/file-formats.md`` (chassis case files): stations ``x`` in m from the
 front end rearward, ISO 8855 forces and moments (N, N m), stiffnesses N/m or N m/rad, a
 stiffness may be the word ``rigid`` or a ``[[compression, force], ...]`` table.
 """
@@ -12,18 +14,9 @@ from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Field, model_validator
 
-from truckdyn.chassis.beam import (
-    BeamChassis,
-    BeamInputError,
-    Load,
-    PointLoad,
-    Support,
-    UniformLoad,
-)
-from truckdyn.spec.files import (
+from truckdyn.describe.files import (
     Number,
     Property,
-    SpecError,
     StrictModel,
     finite_number,
     load,
@@ -97,11 +90,6 @@ class LoadSpec(StrictModel):
             raise ValueError(f"a {self.kind} load needs {', '.join(missing)}")
         return self
 
-    def to_load(self) -> Load:
-        if self.kind == "point":
-            return PointLoad(self.x, self.fz, self.fy, self.mx, self.my, self.mz, self.y, self.z)
-        return UniformLoad(self.x_start, self.x_end, self.qz, self.qy, self.tx, self.y, self.z)
-
 
 class SupportSpec(StrictModel):
     """A support; each stiffness a number, ``rigid``, a table, or omitted (free)."""
@@ -129,56 +117,6 @@ class ChassisCase(StrictModel):
     supports: list[SupportSpec]
 
 
-def build(case: ChassisCase) -> tuple[BeamChassis, list[Load], dict]:
-    """The chassis, its loads and the solve options of a validated case."""
-    supports = [
-        Support.of(
-            s.x, s.kz, s.ky, s.k_roll, s.psi,
-            s.base_z, s.base_y, s.base_roll, name=f"supports[{i}]",
-        )
-        for i, s in enumerate(case.supports)
-    ]
-    c = case.chassis
-    chassis = BeamChassis.from_properties(
-        c.length,
-        c.segments if isinstance(c.segments, int) else [float(v) for v in c.segments],
-        c.EI_vertical,
-        c.EI_lateral,
-        c.GJ,
-        supports,
-        mass_per_length=c.mass_per_length,
-        neutral_axis_height=c.neutral_axis_height,
-        cg_height=c.cg_height,
-        cg_y=c.cg_y,
-    )
-    options = {
-        "gravity": float(case.gravity),
-        "lateral_acceleration": float(case.lateral_acceleration),
-        "segment_load": case.segment_load,
-        "roll_feedback": case.roll_feedback,
-    }
-    return chassis, [ld.to_load() for ld in case.loads], options
-
-
-def load_case(path: str | Path) -> tuple[BeamChassis, list[Load], dict]:
-    """Read, validate and build a chassis case file; errors name the file and key path."""
-    case = load(ChassisCase, path)
-    try:
-        chassis, loads, options = build(case)
-        # load positions are checked against the chassis here, not at the first solve
-        chassis.items(loads, **options)
-    except BeamInputError as err:
-        raise SpecError(f"{path}: {_chassis_key(err)}") from None
-    return chassis, loads, options
-
-
-def _chassis_key(err: BeamInputError) -> str:
-    """Chassis-property messages name their key under ``chassis.``."""
-    text = str(err)
-    head = text.split(":", 1)[0]
-    if head == "mass":
-        return f"chassis.mass_per_length{text[len(head):]}"
-    if head in {"length", "segments", "EI_vertical", "EI_lateral", "GJ", "mass_per_length",
-                "neutral_axis_height", "cg_height", "cg_y"}:
-        return f"chassis.{text}"
-    return text
+def read_case(path: str | Path) -> ChassisCase:
+    """Read and validate a chassis case file; errors name the file and key path."""
+    return load(ChassisCase, path)

@@ -1,7 +1,7 @@
 """Rigid-body mass properties of a unit, and static axle loads of a combination standing on
 a flat road, every body rigid.
 
-The hand calculation of VEHICLE-DATA.md §4, done for any combination: each unit balances
+The hand calculation of docs/vehicle-data.md §4, done for any combination: each unit balances
 its weight items, the coupling loads and its supports in vertical force and pitch moment.
 A support is an axle group (tandem, tridem: equal shares, so it acts at the group's mean
 station) or an axle of its own. A coupling passes a vertical force where its joint is not
@@ -19,11 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.vehicle import Combination, Coupling, Unit
-
-G = 9.81
-"""m/s², as in MODEL.md §2.1."""
+from truckdyn.constants import G
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.vehicle import Combination, Coupling, Unit
 
 PASSES: dict[str, Callable[[Coupling], tuple[bool, bool]]] = {
     "fifth_wheel": lambda c: (True, False),
@@ -86,7 +84,7 @@ def lumped_splits(unit: Unit) -> np.ndarray:
 
 
 def lumped_joint_stiffness(unit: Unit) -> np.ndarray:
-    """Stiffness (N m/rad) of each torsion joint of a lumped chassis, front to rear (MODEL.md
+    """Stiffness (N m/rad) of each torsion joint of a lumped chassis, front to rear (docs/physics.md
     §3: GJ over each span). A body stands for its span of frame and its roll for the mean
     roll of that span's sections — the roll at the span's midpoint when the frame twists
     uniformly — so the joint between spans i and i+1 is the frame between their midpoints,

@@ -6,7 +6,7 @@ steering-wheel angle turns left; paths are (x, y) in m, y to the left.
 
 * ``steering``: ``table`` (``angle_deg``: steering-wheel angle in degrees over time) or
   ``path_follower`` (closed loop on a ``path``, see :mod:`truckdyn.driver.kernel`).
-* ``steering_cutoff_hz``: the first-order low-pass on the steering-wheel angle (MODEL.md §1).
+* ``steering_cutoff_hz``: the first-order low-pass on the steering-wheel angle.
 * ``pedals``: ``tables`` (throttle and brake 0..1 over time) or ``speed_controller`` (PI on
   the forward speed, a target-speed table in m/s).
 * ``gear``: ``auto`` (the drive-line chooses; the driver writes -1) or a table of gears
@@ -19,10 +19,10 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
-from truckdyn.road.spec import NonNegative, Number, Positive, Table, step_table
-from truckdyn.spec.tree import Spec, kinds
+from truckdyn.constants import G
+from truckdyn.describe.road import NonNegative, Number, Positive, Table, step_table
+from truckdyn.describe.tree import Spec, kinds
 
-G = 9.80665  # m/s², standard gravity (for accelerations given in g by the standards)
 Direction = Literal["left", "right"]
 Alignment = Literal["centre_lines", "right_edges", "left_edges"]
 

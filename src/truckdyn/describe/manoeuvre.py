@@ -18,10 +18,10 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from truckdyn.driver.spec import Driver
-from truckdyn.road.spec import NonNegative, Number, Positive, Road
-from truckdyn.spec.files import SpecError
-from truckdyn.spec.tree import Spec, validate_tree
+from truckdyn.describe.driver import Driver
+from truckdyn.describe.files import SpecError
+from truckdyn.describe.road import NonNegative, Number, Positive, Road
+from truckdyn.describe.tree import Spec, validate_tree
 
 
 class Stop(Spec):
@@ -56,10 +56,10 @@ class Manoeuvre(Spec):
     controller_rate_hz: Positive | None = None
 
 
-def load_manoeuvre(path: str | Path) -> Manoeuvre:
-    """Read and validate a manoeuvre file with its includes; a :class:`SpecError` names the
-    file and key of every problem."""
-    return validate_tree(Manoeuvre, Path(path))
+def load_manoeuvre(name_or_path: str | Path) -> Manoeuvre:
+    """Read and validate a manoeuvre file (a path, or a shipped manoeuvre's name) with its
+    includes; a :class:`SpecError` names the file and key of every problem."""
+    return validate_tree(Manoeuvre, find_manoeuvre(name_or_path))
 
 
 def stop_limits(stop: Stop | None) -> np.ndarray:

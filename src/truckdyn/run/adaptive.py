@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from truckdyn.assemble import VehicleModel
+from truckdyn.describe.manoeuvre import Manoeuvre, load_manoeuvre
 from truckdyn.io.result import Result
-from truckdyn.spec.manoeuvre import Manoeuvre, load_manoeuvre
 
 from . import loop
 from .inputs import BRAKE

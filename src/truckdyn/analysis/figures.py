@@ -1,4 +1,4 @@
-"""Paper-style figures of a run, a set chosen by the manoeuvre (MODEL.md §6).
+"""Paper-style figures of a run, a set chosen by the manoeuvre (docs/validation.md).
 
 :func:`figures` writes PNGs into a folder; :func:`build_figures` returns the Matplotlib
 figures (file name → figure) without writing them. The set (:data:`FIGURES`) is picked by the
@@ -58,7 +58,8 @@ DISPLAY = {
     "1": ("1", 1.0, ""),
 }
 
-#: channels normalised (both alike) when a measurement is overlaid, as MODEL.md §6 did
+#: channels normalised (both alike) when a measurement is overlaid, as the reference
+#: validation did (docs/validation.md)
 NORMALISE = ("*.suspension",)
 
 

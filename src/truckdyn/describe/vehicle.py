@@ -30,8 +30,8 @@ from pydantic import (
     model_validator,
 )
 
-from truckdyn.spec.files import Property, SpecError, StrictModel
-from truckdyn.spec.tree import Sources, Spec, kinds, read_tree
+from truckdyn.describe.files import Property, SpecError, StrictModel
+from truckdyn.describe.tree import Sources, Spec, kinds, read_tree
 
 Number = float  # strict: an int is taken, a bool or a string is not
 Positive = Annotated[Number, Field(gt=0)]
@@ -355,7 +355,7 @@ class LumpedOptions(Spec):
 
 class BeamOptions(Spec):
     """The quasi-static beam: segments (a count or lengths), how segment mass loads it, and
-    the error-estimate tolerances that decide a re-solve (MODEL.md §2.5)."""
+    the error-estimate tolerances that decide a re-solve (docs/physics.md, error estimate)."""
 
     segments: Annotated[int, Field(ge=1)] | Annotated[list[Positive], Field(min_length=1)] = 50
     segment_load: Literal["uniform", "point"] = "uniform"
@@ -438,7 +438,7 @@ class Unit(Spec):
 
     The sprung body is the frame's line mass (``chassis.mass_per_length``) with ``masses``,
     ``payload``, the cabin and the drive-line; its mass, CG and inertia are derived from
-    them (``truckdyn.spec.statics.mass_properties``), never given twice. Each module is
+    them (``truckdyn.assemble.statics.mass_properties``), never given twice. Each module is
     fixed at its own mount point (``mount``, an axle's ``x``)."""
 
     name: Name
@@ -534,6 +534,23 @@ def shipped_vehicle(name: str) -> Path:
     return Path(str(resources.files("truckdyn") / "data" / "vehicles" / f"{name}.yaml"))
 
 
+def shipped_vehicles() -> list[str]:
+    """Names of the shipped vehicles."""
+    return sorted(p.stem for p in shipped_vehicle("x").parent.glob("*.yaml"))
+
+
+def find_vehicle(name_or_path: str | Path) -> Path:
+    """A vehicle file given as a path, else as a shipped vehicle's name (the error lists the
+    names)."""
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.is_file():
+        return path
+    if not shipped_vehicle(str(name_or_path)).is_file():
+        raise SpecError(f"{name_or_path}: no such vehicle file, and no shipped vehicle of that "
+                        f"name; shipped vehicles are: {', '.join(shipped_vehicles())}")
+    return shipped_vehicle(str(name_or_path))
+
+
 def with_chassis(c: Combination, kinds: dict[str, str]) -> Combination:
     """The combination with the chassis kind of some units replaced (``{unit: kind}``); a
     :class:`SpecError` names a unit whose chassis lacks what the kind needs."""
@@ -556,10 +573,11 @@ def _with_kind(unit: Unit, kind: str) -> Unit:
     return unit.model_copy(update={"chassis": unit.chassis.model_copy(update={"kind": kind})})
 
 
-def load_vehicle(path: str | Path) -> Combination:
-    """Read a vehicle file with its includes, validate it and check its topology; tyre
-    references are resolved to files. Errors are a :class:`SpecError` naming file and key."""
-    path = Path(path)
+def load_vehicle(name_or_path: str | Path) -> Combination:
+    """Read a vehicle file (a path, or a shipped vehicle's name) with its includes, validate
+    it and check its topology; tyre references are resolved to files. Errors are a
+    :class:`SpecError` naming file and key."""
+    path = find_vehicle(name_or_path)
     combination, sources = read_tree(Combination, path)
     found = list(_topology(combination)) + list(_tyres(combination, sources))
     if found:

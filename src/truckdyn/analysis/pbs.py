@@ -1,4 +1,4 @@
-"""Performance-Based Standards report (STANDARDS.md): the measures of a vehicle from the
+"""Performance-Based Standards report (docs/standards.md): the measures of a vehicle from the
 shipped standard manoeuvres and the static model, each with its pass level.
 
 * SRT: the static rollover threshold of the steady model (:mod:`truckdyn.steady`), pass at
@@ -24,11 +24,10 @@ from truckdyn.analysis.metrics import (
     swept_path_width,
     yaw_damping,
 )
-from truckdyn.spec.manoeuvre import find_manoeuvre
-from truckdyn.spec.statics import G
+from truckdyn.constants import G
+from truckdyn.describe.manoeuvre import find_manoeuvre
+from truckdyn.run.simulation import VehicleModel, simulate
 from truckdyn.steady.rollover import rollover_threshold
-
-from .simulation import VehicleModel, simulate
 
 SRT_PASS_G = 0.35
 RA_PER_SRT = 5.7

@@ -1,4 +1,4 @@
-"""Compiled kernels of the beam chassis (MODEL.md §2).
+"""Compiled kernels of the beam chassis (docs/physics.md, beam chassis).
 
 Station coordinate ``s`` runs from the chassis front end (0) rearward to its rear end (L).
 Bending in one plane is marched from the free front end with the exact Euler–Bernoulli
@@ -18,8 +18,9 @@ A query records the state just ahead of any item at the same station (left limit
 
 Torsion is marched the same way with (t, T, φ): T is the sum of torsional moments ahead of
 the station (about forward x, right-hand) and ``φ' = φ − (T d + t d²/2) / GJ`` with φ the
-twist about forward x (positive right side down). (MODEL.md writes φ' = φ + T l / GJ for a
-twist measured about the marching direction, rearward; about forward x the sign flips.)
+twist about forward x (positive right side down). (The reference formulation writes
+φ' = φ + T l / GJ for a twist measured about the marching direction, rearward; about
+forward x the sign flips.)
 """
 
 from __future__ import annotations
