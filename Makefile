@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench clean clean-cache
+.PHONY: demo test validate lint bench clean clean-cache
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,6 +17,9 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+validate: $(STAMP)
+	$(BIN)/truckdyn validate --out docs
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks

@@ -14,7 +14,7 @@ from typing import Annotated
 import numpy as np
 import typer
 
-from truckdyn.analysis.cli import channels, compare
+from truckdyn.analysis.cli import channels, compare, validate
 from truckdyn.assemble.cli import schema, vehicle_app
 from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
@@ -50,6 +50,7 @@ app.command("compare")(compare)
 app.command("steady")(steady)
 app.command("srt")(srt)
 app.command("steady-compare")(steady_compare)
+app.command("validate")(validate)
 
 
 def _fail(message: str, code: int) -> None:

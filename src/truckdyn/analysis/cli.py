@@ -1,4 +1,5 @@
-"""``truckdyn channels`` and ``truckdyn compare``: the command functions (Typer).
+"""``truckdyn channels``, ``truckdyn compare`` and ``truckdyn validate``: the command
+functions (Typer).
 
 Bad input prints one line ``error: ...`` naming the file and what is wrong, and exits with 2.
 """
@@ -113,3 +114,21 @@ def compare(
         typer.echo(f"wrote {write_json(json_out, c.to_dict())}")
     if plot is not None:
         typer.echo(f"wrote {plot}")
+
+
+def validate(
+    out: Annotated[Path, typer.Option(help="folder for validation.md and its figures")] = Path(
+        "docs"),
+) -> None:
+    """The validation report: closed forms with their errors, the reference validation's
+    manoeuvres on the 4x2 with each chassis kind, the flatbed's steady turn and SRT. Writes
+    OUT/validation.md and OUT/validation/*.png; exits with 1 if a closed form fails."""
+    from truckdyn.analysis.validation import report
+
+    page, checks = report(out)
+    for c in checks:
+        typer.echo(f"{'pass' if c.passed else 'FAIL'}  {c.name}: {100 * c.error:+.3f} % "
+                   f"(tolerance {100 * c.tolerance:g} %)")
+    typer.echo(f"wrote {page}")
+    if not all(c.passed for c in checks):
+        raise typer.Exit(1)
