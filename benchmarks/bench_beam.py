@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from truckdyn.chassis.beam import BeamChassis, BeamLoadCase, PointLoad, Support
+from truckdyn.chassis.beam import BeamChassis, BeamLoadCase
 from truckdyn.chassis.kernel import solve_supports
+from truckdyn.chassis.values import PointLoad, Support
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "chassis"))
 from pynite_chassis import build_pynite_chassis

@@ -5,9 +5,9 @@ Run: .venv/bin/python examples/beam_chassis.py  (writes beam_chassis.png here)
 
 import numpy as np
 
-from truckdyn.chassis.beam import PointLoad, Spring
 from truckdyn.chassis.case import load_case
 from truckdyn.chassis.plots import plot_chassis_deformation
+from truckdyn.chassis.values import PointLoad, Spring
 from truckdyn.cli import shipped_chassis
 
 # 1. the shipped case: 13.6 m flatbed, kingpin + tridem, two 10 t blocks, 0.2 g left turn

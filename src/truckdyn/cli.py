@@ -92,8 +92,8 @@ def _summary(name: str, d) -> str:
 
 
 def _solve_case(case: Path, stations: list[float] | None):
-    from truckdyn.chassis.beam import BeamInputError, BeamSolveError
     from truckdyn.chassis.case import load_case
+    from truckdyn.chassis.values import BeamInputError, BeamSolveError
     from truckdyn.describe.files import SpecError
 
     try:

@@ -8,7 +8,8 @@ import pytest
 from truckdyn.assemble import build_vehicle, vehicle_info
 from truckdyn.assemble.beam_frame import CY, CZ, DPHI, DV, DW, PL, PV, TX, march
 from truckdyn.assemble.vehicle import run
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, solve
+from truckdyn.chassis.beam import BeamChassis, solve
+from truckdyn.chassis.values import PointLoad, Support
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 
 

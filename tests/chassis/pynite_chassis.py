@@ -34,7 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 from Pynite import FEModel3D
 
-from truckdyn.chassis.beam import BeamChassis, Load, PointLoad, Spring, UniformLoad
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import Load, PointLoad, Spring, UniformLoad
 
 E_STEEL = 2.1e11  # Pa; only E·I and G·J matter
 G_STEEL = 8.1e10  # Pa

@@ -12,7 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import PointLoad, Support, UniformLoad
 
 L = 10.0
 EI = 2.0e7

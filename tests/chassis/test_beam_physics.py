@@ -5,14 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from truckdyn.chassis.beam import (
-    BeamChassis,
-    BeamSolveError,
-    PointLoad,
-    Spring,
-    Support,
-    UniformLoad,
-)
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import BeamSolveError, PointLoad, Spring, Support, UniformLoad
 
 L = 12.0
 

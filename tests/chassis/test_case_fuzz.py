@@ -8,8 +8,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from truckdyn.chassis.beam import BeamSolveError
 from truckdyn.chassis.case import load_case
+from truckdyn.chassis.values import BeamSolveError
 from truckdyn.describe.files import SpecError
 
 BASE = yaml.safe_load("""

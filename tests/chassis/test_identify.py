@@ -27,7 +27,7 @@ import pytest
 import yaml
 from scipy.linalg import block_diag
 
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support
+from truckdyn.chassis.beam import BeamChassis
 from truckdyn.chassis.field_tests import describe, identify_file
 from truckdyn.chassis.identify import (
     BendingLoad,
@@ -43,6 +43,7 @@ from truckdyn.chassis.identify import (
     torque_from_load_cells,
     twist_from_shim,
 )
+from truckdyn.chassis.values import PointLoad, Support
 from truckdyn.describe.chassis_case import ChassisCase
 from truckdyn.describe.field_tests import BendingTest, TorsionTest
 from truckdyn.describe.files import SpecError, load

@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 from pynite_chassis import build_pynite_chassis
 
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import PointLoad, Support, UniformLoad
 
 pytestmark = pytest.mark.oracle
 

@@ -5,14 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from truckdyn.chassis.beam import (
-    BeamChassis,
-    BeamInputError,
-    Load,
-    PointLoad,
-    Support,
-    UniformLoad,
-)
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import BeamInputError, Load, PointLoad, Support, UniformLoad
 from truckdyn.describe.chassis_case import ChassisCase, LoadSpec, read_case
 from truckdyn.describe.files import SpecError
 

@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from truckdyn.chassis.beam import Deformation
+from truckdyn.chassis.values import Deformation
 from truckdyn.io.files import write_atomic
 
 

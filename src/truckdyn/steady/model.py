@@ -84,7 +84,8 @@ from truckdyn.assemble.statics import (
     static_axle_loads,
 )
 from truckdyn.chassis import kernel
-from truckdyn.chassis.beam import BeamChassis, PointLoad, Support, UniformLoad
+from truckdyn.chassis.beam import BeamChassis
+from truckdyn.chassis.values import PointLoad, Support, UniformLoad
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Axle, Combination, Unit
