@@ -139,9 +139,7 @@ def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
 
 def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(reference):
     """A vertical push on the trailer's centre line for 3 s: nothing leaves the symmetry
-    plane. Not exactly: the tyre files' ply-steer does not mirror with the mounting side (a
-    real tyre's does not either), and it acts once the pitching wheels creep, so lateral
-    motion stays a millionth of the vertical one rather than at round-off."""
+    plane (every right tyre is the mirror image of its left one)."""
     vm, eq = reference
     f = np.zeros((vm.model.nb, 6))
     f[vm.model.body_index("trailer.frame_2"), 2] = -3.0e4

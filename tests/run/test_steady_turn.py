@@ -13,9 +13,8 @@ v(β − s_k ρ + Γ − dρ) on the trailer (s from the front axle, d from the 
 forces Fy = C α, C the sum of its tyres' cornering stiffnesses from the shipped .tir files
 (``truckdyn.tyres.steady_state``, central difference at α = 0) at the static loads of
 ``vm.equilibrium()``; masses and CG stations from the same static loads. Left and right
-runs are halved to remove the tyres' ply-steer and conicity (the trailer's tyre file does
-not mirror them: the trailer runs crabbed by ~3.8 mrad and its articulation offset is
-larger than the signal here).
+runs are halved to remove what is left of the tyres' ply-steer and conicity (mirrored
+left to right, they cancel at zero load transfer only).
 
 First-order effects the bare formula leaves out, their share of δ / Γ at this operating
 point (20 m/s, R ≈ 2500 m, 0.016 g), and so included as linear terms:

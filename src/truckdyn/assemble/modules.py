@@ -13,7 +13,7 @@ from truckdyn.assemble.statics import AxleLoad
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Axle, Cabin, Driveline, LinearLaw
-from truckdyn.tyres import load_tyre
+from truckdyn.tyres import load_tyre, with_rolling_resistance
 from truckdyn.tyres.params import P
 
 from .builder import VehicleBuilder
@@ -34,6 +34,8 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
     Returns the wheel bodies by side."""
     s = axle.suspension
     tyre = load_tyre(axle.tyre.path)
+    if axle.tyre.rolling_resistance is not None:
+        tyre = with_rolling_resistance(tyre, axle.tyre.rolling_resistance)
     r0 = float(tyre.params[P.UNLOADED_RADIUS])
     per_side = 2 if axle.tyres == "twin" else 1
     spin = per_side * axle.wheel_spin_inertia

@@ -108,9 +108,15 @@ class Levelling(Spec):
 
 
 class TyreRef(Spec):
-    """A tyre property file (``.tir``): next to the file that names it, else a shipped tyre."""
+    """A tyre property file (``.tir``): next to the file that names it, else a shipped tyre.
+
+    ``rolling_resistance`` (optional): a rolling-resistance coefficient C_rr [-] (the EU
+    label's kg/t ÷ 1000) that replaces the file's rolling-resistance moment, so that a
+    free-rolling tyre carries Fx = −C_rr·Fz (:func:`truckdyn.tyres.with_rolling_resistance`).
+    """
 
     file: str
+    rolling_resistance: Annotated[Number, Field(ge=0, lt=0.1)] | None = None
     _path: Path | None = PrivateAttr(None)
 
     @property
@@ -140,10 +146,14 @@ class Suspension(Spec):
 
 
 class Steering(Spec):
-    """Road-wheel angle = steering-wheel angle / ratio; ``ackermann`` 0 (parallel) to 1."""
+    """Reference road-wheel angle = steering-wheel angle / ratio; each wheel's angle from it
+    by ``ackermann`` 0 (parallel steer) to 1 (full Ackermann geometry on ``kingpin_track``
+    and the unit's wheelbase), a linear blend between (:mod:`truckdyn.run.inputs`)."""
 
     ratio: Positive
     ackermann: Fraction = 0.0
+    kingpin_track: Positive | None = Field(
+        None, description="m, between the kingpin axes at the ground (default: the track)")
     max_angle_deg: AngleDeg = Field(description="largest road-wheel angle (inner wheel)")
 
 

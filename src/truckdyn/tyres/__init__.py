@@ -26,6 +26,7 @@ from .model import (
     shipped_tyres,
     steady_state,
     vertical_force,
+    with_rolling_resistance,
 )
 from .tir import MagicFormulaTyre, TyreFileError, load_tir, read_tir
 
@@ -44,4 +45,5 @@ __all__ = [
     "shipped_tyres",
     "steady_state",
     "vertical_force",
+    "with_rolling_resistance",
 ]

@@ -17,7 +17,7 @@ import numpy as np
 import typer
 
 from .mf import ELLIPSE
-from .model import flags_for, load_tyre, radii, steady_state
+from .model import flags_for, load_tyre, measured_side, radii, steady_state
 from .tir import MagicFormulaTyre, TyreFileError
 
 tyre_app = typer.Typer(
@@ -53,8 +53,11 @@ def summary(tyre: MagicFormulaTyre) -> str:
     fit = f"FITTYP {tyre.fittyp}" if tyre.fittyp is not None else "no FITTYP"
     fmt = f", PROPERTY_FILE_FORMAT {tyre.property_file_format!r}" if tyre.property_file_format \
         else ""
+    side = measured_side(tyre)
+    taken = f" (taken as {side.upper()})" if tyre.tyreside == "UNKNOWN" else ""
+    mirror = "never mirrored" if side is None else "mirrored on the other side"
     lines.append(f"model: {VERSION_NAMES[tyre.version]} ({fit}{fmt}), measured side "
-                 f"{tyre.tyreside}, combined slip by "
+                 f"{tyre.tyreside}{taken}, {mirror}; combined slip by "
                  f"{'friction ellipse (FE_METHOD)' if tyre.fe_method else 'Pacejka weighting'}")
     lines.append(f"size: R0 = {tyre['UNLOADED_RADIUS']:.4f} m, width = {tyre['WIDTH']:.3f} m, "
                  f"FNOMIN = {fz0 / 1e3:.2f} kN, vertical stiffness = "

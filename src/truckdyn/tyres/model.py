@@ -10,7 +10,7 @@ only), ``mu`` [-] road friction scale (1 = the road the file was measured on).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 from typing import Literal, Protocol
@@ -59,6 +59,28 @@ def load_tyre(name_or_path: str | Path) -> MagicFormulaTyre:
     return load_tir(path)
 
 
+def with_rolling_resistance(tyre: MagicFormulaTyre, c_rr: float) -> MagicFormulaTyre:
+    """A copy of ``tyre`` whose rolling-resistance moment is replaced by that of a
+    rolling-resistance coefficient ``c_rr`` [-] (force per load, as the EU tyre label's kg/t
+    ÷ 1000): My = −C_rr·r_l·Fz, r_l the loaded radius at FNOMIN, so a free-rolling tyre (its
+    spin balanced, Fx·r_l = My) carries Fx = −C_rr·Fz (to within r_l(Fz)/r_l(FNOMIN)).
+
+    In MF terms (TYRES.md §3.4, both families: My = −R0·Fz·LMY·QSY1 once QSY2–6 = 0,
+    QSY7 = 1, QSY8 = 0): QSY1 = C_rr·r_l/R0 with LMY = 1; no speed, Fx, camber or pressure
+    terms.
+    """
+    if not 0.0 <= c_rr < 1.0:
+        raise ValueError(f"rolling resistance: expected a coefficient in [0, 1), got {c_rr!r}")
+    q = tyre.params.copy()
+    rl = float(radii(tyre, q[P.FNOMIN])["rl"][0])
+    for name in ("QSY2", "QSY3", "QSY4", "QSY5", "QSY6", "QSY8"):
+        q[getattr(P, name)] = 0.0
+    q[P.QSY7] = 1.0
+    q[P.LMY] = 1.0
+    q[P.QSY1] = c_rr * rl / q[P.UNLOADED_RADIUS]
+    return replace(tyre, params=q)
+
+
 def two_sided_slip_range(params: np.ndarray) -> np.ndarray:
     """A copy of a parameter row whose valid slip range [KPUMIN, KPUMAX] is widened to be
     symmetric about zero. A file fitted in braking only (KPUMAX = 0, as the shipped G275
@@ -72,12 +94,27 @@ def two_sided_slip_range(params: np.ndarray) -> np.ndarray:
     return row
 
 
+def measured_side(tyre: TyreModel) -> Side:
+    """The side ``tyre`` describes: 'left' or 'right' from its file's TYRESIDE ('UNKNOWN' or
+    none: 'left'), None for a tyre that is its own mirror image (TYRESIDE 'SYMMETRIC', and the
+    linear and Fiala models, which have no asymmetric terms)."""
+    if getattr(tyre, "kind", kernel.KIND_MF) != kernel.KIND_MF:
+        return None
+    side = getattr(tyre, "tyreside", "UNKNOWN")
+    return None if side == "SYMMETRIC" else "right" if side == "RIGHT" else "left"
+
+
 def flags_for(tyre: TyreModel, *, limits: bool = True, combined: Combined = "file",
               side: Side = None) -> int:
     """Kernel flags of ``tyre``: limit checks, combined-slip method and mirroring.
 
-    ``side`` is the side the tyre is mounted on; it is mirrored when that is not the side the
-    file was measured on (TYRESIDE 'LEFT'/'RIGHT'; 'UNKNOWN' never mirrors).
+    ``side`` is the side the tyre is mounted on (None: as measured). A ``.tir`` file describes
+    the tyre on the side it was measured on (TYRESIDE); on the other side of the vehicle the
+    tyre is its mirror image under y → −y: evaluated at (−α, −γ), Fy, Mx and Mz change sign
+    (:data:`~truckdyn.tyres.mf.MIRROR`), so a symmetric vehicle has no net force at zero
+    slip. 'UNKNOWN' (or no TYRESIDE) is taken as 'LEFT', as Project Chrono's Pac02 and MF
+    tyres do (``Pac02Tire.cpp``: "unknown" → LEFT); 'SYMMETRIC' (a file fitted without the
+    asymmetric terms) is never mirrored. See :data:`measured_side`.
     """
     if combined not in ("file", "pacejka", "ellipse"):
         raise ValueError(f"combined must be 'file', 'pacejka' or 'ellipse', got {combined!r}")
@@ -87,8 +124,8 @@ def flags_for(tyre: TyreModel, *, limits: bool = True, combined: Combined = "fil
     fe = getattr(tyre, "fe_method", False)
     if combined == "ellipse" or (combined == "file" and fe):
         flags |= ELLIPSE
-    measured = getattr(tyre, "tyreside", "UNKNOWN")
-    if side is not None and measured in ("LEFT", "RIGHT") and side.upper() != measured:
+    measured = measured_side(tyre)
+    if side is not None and measured is not None and side != measured:
         flags |= MIRROR
     return flags
 

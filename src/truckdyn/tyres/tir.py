@@ -231,8 +231,10 @@ class MagicFormulaTyre:
 
     ``params`` is the flat coefficient vector the kernels use (index with
     :data:`truckdyn.tyres.params.P`); ``version`` is 52 (MF 5.2 / PAC2002 / MF-Tyre 5.0),
-    61 or 62. ``tyreside`` is the side the file was measured on ('LEFT', 'RIGHT' or
-    'UNKNOWN'); ``fe_method`` is the file's choice of the friction-ellipse combination.
+    61 or 62. ``tyreside`` is the side the file was measured on ('LEFT', 'RIGHT',
+    'UNKNOWN' — taken as 'LEFT' — or 'SYMMETRIC'; see
+    :func:`truckdyn.tyres.model.measured_side`); ``fe_method`` is the file's choice of the
+    friction-ellipse combination.
     """
 
     path: str
@@ -326,7 +328,9 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
     side, where_side = meta("TYRESIDE", str)
     side = (side or "UNKNOWN").upper()
     if side not in ("LEFT", "RIGHT", "UNKNOWN", "SYMMETRIC"):
-        raise TyreFileError(f"{where_side}: expected 'LEFT', 'RIGHT' or 'UNKNOWN', got {side!r}")
+        raise TyreFileError(
+            f"{where_side}: expected 'LEFT', 'RIGHT', 'UNKNOWN' or 'SYMMETRIC', got {side!r}"
+        )
     fe, where_fe = meta("FE_METHOD", str)
     fe = (fe or "NO").upper()
     if fe not in ("YES", "NO"):

@@ -7,7 +7,12 @@ z: 0.452                # loaded radius of the shipped tyre file at 37.1 kN (der
 track: 2.065            # (found, CHK)
 tyres: single
 # The sheet's 385/65 R22.5 (guess, §1.9) is not shipped; the closest shipped truck tyre:
-tyre: {file: 335_65R22_5_G275MSA_95psi.tir}   # (TIR)
+# The file has no rolling resistance (QSY1 = 0: trailer axles would carry no Fx). C_rr 0.0055
+# (found): the EU VECTO declaration's standard trailer tyre (385/65 R22.5, 37.5 kN test load;
+# Regulation (EU) 2017/2400), mid-band of EU tyre-label class C for C3 tyres (5.1-6.0 kg/t,
+# Regulation (EC) 1222/2009 Annex I Part A), the class of most 385/65 R22.5 trailer tyres on
+# the EU EPREL register (Nokian E-Truck Trailer, Dunlop SP282, Fulda Variotonn, Kumho KLT03).
+tyre: {file: 335_65R22_5_G275MSA_95psi.tir, rolling_resistance: 0.0055}   # (TIR; VECT, EUL, EPREL)
 unsprung_mass: 550.0    # per axle (guess, §1.9)
 roll_inertia: 586.3     # 550 kg at half-track 1.0325 m (derived here)
 wheel_spin_inertia: 16.3  # tyre + rim (found, CHK)
