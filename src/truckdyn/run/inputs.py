@@ -1,8 +1,15 @@
 """The vehicle's actuators in the compiled step: steering, drive-line, brakes, aerodynamic drag
 (docs/physics.md, modular vehicle), from the driver's commands (:mod:`truckdyn.driver`).
 
-* Steering: road-wheel angle = steering-wheel angle / steering ratio on every tyre of a steer
-  axle, clipped to ± ``max_angle_deg`` (Ackermann and compliance are not modelled yet).
+* Steering: the steering-wheel angle / steering ratio is the steer axle's reference angle δ
+  (the angle of a wheel midway between the kingpins). Each wheel turns by
+  δ_w = δ + A (δ_A − δ), A the axle's ``ackermann`` (0 parallel steer, 1 full Ackermann, a
+  linear blend between), δ_A the Ackermann angle of that wheel: both steered wheels and the
+  middle of the unit's unsteered axles on one turn centre, cot δ_A = cot δ ∓ e/(2 l) (− for
+  the inner wheel), e the ``kingpin_track`` (default the axle's track), l the wheelbase from
+  the steer axle to the mean station of the unit's unsteered axles; so cot δ_o − cot δ_i = e/l
+  at A = 1. Each wheel is clipped to ± ``max_angle_deg``. Steering compliance is not
+  modelled.
 * Drive-line: the rotating engine (its own body, ``engine_inertia``) turns at ω_e; the map
   gives its torque at ω_e and the throttle (speeds held within the map; below the map's
   lowest speed an idle governor adds ``IDLE_GAIN`` (ω_idle − ω_e)). Through the clutch and
@@ -57,8 +64,10 @@ BRAKE_DAMPING = 2.0e3
 class InputArrays(NamedTuple):
     """Actuator tables, flat (nt tyres, nd driven wheels, nk braked axles)."""
 
-    steer_gain: np.ndarray  # float64[nt], road-wheel per steering-wheel angle
+    steer_gain: np.ndarray  # float64[nt], reference road-wheel per steering-wheel angle
     steer_max: np.ndarray  # float64[nt], rad
+    steer_ackermann: np.ndarray  # float64[nt], A (0 parallel .. 1 Ackermann)
+    steer_cot: np.ndarray  # float64[nt], ∓e/(2 l): cot δ_A − cot δ (− left, + right wheel)
     drive_iv: np.ndarray  # int64[nd], velocity index of each driven wheel's spin
     drive_iq: np.ndarray  # int64[nd], its coordinate index
     crank: np.ndarray  # int64[2], coordinate and velocity index of the engine's rotation
@@ -181,6 +190,16 @@ def _driveline(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np.n
         fext[a, 5] -= share * ez
 
 
+@njit(cache=True, inline="always")
+def wheel_angle(ia: InputArrays, t: int, swa: float) -> float:
+    """Steer angle [rad] of tyre ``t`` at steering-wheel angle ``swa`` [rad] (module doc)."""
+    a = swa * ia.steer_gain[t]
+    if ia.steer_ackermann[t] > 0.0:  # cot δ_A = cot δ + c, continuous past 90°
+        full = math.atan2(math.sin(a), math.cos(a) + ia.steer_cot[t] * math.sin(a))
+        a += ia.steer_ackermann[t] * (full - a)
+    return min(max(a, -ia.steer_max[t]), ia.steer_max[t])
+
+
 @njit(cache=True)
 def apply_inputs(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np.ndarray,
                  state: np.ndarray, dt: float, steer: np.ndarray, tau: np.ndarray,
@@ -191,8 +210,7 @@ def apply_inputs(ia: InputArrays, d: Data, q: np.ndarray, v: np.ndarray, cmd: np
     tau[:] = 0.0
     fext[:, :] = 0.0
     for t in range(steer.shape[0]):
-        a = cmd[SWA] * ia.steer_gain[t]
-        steer[t] = min(max(a, -ia.steer_max[t]), ia.steer_max[t])
+        steer[t] = wheel_angle(ia, t, cmd[SWA])
     nd = ia.drive_iv.shape[0]
     if nd > 0:
         _driveline(ia, d, q, v, cmd, state, dt, tau, fext)

@@ -17,7 +17,8 @@ Channels (SI, body axes of the part they belong to unless said; see README for t
 1 g upwards at rest); ``UNIT.cabin.front_centre.{ax,ay,az}``, ``UNIT.cabin.{roll_rate,
 pitch_rate,yaw_rate}``; ``UNIT.AXLE.{left,right}.{fx,fy,fz}`` (tyre forces, ISO-W, summed
 over twins), ``UNIT.AXLE.{left,right}.suspension`` (spring compression), ``UNIT.AXLE.ltr``;
-``UNIT.cabin.CORNER.suspension``; ``UNIT.articulation`` (yaw about the coupling);
+``UNIT.cabin.CORNER.suspension``; ``UNIT.articulation`` (yaw about the coupling,
+ψ_UNIT − ψ_towing: negative in a steady left turn);
 ``driver.{steering_wheel_angle,throttle,brake,gear,clutch}``; ``UNIT.engine.{speed,torque}``,
 ``UNIT.gearbox.gear``; ``UNIT.frame.{twist,front_roll,rear_roll,deflection}`` (beam
 chassis: twist front − rear end, the roll of each end, the largest vertical deflection).
@@ -104,18 +105,34 @@ def prepare(vehicle: str | Path | Combination, chassis: str | None = None) -> Ve
     return build_vehicle(c)
 
 
+def wheelbase(unit, steer_axle) -> float:
+    """m, from ``steer_axle`` to the mean station of ``unit``'s unsteered axles (its
+    Ackermann wheelbase: a tandem's centre); a unit steered on every axle has none."""
+    fixed = [a.x for a in unit.axles if a.steering is None]
+    if not fixed:
+        raise SpecError(f"{unit.name}: every axle is steered; Ackermann steering needs an "
+                        "unsteered axle for its wheelbase")
+    return abs(sum(fixed) / len(fixed) - steer_axle.x)
+
+
 def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
     """The actuator tables of a vehicle (see :mod:`.inputs`) and the pedal history length."""
     m = vm.model
     units = {u.name: u for u in vm.combination.units}
-    gain, limit = np.zeros(len(vm.tyre_names)), np.zeros(len(vm.tyre_names))
+    nt = len(vm.tyre_names)
+    gain, limit, ackermann, cot = np.zeros(nt), np.zeros(nt), np.zeros(nt), np.zeros(nt)
     brake_axle, brake_iv, brake_iq, brake_gain, lag = [], [], [], [], []
     for a in vm.axles:
         spec = next(x for x in units[a.unit].axles if x.name == a.axle)
         if spec.steering is not None:
+            st = spec.steering
+            kingpins = spec.track if st.kingpin_track is None else st.kingpin_track
+            half = 0.5 * kingpins / wheelbase(units[a.unit], spec) if st.ackermann else 0.0
             for t in a.left + a.right:
-                gain[t] = 1.0 / spec.steering.ratio
-                limit[t] = math.radians(spec.steering.max_angle_deg)
+                gain[t] = 1.0 / st.ratio
+                limit[t] = math.radians(st.max_angle_deg)
+                ackermann[t] = st.ackermann
+                cot[t] = -half if t in a.left else half
         if spec.brake is not None:
             for side in ("left", "right"):
                 brake_axle.append(len(lag))
@@ -160,7 +177,8 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
         return np.array(x, dtype=np.int64).reshape(-1)
 
     ia = InputArrays(
-        steer_gain=gain, steer_max=limit, drive_iv=ints(drive_iv), drive_iq=ints(drive_iq),
+        steer_gain=gain, steer_max=limit, steer_ackermann=ackermann, steer_cot=cot,
+        drive_iv=ints(drive_iv), drive_iq=ints(drive_iq),
         crank=ints(crank), drive_axle=ints(drive_axle),
         engine=ints(engine), map_speed=speed, map_throttle=throttle,
         map_torque=np.ascontiguousarray(torque), ratios=ratios, drive=drive,
