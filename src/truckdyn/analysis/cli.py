@@ -12,7 +12,7 @@ import typer
 
 from truckdyn.analysis.filters import DEFAULT_CUTOFF_HZ
 from truckdyn.io.files import write_json
-from truckdyn.io.result import Result, ResultError
+from truckdyn.io.result import Result, ResultError, channel_meaning
 
 
 def _fail(message: str) -> None:
@@ -44,7 +44,8 @@ def _window(text: str | None) -> tuple[float, float] | None:
 def channels(
     file: Annotated[Path, typer.Argument(help="results file (Parquet) written by truckdyn")],
 ) -> None:
-    """List a results file's channels with their units, and how the run ended."""
+    """List a results file's channels with their units (and the sign convention of those
+    whose sign the name does not say), and how the run ended."""
     try:
         r = Result.read_parquet(file)
     except ResultError as err:
@@ -56,7 +57,9 @@ def channels(
     width = max([len("time"), *(len(n) for n in r.channels)])
     typer.echo(f"{'time':<{width}}  s")
     for name in r.channels:
-        typer.echo(f"{name:<{width}}  {r.unit(name)}")
+        meaning = channel_meaning(name)
+        typer.echo(f"{name:<{width}}  {r.unit(name):<7}{'  ' + meaning if meaning else ''}"
+                   .rstrip())
 
 
 def compare(

@@ -29,6 +29,7 @@ import json
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass, field
+from fnmatch import fnmatch
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -73,6 +74,27 @@ def check_channel_name(name: object) -> str:
     else:
         why = f"segment {bad[0]!r} is not a lowercase letter followed by [a-z0-9_]"
     raise ResultError(f"bad channel name {name!r}: {why}")
+
+
+CHANNEL_MEANINGS: tuple[tuple[str, str], ...] = (
+    ("*.articulation", "yaw of this (towed) unit minus the towing unit's, ψ_towed − ψ_towing: "
+                       "negative in a steady left turn"),
+    ("*.ltr", "load transfer ratio (Fz_right − Fz_left) / (Fz_right + Fz_left): positive in a "
+              "left turn"),
+    ("*.left.fx", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
+    ("*.right.fx", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
+    ("*.left.fy", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
+    ("*.right.fy", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
+    ("*.suspension", "spring compression from the static design position, positive in bump"),
+    ("*.chassis.cg.roll", "ZYX roll angle, positive right side down (ISO 8855)"),
+    ("driver.steering_wheel_angle", "positive turns left"),
+)
+"""(glob pattern, meaning) of the channels whose sign is not plain from the name (first match)."""
+
+
+def channel_meaning(name: str) -> str | None:
+    """The sign convention of channel ``name`` from :data:`CHANNEL_MEANINGS`, if it has one."""
+    return next((text for pattern, text in CHANNEL_MEANINGS if fnmatch(name, pattern)), None)
 
 
 def close_matches(name: str, names: Iterable[str], n: int = 5) -> list[str]:

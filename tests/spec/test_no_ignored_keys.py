@@ -1,0 +1,193 @@
+"""No key is accepted and then ignored: every key of the shipped vehicle files (and the
+optional keys they leave out, given a value) changes the built model when its value
+changes — the multibody arrays, the force elements, the beam tables, the static loads or
+the actuator tables a run uses — unless it is metadata on the allow-list below.
+
+Each field of each spec class is changed once, at its first occurrence in the shipped files
+(a module included many times is one set of fields), so the walk stays fast: the model is
+built, not run. Options of a chassis kind (``lumped``, ``beam``) are compared with the unit
+switched to that kind. Covered: the vehicle schema (``truckdyn.spec.vehicle``). Not yet:
+manoeuvre, road, driver, chassis case and field-test files.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+from pydantic import BaseModel
+
+from truckdyn.assemble import build_vehicle
+from truckdyn.run.simulation import input_arrays
+from truckdyn.spec.vehicle import (
+    Combination,
+    load_vehicle,
+    shipped_tyres,
+    shipped_vehicle,
+    with_chassis,
+)
+
+VEHICLES = ("tractor_semitrailer_4x2", "tractor_semitrailer_6x4", "b_double",
+            "truck_full_trailer", "flatbed")
+
+METADATA = {
+    # names and free text: they label results and messages, the physics never reads them
+    ("Combination", "name"), ("Combination", "description"), ("Unit", "description"),
+    # file format version: checked on load (only 1 exists)
+    ("Combination", "schema_version"),
+}
+STRUCTURAL = {
+    # names that other keys refer to (couplings name units, groups name axles): renaming one
+    # alone makes the file invalid, not ignored
+    ("Unit", "name"), ("Axle", "name"), ("AxleGroup", "name"), ("AxleGroup", "axles"),
+    ("MassItem", "name"), ("_Coupling", "towing"), ("_Coupling", "towed"),
+    # ``kind`` selects the model class (changing it needs the other class's keys)
+    ("*", "kind"),
+}
+OPTIONAL_VALUES = {
+    # a value for optional keys the shipped files leave out (None there)
+    ("Steering", "kingpin_track"): 1.80,
+    ("TyreRef", "rolling_resistance"): 0.006,
+    ("FifthWheel", "pitch_limit_deg"): 12.0,
+    ("Drawbar", "roll_stiffness"): 1.0e6,
+}
+
+
+def _arrays(obj: Any, prefix: str = "") -> dict[str, np.ndarray]:
+    """Every array and number reachable in ``obj`` (named tuples, dataclasses, dicts)."""
+    out: dict[str, np.ndarray] = {}
+    if isinstance(obj, np.ndarray):
+        out[prefix] = obj
+    elif isinstance(obj, (int, float, np.number)):
+        out[prefix] = np.asarray(obj)
+    elif isinstance(obj, tuple) and hasattr(obj, "_fields"):
+        for name in obj._fields:
+            out |= _arrays(getattr(obj, name), f"{prefix}.{name}")
+    elif isinstance(obj, (list, tuple)):
+        for i, x in enumerate(obj):
+            out |= _arrays(x, f"{prefix}[{i}]")
+    elif isinstance(obj, dict):
+        for k, x in obj.items():
+            out |= _arrays(x, f"{prefix}[{k}]")
+    elif hasattr(obj, "__dataclass_fields__"):
+        for name in obj.__dataclass_fields__:
+            out |= _arrays(getattr(obj, name), f"{prefix}.{name}")
+    return out
+
+
+def _fingerprint(c: Combination) -> dict[str, np.ndarray]:
+    vm = build_vehicle(c)
+    ia, _ = input_arrays(vm, 4e-3)
+    return (_arrays(vm.model.arrays, "model") | _arrays(vm.elements, "elements")
+            | _arrays(vm.beams, "beams") | _arrays(vm.static_loads, "loads")
+            | _arrays(ia, "inputs") | _arrays(vm.tyre_models, "tyres"))
+
+
+def _same(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> bool:
+    return a.keys() == b.keys() and all(
+        a[k].shape == b[k].shape and np.array_equal(a[k], b[k]) for k in a)
+
+
+def _changed(value: Any, owner: str, key: str) -> Any:
+    """A different valid value for a leaf, or None when there is no simple one."""
+    if value is None:
+        return OPTIONAL_VALUES.get((owner, key))
+    if isinstance(value, bool):
+        return not value
+    if isinstance(value, int) and not isinstance(value, bool):
+        return value + 1
+    if isinstance(value, float):
+        return value * 0.9 if value else 0.1
+    if isinstance(value, list) and value and all(isinstance(x, float) for x in value):
+        return [x * 0.9 if x else 0.1 for x in value]  # a vector: every entry
+    if isinstance(value, list) and value and all(isinstance(r, list) for r in value):
+        return [[r[0], *(x * 0.9 for x in r[1:])] for r in value]  # a table: its values
+    return None
+
+
+def _owner(model: BaseModel, key: str) -> str:
+    """The class that declares field ``key`` of ``model`` (a base class for shared keys)."""
+    return next(k.__name__ for k in reversed(type(model).__mro__)
+                if key in getattr(k, "__annotations__", {}))
+
+
+def _leaves(model: BaseModel, path: tuple = ()):
+    """(path, owner class, key, value) of every field below ``model``."""
+    for key in type(model).model_fields:
+        value = getattr(model, key)
+        owner = _owner(model, key)
+        if isinstance(value, BaseModel):
+            yield from _leaves(value, (*path, key))
+        elif isinstance(value, list) and value and isinstance(value[0], BaseModel):
+            for i, item in enumerate(value):
+                yield from _leaves(item, (*path, key, i))
+        else:
+            yield (*path, key), model, owner, key, value
+
+
+def _replace(model: BaseModel, path: tuple, value: Any) -> BaseModel:
+    head, rest = path[0], path[1:]
+    if isinstance(model, list):
+        items = list(model)
+        items[head] = _replace(items[head], rest, value) if rest else value
+        return items
+    current = getattr(model, head)
+    return model.model_copy(update={head: _replace(current, rest, value) if rest else value})
+
+
+def _skipped(owner: str, key: str) -> bool:
+    return (owner, key) in METADATA | STRUCTURAL or ("*", key) in STRUCTURAL
+
+
+def _cases():
+    seen, out = set(), []
+    for name in VEHICLES:
+        c = load_vehicle(shipped_vehicle(name))
+        for path, _model, owner, key, _value in _leaves(c):
+            if (owner, key) in seen or _skipped(owner, key):
+                continue
+            seen.add((owner, key))
+            out.append((name, path, owner, key))
+    return out
+
+
+CASES = _cases()
+
+
+@pytest.fixture(scope="module")
+def bases():
+    return {}
+
+
+def _kind_switch(c: Combination, path: tuple) -> Combination:
+    """A unit's ``chassis.lumped`` / ``chassis.beam`` options are read with that kind."""
+    if len(path) > 3 and path[0] == "units" and path[2] == "chassis" and path[3] in (
+            "lumped", "beam"):
+        return with_chassis(c, {c.units[path[1]].name: path[3]})
+    return c
+
+
+@pytest.mark.parametrize(("vehicle", "path", "owner", "key"), CASES,
+                         ids=[f"{v}:{'.'.join(map(str, p))}" for v, p, _, _ in CASES])
+def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
+    c = load_vehicle(shipped_vehicle(vehicle))
+    model = c
+    for part in path[:-1]:
+        model = model[part] if isinstance(model, list) else getattr(model, part)
+    value = _changed(getattr(model, key), owner, key)
+    if owner == "TyreRef" and key == "file":
+        other = next(p for p in sorted(shipped_tyres().glob("*.tir"))
+                     if p.name != model.file)
+        ref = model.model_copy(update={"file": other.name})
+        ref._path = other
+        mutated = _replace(c, path[:-1], ref)
+    elif value is None:
+        pytest.skip(f"no simple change for {owner}.{key} = {getattr(model, key)!r}")
+    else:
+        mutated = _replace(c, path, value)
+    base_key = (vehicle, path[:4] if _kind_switch(c, path) is not c else ())
+    if base_key not in bases:
+        bases[base_key] = _fingerprint(_kind_switch(c, path))
+    assert not _same(bases[base_key], _fingerprint(_kind_switch(mutated, path))), (
+        f"{vehicle}: {'.'.join(map(str, path))} changed and nothing in the built model did")
