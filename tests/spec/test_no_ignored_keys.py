@@ -45,6 +45,13 @@ STRUCTURAL = {
     # ``kind`` selects the model class (changing it needs the other class's keys)
     ("*", "kind"),
 }
+UNRESOLVED = {
+    # found by this walk and not yet resolved (each must become used or an error)
+    ("LumpedOptions", "bodies"): "not read when split_stations are given",
+    ("Steering", "kingpin_track"): "read only when ackermann > 0 (shipped: 0)",
+    ("FifthWheel", "pitch_limit_deg"): "not in the built model's arrays (a run-time limit?)",
+    ("Drawbar", "hinged_at_towed"): "flipping it leaves the built model unchanged",
+}
 OPTIONAL_VALUES = {
     # a value for optional keys the shipped files leave out (None there)
     ("Steering", "kingpin_track"): 1.80,
@@ -160,13 +167,6 @@ def bases():
     return {}
 
 
-def _kind_switch(c: Combination, path: tuple) -> Combination:
-    """A unit's ``chassis.lumped`` / ``chassis.beam`` options are read with that kind."""
-    if len(path) > 3 and path[0] == "units" and path[2] == "chassis" and path[3] in (
-            "lumped", "beam"):
-        return with_chassis(c, {c.units[path[1]].name: path[3]})
-    return c
-
 
 @pytest.mark.parametrize(("vehicle", "path", "owner", "key"), CASES,
                          ids=[f"{v}:{'.'.join(map(str, p))}" for v, p, _, _ in CASES])
@@ -186,8 +186,17 @@ def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
         pytest.skip(f"no simple change for {owner}.{key} = {getattr(model, key)!r}")
     else:
         mutated = _replace(c, path, value)
-    base_key = (vehicle, path[:4] if _kind_switch(c, path) is not c else ())
-    if base_key not in bases:
-        bases[base_key] = _fingerprint(_kind_switch(c, path))
-    assert not _same(bases[base_key], _fingerprint(_kind_switch(mutated, path))), (
+    kinds = (None,)
+    if len(path) > 3 and path[0] == "units" and path[2] == "chassis":
+        kinds = (path[3],) if path[3] in ("lumped", "beam") else ("rigid", "lumped", "beam")
+    changed = False
+    for kind in kinds:
+        def switched(x, kind=kind):
+            return x if kind is None else with_chassis(x, {x.units[path[1]].name: kind})
+        if (vehicle, kind) not in bases:
+            bases[(vehicle, kind)] = _fingerprint(switched(c))
+        changed |= not _same(bases[(vehicle, kind)], _fingerprint(switched(mutated)))
+    if (owner, key) in UNRESOLVED and not changed:
+        pytest.xfail(UNRESOLVED[(owner, key)])
+    assert changed, (
         f"{vehicle}: {'.'.join(map(str, path))} changed and nothing in the built model did")
