@@ -18,10 +18,10 @@ import json
 import numpy as np
 
 from truckdyn.analysis.metrics import swept_path_width
-from truckdyn.run import prepare, simulate
 from truckdyn.analysis.pbs import _wheel_paths
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
+from truckdyn.run import prepare, simulate
 
 V80 = 80 / 3.6
 

@@ -9,11 +9,11 @@ import math
 import numpy as np
 import pytest
 
+from truckdyn.describe.manoeuvre import Manoeuvre
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.run import prepare, simulate
 from truckdyn.run.inputs import wheel_angle
 from truckdyn.run.simulation import input_arrays
-from truckdyn.spec.manoeuvre import Manoeuvre
-from truckdyn.spec.vehicle import load_vehicle, shipped_vehicle
 
 
 def _with_ackermann(value: float, kingpin_track: float | None = None):

@@ -9,9 +9,9 @@ C_rr, the tyre file has none) at constant speed."""
 import numpy as np
 import pytest
 
-from truckdyn.run import prepare, simulate
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
+from truckdyn.run import prepare, simulate
 from truckdyn.tyres import load_tyre, radii
 from truckdyn.tyres.params import P
 

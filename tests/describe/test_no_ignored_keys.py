@@ -6,7 +6,7 @@ the actuator tables a run uses — unless it is metadata on the allow-list below
 Each field of each spec class is changed once, at its first occurrence in the shipped files
 (a module included many times is one set of fields), so the walk stays fast: the model is
 built, not run. Options of a chassis kind (``lumped``, ``beam``) are compared with the unit
-switched to that kind. Covered: the vehicle schema (``truckdyn.spec.vehicle``). Not yet:
+switched to that kind. Covered: the vehicle schema (``truckdyn.describe.vehicle``). Not yet:
 manoeuvre, road, driver, chassis case and field-test files.
 """
 
@@ -19,14 +19,14 @@ import pytest
 from pydantic import BaseModel
 
 from truckdyn.assemble import build_vehicle
-from truckdyn.run.simulation import input_arrays
-from truckdyn.spec.vehicle import (
+from truckdyn.describe.vehicle import (
     Combination,
     load_vehicle,
     shipped_tyres,
     shipped_vehicle,
     with_chassis,
 )
+from truckdyn.run.simulation import input_arrays
 
 VEHICLES = ("tractor_semitrailer_4x2", "tractor_semitrailer_6x4", "b_double",
             "truck_full_trailer", "flatbed")
