@@ -42,6 +42,9 @@ STRUCTURAL = {
     # alone makes the file invalid, not ignored
     ("Unit", "name"), ("Axle", "name"), ("AxleGroup", "name"), ("AxleGroup", "axles"),
     ("MassItem", "name"), ("_Coupling", "towing"), ("_Coupling", "towed"),
+    # a drawbar hinged at the towed unit or not: the other choice makes the full trailer's
+    # static loads indeterminate (an error on load), so it cannot be flipped alone
+    ("Drawbar", "hinged_at_towed"),
     # ``kind`` selects the model class (changing it needs the other class's keys)
     ("*", "kind"),
 }
@@ -50,7 +53,6 @@ UNRESOLVED = {
     ("LumpedOptions", "bodies"): "not read when split_stations are given",
     ("Steering", "kingpin_track"): "read only when ackermann > 0 (shipped: 0)",
     ("FifthWheel", "pitch_limit_deg"): "not in the built model's arrays (a run-time limit?)",
-    ("Drawbar", "hinged_at_towed"): "flipping it leaves the built model unchanged",
 }
 OPTIONAL_VALUES = {
     # a value for optional keys the shipped files leave out (None there)

@@ -49,7 +49,7 @@ from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
 from truckdyn.steady.model import steady_state as steady_turn
-from truckdyn.tyres import load_tyre, radii, steady_state
+from truckdyn.tyres import load_tyre, radii, steady_state, with_rolling_resistance
 
 G = 9.81
 H = 1e-3  # rad, m/s², the central differences' step
@@ -81,6 +81,14 @@ def turns(vm):
     return out
 
 
+def _tyre(ref):
+    """The tyre of a vehicle file's ``tyre:``, with its rolling-resistance override."""
+    tyre = load_tyre(ref.path)
+    if ref.rolling_resistance is not None:
+        tyre = with_rolling_resistance(tyre, ref.rolling_resistance)
+    return tyre
+
+
 def _kappa(tyre, fz, side, fx):
     """The longitudinal slip where the tyre's Fx (at α = 0) is ``fx``."""
     ks = np.linspace(-0.01, 0.01, 4001)
@@ -108,7 +116,7 @@ class SingleTrack:
                                                    strict=True)):
             assert at.axle == spec.name
             self.axles.append(dict(
-                unit=unit, name=f"{at.unit}.{at.axle}", tyre=load_tyre(spec.tyre.path),
+                unit=unit, name=f"{at.unit}.{at.axle}", tyre=_tyre(spec.tyre),
                 n=len(at.left), fz=float(fz[at.left[0]]), track=spec.track,
                 s=spec.x - (x0 if unit == 0 else fw.x_towed),
                 steered=spec.steering is not None, driven=spec.kind == "drive",
