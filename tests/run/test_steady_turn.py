@@ -13,9 +13,8 @@ v(β − s_k ρ + Γ − dρ) on the trailer (s from the front axle, d from the 
 forces Fy = C α, C the sum of its tyres' cornering stiffnesses from the shipped .tir files
 (``truckdyn.tyres.steady_state``, central difference at α = 0) at the static loads of
 ``vm.equilibrium()``; masses and CG stations from the same static loads. Left and right
-runs are halved to remove the tyres' ply-steer and conicity (the trailer's tyre file does
-not mirror them: the trailer runs crabbed by ~3.8 mrad and its articulation offset is
-larger than the signal here).
+runs are halved to remove what is left of the tyres' ply-steer and conicity (mirrored
+left to right, they cancel at zero load transfer only).
 
 First-order effects the bare formula leaves out, their share of δ / Γ at this operating
 point (20 m/s, R ≈ 2500 m, 0.016 g), and so included as linear terms:
@@ -50,7 +49,7 @@ from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
 from truckdyn.steady.model import steady_state as steady_turn
-from truckdyn.tyres import load_tyre, radii, steady_state
+from truckdyn.tyres import load_tyre, radii, steady_state, with_rolling_resistance
 
 G = 9.81
 H = 1e-3  # rad, m/s², the central differences' step
@@ -82,6 +81,14 @@ def turns(vm):
     return out
 
 
+def _tyre(ref):
+    """The tyre of a vehicle file's ``tyre:``, with its rolling-resistance override."""
+    tyre = load_tyre(ref.path)
+    if ref.rolling_resistance is not None:
+        tyre = with_rolling_resistance(tyre, ref.rolling_resistance)
+    return tyre
+
+
 def _kappa(tyre, fz, side, fx):
     """The longitudinal slip where the tyre's Fx (at α = 0) is ``fx``."""
     ks = np.linspace(-0.01, 0.01, 4001)
@@ -109,7 +116,7 @@ class SingleTrack:
                                                    strict=True)):
             assert at.axle == spec.name
             self.axles.append(dict(
-                unit=unit, name=f"{at.unit}.{at.axle}", tyre=load_tyre(spec.tyre.path),
+                unit=unit, name=f"{at.unit}.{at.axle}", tyre=_tyre(spec.tyre),
                 n=len(at.left), fz=float(fz[at.left[0]]), track=spec.track,
                 s=spec.x - (x0 if unit == 0 else fw.x_towed),
                 steered=spec.steering is not None, driven=spec.kind == "drive",
