@@ -65,7 +65,7 @@ def with_rolling_resistance(tyre: MagicFormulaTyre, c_rr: float) -> MagicFormula
     ÷ 1000): My = −C_rr·r_l·Fz, r_l the loaded radius at FNOMIN, so a free-rolling tyre (its
     spin balanced, Fx·r_l = My) carries Fx = −C_rr·Fz (to within r_l(Fz)/r_l(FNOMIN)).
 
-    In MF terms (TYRES.md §3.4, both families: My = −R0·Fz·LMY·QSY1 once QSY2–6 = 0,
+    In MF terms (docs/tyres.md, both families: My = −R0·Fz·LMY·QSY1 once QSY2–6 = 0,
     QSY7 = 1, QSY8 = 0): QSY1 = C_rr·r_l/R0 with LMY = 1; no speed, Fx, camber or pressure
     terms.
     """
