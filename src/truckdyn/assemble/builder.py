@@ -129,7 +129,7 @@ class VehicleBuilder:
         ))  # fmt: skip
 
     def add_lash(self, joint: str, stiffness: float, damping: float, lash: float) -> None:
-        """A lash spring on the 1-DOF joint ``joint`` (see :mod:`.elements`)."""
+        """A lash spring on the first coordinate of ``joint`` (see :mod:`.elements`)."""
         self.lash.append((joint, float(stiffness), float(damping), float(lash)))
 
     def add_tyre(self, name: str, wheel: str, axle: str, centre: np.ndarray, model,

@@ -3,7 +3,11 @@
 * ``fifth_wheel``: the plate pitches and the kingpin yaws (a pitch + yaw joint at the
   kingpin on the towing chassis, carrying the plate), and the trailer rolls on the plate
   through the lash and the roll stiffness (a roll joint with a lash spring). The plate's
-  mass (:data:`PLATE_MASS`) is counted in the towing unit's file and moved to its own body.
+  pitch stops at ±``pitch_limit_deg`` (a lash spring on the pitch, as stiff as the roll:
+  guess); without stops a plate articulated by ψ lets the trailer roll on the tractor by
+  θ sin ψ through its pitch θ, unbounded (the 4x2's plate pitched 35° in the ISO 3888-2
+  rollover, 21° articulated). The plate's mass (:data:`PLATE_MASS`) is counted in the
+  towing unit's file and moved to its own body.
 * ``turntable``: free in yaw only (a revolute joint about z).
 * ``drawbar``: free in pitch and yaw at the eye (pitch + yaw joint on the towing unit, on a
   light eye body), roll free or through ``roll_stiffness``; ``hinged_at_towed``: the bar is
@@ -66,6 +70,8 @@ def add_towed(vb: VehicleBuilder, cp: Coupling, towing: ChassisBodies, unit: Uni
         plate = f"{unit.name}.kingpin"
         vb.add_body(plate, parent, "pitch_yaw", at, mass=PLATE_MASS, cg=at,
                     inertia=_box(PLATE_MASS, 1.2, 1.2, 0.2), unit=towing.unit)
+        if cp.pitch_limit_deg is not None:  # the pitch, the joint's first coordinate
+            vb.add_lash(plate, cp.roll_stiffness, 0.0, math.radians(cp.pitch_limit_deg))
         joint = f"{unit.name}.fifth_wheel_roll"
         body = add_chassis(vb, unit, plate, "revolute", at, removed, axis=roll,
                            joint_name=joint)

@@ -17,7 +17,7 @@
   returns to the design height with the time constant τ, while the roll in a steady turn
   (left against right) is left alone; integrated by the run loop (:func:`levelling_step`).
 * **Lash spring**: a joint coordinate φ held by k (|φ| − lash) beyond a dead band ± lash and a
-  damper c φ̇ (the fifth wheel's roll).
+  damper c φ̇ (the fifth wheel's roll, its plate's pitch stops).
 * **Tyre**: a wheel body's tyre meets the road under its centre (:func:`truckdyn.road.road_point`:
   height, slopes, friction scale μ): contact frame ISO-W (x along the wheel heading in the
   road plane, z the road normal), deflection ρ = R_Ω − h / cos γ (h the centre's height
