@@ -123,5 +123,7 @@ def test_shipped_flatbed_is_plausible():
     assert 0.15 * weight < fz[0] < 0.4 * weight  # kingpin
     assert sum(fy.fy for fy in d.support_reactions) == pytest.approx(
         2 * 19620.0 + 305.0 * 13.6 * 1.962, rel=1e-12)
-    assert 0.0 < max(abs(d.twist)) < math.radians(5.0)
+    # the payload calibrated to an SRT of 0.31 g: at 0.2 g the whole-vehicle steady model
+    # (truckdyn steady flatbed --ay 0.2) rolls the trailer 4.2° at the front, 9.7° at the rear
+    assert 0.0 < max(abs(d.twist)) < math.radians(9.7)
     assert d.iterations["roll_feedback"] > 1

@@ -18,12 +18,13 @@ import math
 import numpy as np
 import pytest
 
+from truckdyn.assemble.statics import lumped_joint_stiffness
+from truckdyn.constants import G
+from truckdyn.describe.manoeuvre import Manoeuvre, find_manoeuvre, load_manoeuvre
+from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.multibody import forward_kinematics
 from truckdyn.run import loop, prepare
 from truckdyn.run.simulation import start_run
-from truckdyn.spec.manoeuvre import Manoeuvre, find_manoeuvre, load_manoeuvre
-from truckdyn.spec.statics import G, lumped_joint_stiffness
-from truckdyn.spec.vehicle import shipped_vehicle
 
 TIPPED = math.radians(30.0)
 CHUNK = 5  # steps between checks (20 ms)

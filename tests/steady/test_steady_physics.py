@@ -109,7 +109,9 @@ def test_a_very_stiff_beam_is_the_rigid_chassis():
     units = [c.units[0], trailer.model_copy(update={"chassis": stiff})]
     beam = c.model_copy(update={"units": units})
     rigid = with_chassis(beam, {"trailer": "rigid"})
-    rb, rr = steady_state(beam, 0.3 * G), steady_state(rigid, 0.3 * G)
+    # at 0.18 g, 58 % of the flatbed's SRT of 0.31 g (near lift-off the inner wheels' small
+    # loads would compare the two models' lift-off points instead)
+    rb, rr = steady_state(beam, 0.18 * G), steady_state(rigid, 0.18 * G)
     # 1 %: the beam's roll feedback acts about the roll axis through the roll centres and
     # the kingpin, the rigid body's about the neutral axis with the loads its roll centres
     # carry at their heights (roll and axle loads 0.7 % apart on the flatbed)

@@ -17,8 +17,10 @@
 #   spread evenly over 13.6 m (a simplification: landing legs and gear are lumped in).
 # - neutral axis 1.05 m above ground: deck at 1.30 m (LHV) less half the 0.50 m beam depth.
 # - payloads: two 10 t blocks (guess: 2 x 10 t keeps the tridem at 18.6 t and the kingpin at
-#   5.6 t, within 24 t and 12 t), centred 1 m and 11 m from the rear end (docs/physics.md, steady-state turning) ->
-#   stations 12.6 and 2.6 m; 1.0 m tall on the deck -> centre 1.80 m above ground.
+#   5.6 t, within 24 t and 12 t), centred 1 m and 11 m from the rear end (docs/physics.md,
+#   steady-state turning) ->
+#   stations 12.6 and 2.6 m; CG height calibrated to the study's SRT of 0.31 g, as in
+#   data/vehicles/parts/semitrailer_flatbed.yaml (scripts/calibrate_flatbed.py writes both).
 #   In a 0.2 g left turn each carries its weight and an inertia load of -0.2 m g along y.
 # - kingpin support: vertical and lateral rigid (the tractor is not part of this case); roll
 #   3.55 MN m/rad, the fifth wheel's roll stiffness (found: GOPS; its lash is left out).
@@ -41,8 +43,8 @@ chassis:
 gravity: 9.81
 lateral_acceleration: 1.962
 loads:
-  - {kind: point, x: 2.6, fz: -98100.0, fy: -19620.0, z: 1.80}
-  - {kind: point, x: 12.6, fz: -98100.0, fy: -19620.0, z: 1.80}
+  - {kind: point, x: 2.6, fz: -98100.0, fy: -19620.0, z: 2.438}
+  - {kind: point, x: 12.6, fz: -98100.0, fy: -19620.0, z: 2.438}
 supports:
   - {x: 1.60, kz: rigid, ky: rigid, k_roll: 3.55e6}
   - {x: 7.92, kz: 5.73e5, ky: rigid, k_roll: 9.0e5}

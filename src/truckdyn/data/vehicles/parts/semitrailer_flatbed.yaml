@@ -6,7 +6,7 @@
 # three trailer axles of 550 kg (guess, §1.9).
 schema_version: 1
 kind: semitrailer
-description: 13.6 m flatbed, beam chassis, tridem, two 10 t blocks 1 m and 11 m from the rear
+description: 13.6 m flatbed, beam chassis, tridem, two tall 10 t blocks 1 m and 11 m from the rear
 chassis:
   kind: beam
   length: 13.6
@@ -18,10 +18,15 @@ chassis:
   lumped: {split_stations: [4.143, 6.687]}   # as the curtain-sider (guess, §1.10)
   beam: {segments: 136}
 payload:
-  # two 10 t blocks, 1.0 m tall on the 1.30 m deck, centres 1 m and 11 m from the rear end
-  # (guess, as the case file; docs/physics.md, steady-state turning); footprint 1.0 x 2.4 m (guess, not in the sheet)
-  - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
-  - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 1.80], box: [1.0, 2.4, 1.0]}
+  # two 10 t blocks standing on the 1.30 m deck, centres 1 m and 11 m from the rear end
+  # (stations: the study of docs/physics.md, steady-state turning; masses guess, as the
+  # case file; the study's deflection under the load, < 70 mm, bounds them); footprint 1.0 x 2.4 m (guess, not in the sheet);
+  # CG height and block height calibrated to the study's SRT (below)
+  # calibrated: CG height 2.438 m (blocks 2.275 m tall on the deck) gives the study's SRT
+  #  0.31 g (steady model: 0.3100 g); static deflection 8.3 mm < 70 mm
+  #  (scripts/calibrate_flatbed.py)
+  - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 2.438], box: [1.0, 2.4, 2.275]}
+  - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 2.438], box: [1.0, 2.4, 2.275]}
 axles:
   - {name: axle1, x: 7.92, include: ../modules/trailer_axle.yaml}
   - {name: axle2, x: 9.23, include: ../modules/trailer_axle.yaml}
