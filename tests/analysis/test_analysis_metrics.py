@@ -94,7 +94,7 @@ def test_hsto_is_the_overshoot_beyond_the_final_offset():
     t = np.arange(0.0, 8.0, 0.005)
     y_steer = lane_change_path(t)
     final = 0.15 * G / (2 * np.pi * 0.4**2)
-    assert y_steer[-1] == pytest.approx(final) and final == pytest.approx(1.4632, abs=1e-4)
+    assert y_steer[-1] == pytest.approx(final) and final == pytest.approx(1.4637, abs=1e-4)
     bump = np.where((t > 3.0) & (t < 5.0), 0.37 * np.sin(np.pi * (t - 3.0) / 2.0), 0.0)
     y_last = lane_change_path(t - 0.8) + bump       # lags the steer axle, then overshoots
     assert m.high_speed_transient_offtracking(y_steer, y_last) == pytest.approx(0.37, abs=1e-5)
