@@ -25,19 +25,30 @@ point (20 m/s, R ≈ 2500 m, 0.016 g), and so included as linear terms:
   rolling on a smaller effective radius (axle roll φ_a: ΔFz = k_z s_tw φ_a), 0.5 % / 0.1 %;
 * the mirrored ply-steer/conicity of the tractor's tyres under lateral load transfer (left
   and right offsets no longer cancel): 1.5 % / 1.8 %;
-* the rolling-resistance couple left/right under load transfer (M = −T/2 · ΔFx): 1.7 % /
-  0.4 %;
+* the rolling-resistance couple left/right under load transfer (M = −T/2 · ΔFx): 1.3 % /
+  0.2 % (the trailer's, with its C_rr, of opposite sign: 0.4 % / 0.6 %); at one torque T_w
+  both sides (zero free rolling, the open differential driven) Fx = (T_w + My)/r_l, so
+  ΔFx = (ΔMy − Fx Δr_l)/r_l, the loaded tyre's shorter lever r_l: 0.1 % / 0.06 %;
 * camber from axle roll on the tyres (camber thrust and moment): 0.3 % / 0.4 %;
-* longitudinal slip of the rolling tyres (steer tyres free rolling, Fx·r_l = My; drive tyres
-  carrying the steer tyres' rolling resistance), which lowers C through the combined-slip
-  weighting: 0.5 % / 0.4 %; the steer tyres' Fx along the steered wheel: 0.15 % / 0 %;
+* longitudinal slip of the rolling tyres (steer and trailer tyres free rolling, Fx·r_l = My;
+  drive tyres carrying the others' rolling resistance), which lowers C through the
+  combined-slip weighting: 1.2 % / 0.7 % (0.6 % / 0.4 % of it without the trailer's
+  rolling resistance); the steer tyres' Fx along the steered wheel: 0.15 % / 0 %;
 * the rolling-resistance moments My pitch the tractor: ≈ 200 N from the steer to the drive
-  axle at speed (ΔW_r = −ΣMy / L1), so C is taken at those loads: ≈ 0.9 % / 0.1 %.
+  axle at speed (ΔW_r = −ΣMy / L1), so C is taken at those loads: ≈ 0.9 % / 0.1 %;
+* the trailer's rolling resistance pulls on the kingpin (P ≈ 1.24 kN) at the fifth-wheel
+  height h: it pitches the trailer (ΔW_k d = P h + ΣMy, d kingpin to tridem: ≈ 110 N from
+  the tridem to the kingpin) and the tractor (ΔW_r L1 = s_k ΔW_k + P h: ≈ 350 N off the
+  steer axle), C taken at those loads: 1.4 % / 0.4 %;
+* that pull, along the trailer, reaches the tractor turned by the articulation: a lateral
+  force P·Γ at the kingpin: 0.2 % / 0.2 %.
 
 Lateral load transfer per axle (which several terms need) comes from the steady roll model
 (``truckdyn.steady``, rigid chassis), linear in a_y. Roll steer is zero by construction (the
 axles roll about the chassis' x axis). Left out: second-order terms in a_y (the load
-transfer's effect on C, the curve's nonlinearity: ~1 % at 0.045 g, ~0.1 % here).
+transfer's effect on C, the curve's nonlinearity: ~1 % at 0.045 g, ~0.1 % here), and the
+drive-line's torque reaction about x (it moves load across the drive axle the same way in
+both turns, so the halving removes it but for second-order terms).
 """
 
 import math
@@ -141,21 +152,31 @@ class SingleTrack:
         for a in self.axles:
             if a["driven"]:
                 a["fx"] = drive / n_drive
-        # the My couples pitch the tractor: load from the steer to the drive axle
+        # the trailer's rolling resistance pulls on the kingpin (P forward on the trailer) at
+        # the fifth-wheel height h; with the My couples (free rolling: My = Fx r_l) it pitches
+        # the trailer, ΔW_k d = P h + ΣMy (d: kingpin to the tridem, which shares its load
+        # equally), and with the kingpin load the tractor, ΔW_r L1 = s_k ΔW_k + P h − ΣMy
         front, rear = self.axles[0], self.axles[1]
+        trailer = [a for a in self.axles if a["unit"] == 1]
+        self.pull = -sum(2 * a["n"] * a["fx"] for a in trailer)
+        my_trailer = sum(2 * a["n"] * a["fx"] * a["rl"] for a in trailer)
+        d = sum(a["s"] for a in trailer) / len(trailer)
+        dwk = (fw.height * self.pull + my_trailer) / d
         my = sum(2 * a["n"] * float(steady_state(
             a["tyre"], a["fz"], _kappa(a["tyre"], a["fz"], "left", a["fx"]), 0.0, 0.0,
             vx=SPEED)["my"][0]) for a in (front, rear))
-        shift = -my / rear["s"]
-        front["fz"] -= shift / (2 * front["n"])
+        shift = (self.sk * dwk + fw.height * self.pull - my) / rear["s"]
+        front["fz"] += (dwk - shift) / (2 * front["n"])
         rear["fz"] += shift / (2 * rear["n"])
+        for a in trailer:
+            a["fz"] -= dwk / (2 * a["n"] * len(trailer))
         for a in self.axles:
             self._tyre_terms(a)
 
     @staticmethod
     def _tyre_terms(a):
         tyre, n, fz = a["tyre"], a["n"], a["fz"]
-        C = Cm = Cg = Cgm = fy_off = mz_off = my_lr = ck = 0.0
+        C = Cm = Cg = Cgm = fy_off = mz_off = my_lr = rl_lr = ck = 0.0
         q = a["dfz"] / n / 2.0  # per tyre and side, N per m/s²
         step = 0.05 * fz / abs(q)  # m/s², a finite step for the load-transfer terms
         for side, sign in (("left", -1.0), ("right", 1.0)):
@@ -172,6 +193,7 @@ class SingleTrack:
             fy_off += (moved["fy"][0] - base["fy"][0]) / step
             mz_off += (moved["mz"][0] - base["mz"][0]) / step
             my_lr += -sign * (moved["my"][0] - base["my"][0]) / step  # My_left − My_right
+            rl_lr += -sign * float(radii(tyre, fz + sign * q * step)["rl"][0] - a["rl"]) / step
             pk = steady_state(tyre, fz, kap + np.array([-H, H]), 0.0, 0.0, vx=SPEED,
                               side=side)
             ck += (pk["fx"][1] - pk["fx"][0]) / (2 * H)  # per tyre
@@ -179,7 +201,8 @@ class SingleTrack:
         a["gamma"] = (rho[1] - rho[0]) / a["track"] / step  # axle roll, rad per m/s²
         a.update(C=n * C, Cm=n * Cm, Cg=n * Cg, Cgm=n * Cgm, fy_off=n * fy_off,
                  mz_off=n * mz_off)
-        a["m_rr"] = -(a["track"] / 2) * n * my_lr / a["rl"]  # per m/s²: Fx = (T + My)/r_l
+        # per m/s²: Fx = (T + My)/r_l, T the same both sides (free rolling 0, open differential)
+        a["m_rr"] = -(a["track"] / 2) * n * (my_lr - a["fx"] * rl_lr) / a["rl"]
         a["m_tw"] = a["m_re"] = 0.0
         if n == 2:  # twin pairs on one wheel
             s = a["twin"]
@@ -198,6 +221,8 @@ class SingleTrack:
         A, b = np.zeros((4, 4)), np.zeros(4)  # rows: tractor Fy, Mz (front axle); trailer
         b[:] = (self.m1 * ay, -self.s1 * self.m1 * ay, self.m2 * ay, -self.d2 * self.m2 * ay)
         A[0, 3], A[1, 3], A[2, 3] = -1.0, self.sk, 1.0  # x = (β, δ, Γ, F)
+        # the kingpin pull P along the trailer, seen from the tractor: a lateral P·Γ
+        A[0, 2], A[1, 2] = self.pull, -self.sk * self.pull
         for i, a in enumerate(self.axles):
             C = a["C"] * (1.0 if scale is None else scale[i])
             cm = a["Cm"] * C / a["C"]
