@@ -7,7 +7,6 @@ import pytest
 
 from truckdyn.assemble import build_vehicle, vehicle_info
 from truckdyn.assemble.beam_frame import CY, CZ, DPHI, DV, DW, PL, PV, TX, march
-from truckdyn.assemble.vehicle import run
 from truckdyn.chassis.beam import BeamChassis, solve
 from truckdyn.chassis.values import PointLoad, Support
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
@@ -88,12 +87,10 @@ def test_a_beam_with_stiff_sections_is_the_rigid_chassis():
         [m["frequency_hz"] for m in b["modes"]], rel=1e-6)
 
 
-def test_the_error_estimate_re_solves_only_when_the_loads_move(flatbed):
-    vm, eq = flatbed
-    quiet = run(vm, eq, 1.0)
-    assert quiet.beam_counts[1] == 0  # standing still: the equilibrium's solve holds
-    f = np.zeros((vm.model.nb, 6))
-    f[vm.model.body_index("trailer.frame"), 2] = -2e4
-    pushed = run(vm, eq, 1.0, fext=f)
-    steps, resolves = pushed.beam_counts
-    assert steps == 1000 and 0 < resolves < steps
+def test_the_error_estimate_re_solves_only_when_the_loads_move(flatbed, parked):
+    vm, _ = flatbed
+    quiet = parked(vm, 1.0).result.info.solver
+    assert quiet["beam_resolves"] == 0  # standing still: the equilibrium's solve holds
+    pushed = parked(vm, 1.0, {"trailer.frame": (0.0, 0.0, -2e4, 0.0, 0.0, 0.0)})
+    steps, resolves = (pushed.result.info.solver[k] for k in ("beam_steps", "beam_resolves"))
+    assert steps >= 250 and 0 < resolves < steps

@@ -11,7 +11,6 @@ from typer.testing import CliRunner
 from truckdyn.assemble import build_vehicle, vehicle_info
 from truckdyn.assemble.cli import vehicle_app
 from truckdyn.assemble.elements import ST_CBAR
-from truckdyn.assemble.vehicle import run
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError, read_yaml
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
@@ -137,19 +136,21 @@ def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
     assert stiff_low == pytest.approx(low, rel=5e-4)
 
 
-def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(reference):
+def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(parked):
     """A vertical push on the trailer's centre line for 3 s: nothing leaves the symmetry
-    plane (every right tyre is the mirror image of its left one)."""
-    vm, eq = reference
-    f = np.zeros((vm.model.nb, 6))
-    f[vm.model.body_index("trailer.frame_2"), 2] = -3.0e4
-    r = run(vm, eq, 3.0, fext=f)
-    assert r.failed_at is None
+    plane (every right tyre is the mirror image of its left one) but round-off. The vehicle
+    is the reference without its drive-line: the idling engine's spin and torque about x are
+    the one thing not mirrored (with them, the tractor rolls at up to 6e-4 rad/s)."""
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    tractor = c.units[0].model_copy(update={"driveline": None})
+    vm = build_vehicle(c.model_copy(update={"units": [tractor, *c.units[1:]]}))
+    run = parked(vm, 3.0, {"trailer.frame_2": (0.0, 0.0, -3.0e4, 0.0, 0.0, 0.0)})
+    assert run.result.info.status == "success"
     lateral = [k for k, n in enumerate(vm.model.v_names)
                if n.endswith((".vy", ".wx", ".wz", ".roll_rate", ".yaw_rate")) or
                (n.endswith(".rate") and ("frame" in n or "roll" in n))]
-    assert np.abs(r.v).max() > 1e-2  # it did move vertically
-    assert np.abs(r.v[:, lateral]).max() < 1e-3 * np.abs(r.v).max()
+    assert np.abs(run.v).max() > 1e-2  # it did move vertically
+    assert np.abs(run.v[:, lateral]).max() < 1e-9 * np.abs(run.v).max()
 
 
 def _tyre_rate(tyre, fz):
@@ -182,15 +183,13 @@ def test_bounce_and_axle_hop_frequencies_of_a_quarter_car(tmp_path):
     assert tyre.params[P.VERTICAL_DAMPING] >= 0.0
 
 
-def test_levelling_restores_the_ride_height_after_a_load_change(reference):
-    vm, eq = reference
-    f = np.zeros((vm.model.nb, 6))
-    f[vm.model.body_index("trailer.frame_3"), 2] = -2.0e4  # 2 t more payload at the rear
-    r = run(vm, eq, 40.0, fext=f)
-    k = vm.strut_names.index("trailer.axle2.left.spring")
-    sag = r.struts[r.t.searchsorted(1.0), k, ST_CBAR]
+def test_levelling_restores_the_ride_height_after_a_load_change(reference, parked):
+    vm, _ = reference
+    run = parked(vm, 40.0, {"trailer.frame_3": (0.0, 0.0, -2.0e4, 0.0, 0.0, 0.0)}, rate=10.0)
+    k = vm.strut_names.index("trailer.axle2.left.spring")  # 2 t more payload at the rear
+    sag = run.struts[run.t.searchsorted(1.0), k, ST_CBAR]
     assert sag > 2e-3  # the springs gave way first
-    assert abs(r.struts[-1, k, ST_CBAR]) < 0.05 * sag
+    assert abs(run.struts[-1, k, ST_CBAR]) < 0.05 * sag
 
 
 def test_an_axle_too_light_for_its_wheels_is_named(tmp_path):

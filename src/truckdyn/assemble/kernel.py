@@ -17,7 +17,7 @@ from truckdyn.road.kernel import RoadArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
-from .beam_frame import BeamArrays, BeamWork, beam_step, keep_body_terms, new_beam_work
+from .beam_frame import BeamArrays, BeamWork, keep_body_terms, new_beam_work
 from .elements import (
     N_STRUT_OUT,
     N_TYRE_OUT,
@@ -139,30 +139,3 @@ def advance(m: ModelArrays, ea: ElementArrays, q: np.ndarray, v: np.ndarray, x: 
     integrate_q(m.jtype, m.iq, m.iv, q, v, dt, q)
     relax_tyres(m, ea, x, dt, qdd)
     levelling_step(ea, x.struts, x.level, dt)
-
-
-@njit(cache=True, error_model="numpy")
-def run_loop(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data, q: np.ndarray,
-             v: np.ndarray, x: Work, dt: float, n_steps: int, every: int, q_out: np.ndarray,
-             v_out: np.ndarray, strut_out: np.ndarray, qdd: np.ndarray) -> int:  # fmt: skip
-    """Semi-implicit Euler over ``n_steps`` steps of ``dt`` [s] from (q, v) in place (tyre
-    deflections, levelling and the beam chassis advanced each step), keeping every
-    ``every``-th state and the struts' outputs in row step // every. Returns -1, or the step
-    where the state stopped being finite."""
-    q_out[0] = q
-    v_out[0] = v
-    accelerations(m, ea, d, q, v, x, qdd)
-    strut_out[0] = x.struts
-    for step in range(1, n_steps + 1):
-        accelerations(m, ea, d, q, v, x, qdd)
-        beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force,
-                  d.fext, x.beam, False)
-        advance(m, ea, q, v, x, qdd, dt)
-        for a in range(v.shape[0]):
-            if not np.isfinite(v[a]):
-                return step
-        if step % every == 0:
-            q_out[step // every] = q
-            v_out[step // every] = v
-            strut_out[step // every] = x.struts
-    return -1

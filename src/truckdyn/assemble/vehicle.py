@@ -155,42 +155,6 @@ class VehicleModel:
 
 
 @dataclass(frozen=True, eq=False)
-class Run:
-    """A fixed-step run: times ``t`` [s], states ``q``, ``v`` and the struts' outputs
-    ``struts`` (n, ns, 4) (:mod:`.elements`); ``beam_counts`` (steps, re-solves) of the beam
-    chassis; ``failed_at`` the time the state stopped being finite (None: it ran to the
-    end; the arrays hold what was computed)."""
-
-    t: np.ndarray
-    q: np.ndarray
-    v: np.ndarray
-    struts: np.ndarray
-    beam_counts: tuple[int, int]
-    failed_at: float | None
-
-
-def run(vm: VehicleModel, eq: Equilibrium, t_end: float, dt: float = 1e-3, every: int = 10,
-        fext: np.ndarray | None = None) -> Run:  # fmt: skip
-    """Runs the vehicle from the equilibrium ``eq`` (its states copied) with constant
-    external wrenches ``fext`` (nb, 6) [N, N m at each body's origin, world axes]: one
-    compiled semi-implicit Euler loop (:func:`.kernel.run_loop`)."""
-    n = round(t_end / dt)
-    rows = n // every + 1
-    x = kernel.copy_work(eq.work)
-    if fext is not None:
-        x.fext[:, :] = vm.model.check_fext(fext)
-    q, v = eq.q.copy(), np.zeros(vm.dof)
-    q_out, v_out = np.zeros((rows, vm.model.nq)), np.zeros((rows, vm.dof))
-    s_out = np.zeros((rows, *x.struts.shape))
-    failed = kernel.run_loop(vm.model.arrays, vm.elements, vm.beams, vm.model.new_data(), q, v,
-                             x, dt, n, every, q_out, v_out, s_out, np.empty(vm.dof))
-    keep = rows if failed < 0 else failed // every + 1
-    counts = x.beam.counts - eq.work.beam.counts
-    return Run(np.arange(keep) * every * dt, q_out[:keep], v_out[:keep], s_out[:keep],
-               (int(counts[0]), int(counts[1])), None if failed < 0 else failed * dt)
-
-
-@dataclass(frozen=True, eq=False)
 class Equilibrium:
     """Static equilibrium: coordinates ``q``, force-element ``work`` evaluated there (tyre
     loads in ``work.tyres[:, TY_FZ]``), the largest joint acceleration left and iterations."""

@@ -59,8 +59,9 @@ RUNAWAY = 1.0e3
 class Probes(NamedTuple):
     """What is recorded besides q and v: accelerometers (body, point in its frame; a path
     sensor records its position only), the reference of the driver (front axle body, heading
-    body), the tyres' unit, and the overrides a controller sets (``override`` (5,) driver
-    commands where ``mask`` is 1)."""
+    body), the tyres' unit, and what a controller sets: ``override`` (5,) driver commands where
+    ``mask`` is 1, ``wrench`` (nb, 6) external loads [N, N m] at the bodies' origins, world
+    axes, force first."""
 
     sensor_body: np.ndarray  # int64[nsens]
     sensor_point: np.ndarray  # float64[nsens, 3]
@@ -70,6 +71,7 @@ class Probes(NamedTuple):
     n_units: int
     override: np.ndarray  # float64[5]
     mask: np.ndarray  # float64[5]
+    wrench: np.ndarray  # float64[nb, 6]: a controller's loads on the bodies (see simulation)
 
 
 class Record(NamedTuple):
@@ -182,6 +184,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         for a in range(v.shape[0]):
             ve[a] = v[a] + 0.5 * dt * qdd[a]
         apply_inputs(ia, d, q, ve, cmd, istate, dt, x.steer, x.tau, x.fext)
+        x.fext[:, :] += pr.wrench
         _implicit_spin_dampers(m, ea, ia, x, d, qdd, dt)
         accelerations(m, ea, d, q, ve, x, qdd)
         if step % every == 0:

@@ -6,8 +6,10 @@ initial speed with its front-axle centre at the world origin (heading +x), on th
 manoeuvre's road. A ``controller`` (a Python function) is called every
 ``1 / controller_rate_hz`` s with a :class:`ControlView` and may return new commands
 (``steering_wheel_angle`` [rad], ``throttle``, ``brake``, ``gear``, ``clutch``: they replace
-the driver's until changed) and ``strut_forces`` (``{strut name: N}``, added to those struts:
-an active suspension). A run that diverges or rolls over stops, and keeps every sample up
+the driver's until changed), ``strut_forces`` (``{strut name: N}``, added to those struts:
+an active suspension) and ``body_wrenches`` (``{body name: (fx, fy, fz, mx, my, mz)}`` [N,
+N m] at the body's origin, world axes: a payload change, a push, a gust), each held until
+changed. A run that diverges or rolls over stops, and keeps every sample up
 to that point; its ``info.status`` and ``info.message`` say why.
 
 Channels (SI, body axes of the part they belong to unless said; see README for the list):
@@ -379,7 +381,7 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
         reference=np.array([m.body_index(fa), int(m.arrays.parent[m.body_index(fa)])],
                            dtype=np.int64),
         tyre_unit=tyre_unit, n_units=len(vm.combination.units),
-        override=np.zeros(5), mask=np.zeros(5),
+        override=np.zeros(5), mask=np.zeros(5), wrench=np.zeros((m.nb, 6)),
     )  # fmt: skip
     nf = vm.beams.body.shape[0]
     rec = loop.Record(np.zeros(rows), np.zeros((rows, m.nq)), np.zeros((rows, m.nv)),
@@ -426,10 +428,11 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
              x) -> None:  # fmt: skip
     wanted = controller(view) or {}
     keys = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
-    unknown = set(wanted) - set(keys) - {"strut_forces"}
+    loads = ("strut_forces", "body_wrenches")
+    unknown = set(wanted) - set(keys) - set(loads)
     if unknown:
         raise ValueError(f"controller returned unknown key(s) {sorted(unknown)}; "
-                         f"known: {', '.join((*keys, 'strut_forces'))}")
+                         f"known: {', '.join((*keys, *loads))}")
     for k, key in enumerate(keys):
         if key in wanted:
             pr.override[k], pr.mask[k] = float(wanted[key]), 1.0
@@ -438,6 +441,15 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
             raise ValueError(f"controller: no strut {name!r}; struts: "
                              f"{', '.join(vm.strut_names)}")
         x.active[vm.strut_names.index(name)] = float(force)
+    names = vm.model.body_names
+    for name, wrench in (wanted.get("body_wrenches") or {}).items():
+        if name not in names:
+            raise ValueError(f"controller: no body {name!r}; bodies: {', '.join(names)}")
+        w = np.asarray(wrench, dtype=float)
+        if w.shape != (6,) or not np.all(np.isfinite(w)):
+            raise ValueError(f"controller: body_wrenches[{name!r}]: expected 6 finite numbers "
+                             f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}")
+        pr.wrench[names.index(name)] = w
 
 
 def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
