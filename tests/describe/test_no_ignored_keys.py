@@ -7,7 +7,8 @@ Each field of each spec class is changed once, at its first occurrence in the sh
 (a module included many times is one set of fields), so the walk stays fast: the model is
 built, not run. Options of a chassis kind (``lumped``, ``beam``) are compared with the unit
 switched to that kind. Covered: the vehicle schema (``truckdyn.describe.vehicle``). Not yet:
-manoeuvre, road, driver, chassis case and field-test files.
+manoeuvre, road, driver, chassis case and field-test files. Keys that act only with another
+key are an error without it (``CROSS_CHECKED``, tested at the end).
 """
 
 from __future__ import annotations
@@ -48,11 +49,11 @@ STRUCTURAL = {
     # ``kind`` selects the model class (changing it needs the other class's keys)
     ("*", "kind"),
 }
-UNRESOLVED = {
-    # found by this walk and not yet resolved (each must become used or an error)
-    ("LumpedOptions", "bodies"): "not read when split_stations are given",
-    ("Steering", "kingpin_track"): "read only when ackermann > 0 (shipped: 0)",
-    ("FifthWheel", "pitch_limit_deg"): "not in the built model's arrays (a run-time limit?)",
+CROSS_CHECKED = {
+    # keys that only matter with another key: given without it (or against it) they are an
+    # error on load, which test_a_key_that_would_be_ignored_is_an_error checks
+    ("LumpedOptions", "bodies"): "split_stations",
+    ("Steering", "kingpin_track"): "ackermann",
 }
 OPTIONAL_VALUES = {
     # a value for optional keys the shipped files leave out (None there)
@@ -146,7 +147,7 @@ def _replace(model: BaseModel, path: tuple, value: Any) -> BaseModel:
 
 
 def _skipped(owner: str, key: str) -> bool:
-    return (owner, key) in METADATA | STRUCTURAL or ("*", key) in STRUCTURAL
+    return (owner, key) in METADATA | STRUCTURAL | set(CROSS_CHECKED) or ("*", key) in STRUCTURAL
 
 
 def _cases():
@@ -198,7 +199,43 @@ def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
         if (vehicle, kind) not in bases:
             bases[(vehicle, kind)] = _fingerprint(switched(c))
         changed |= not _same(bases[(vehicle, kind)], _fingerprint(switched(mutated)))
-    if (owner, key) in UNRESOLVED and not changed:
-        pytest.xfail(UNRESOLVED[(owner, key)])
     assert changed, (
         f"{vehicle}: {'.'.join(map(str, path))} changed and nothing in the built model did")
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("split_stations: [3.34]}", "split_stations: [3.34], bodies: 3}",
+     r"bodies is 3 but 1 split_stations make 2"),
+    ("  ratio: 20.0 ", "  kingpin_track: 1.8\n  ratio: 20.0 ", r"kingpin_track: has no effect with "
+     r"ackermann 0"),
+    ("beam: {segments: 62}", "beam: {segments: 62, segment_load: point}",
+     r"segment_load: a vehicle's beam carries the frame's mass at its nodes"),
+])
+def test_a_key_that_would_be_ignored_is_an_error(tmp_path, old, new, message):
+    """A key that would change nothing where it stands is refused, naming itself."""
+    import shutil
+
+    from truckdyn.describe.files import SpecError
+
+    folder = tmp_path / "vehicles"
+    shutil.copytree(shipped_vehicle("x").parent, folder)
+    files = [p for p in folder.rglob("*.yaml") if old in p.read_text()]
+    assert files, old
+    files[0].write_text(files[0].read_text().replace(old, new, 1))
+    with pytest.raises(SpecError, match=message):
+        load_vehicle(folder / "tractor_semitrailer_4x2.yaml")
+
+
+def test_a_gearbox_that_is_not_modelled_is_refused_by_a_run():
+    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.vehicle import CVT
+    from truckdyn.run.simulation import prepare
+
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    dl = c.units[0].driveline.model_copy(
+        update={"gearbox": CVT(kind="cvt", ratio_min=0.8, ratio_max=15.0)})
+    tractor = c.units[0].model_copy(update={"driveline": dl})
+    vm = prepare(c.model_copy(update={"units": [tractor, *c.units[1:]]}))
+    with pytest.raises(SpecError, match=r"tractor\.driveline\.gearbox: kind cvt is not "
+                                        r"modelled in a run yet"):
+        input_arrays(vm, 4e-3)

@@ -206,7 +206,7 @@ BAD = [
      r"steer_axle\.yaml: tyre\.file: expected a \.tir tyre file"),
     ("modules/steer_axle.yaml", "max_angle_deg", "max_angle",
      r"steer_axle\.yaml: steering\.max_angle: unknown key \(this angle is given in degrees as "
-     r"max_angle_deg\); keys here are: ratio, ackermann, max_angle_deg"),
+     r"max_angle_deg\); keys here are: ratio, ackermann, kingpin_track, max_angle_deg"),
     ("modules/steer_axle.yaml", "max_angle_deg: 45.0", "max_angle_deg: 450.0",
      r"steering\.max_angle_deg: .*less than or equal to 90"),
     ("modules/steer_axle.yaml", "roll_centre_height: 0.60", "roll_centre_height_deg: 0.60",
@@ -319,7 +319,7 @@ def test_unit_masses_of_the_reference_vehicle():
 def test_optional_modules_and_the_other_kinds_validate(vehicles):
     part = vehicles / "parts" / "tractor_4x2.yaml"
     edit(part, "cabin: {include", "aerodynamics: {drag_area: 5.8, height: 2.0}\ncabin: {include")
-    edit(part, "  beam: {segments: 62}", "  beam: {segments: [3.0, 3.24], segment_load: point}")
+    edit(part, "  beam: {segments: 62}", "  beam: {segments: [3.0, 3.24]}")
     driveline = vehicles / "modules" / "driveline_325kw_amt12.yaml"
     text = driveline.read_text()
     driveline.write_text(text[: text.index("gearbox:")] + "gearbox: {kind: cvt, ratio_min: 0.8, "

@@ -156,6 +156,13 @@ class Steering(Spec):
         None, description="m, between the kingpin axes at the ground (default: the track)")
     max_angle_deg: AngleDeg = Field(description="largest road-wheel angle (inner wheel)")
 
+    @model_validator(mode="after")
+    def _kingpin_track_needs_ackermann(self) -> Steering:
+        if self.kingpin_track is not None and self.ackermann == 0.0:
+            raise ValueError("kingpin_track: has no effect with ackermann 0 (parallel steer); "
+                             "give ackermann > 0 or leave it out")
+        return self
+
 
 class Brake(Spec):
     """Brake torque on the axle = gain × pedal (0..1), after a pneumatic dead time and a
@@ -364,13 +371,20 @@ class LumpedOptions(Spec):
 
 
 class BeamOptions(Spec):
-    """The quasi-static beam: segments (a count or lengths), how segment mass loads it, and
-    the error-estimate tolerances that decide a re-solve (docs/physics.md, error estimate)."""
+    """The quasi-static beam: segments (a count or lengths) and the error-estimate
+    tolerances that decide a re-solve (docs/physics.md, error estimate)."""
 
     segments: Annotated[int, Field(ge=1)] | Annotated[list[Positive], Field(min_length=1)] = 50
-    segment_load: Literal["uniform", "point"] = "uniform"
     force_tol: Positive = Field(50.0, description="N")
     moment_tol: Positive = Field(50.0, description="N m")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_segment_load(cls, data: object) -> object:
+        if isinstance(data, dict) and "segment_load" in data:
+            raise ValueError("segment_load: a vehicle's beam carries the frame's mass at its "
+                             "nodes; the choice exists in chassis case files only")
+        return data
 
 
 CHASSIS_KINDS: dict[str, tuple[str, ...]] = {

@@ -162,10 +162,10 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
                   m.body_index(info.chassis.body_at(dl.mount[0]))]
         speed, throttle = np.array(dl.torque.speed), np.array(dl.torque.throttle)
         torque = np.array(dl.torque.torque, dtype=float)
-        if dl.gearbox.kind == "gears":
-            ratios, shift = np.array(dl.gearbox.ratios), dl.gearbox.shift_time
-        else:
-            ratios, shift = np.array([dl.gearbox.ratio_max, dl.gearbox.ratio_min]), 0.0
+        if dl.gearbox.kind != "gears":
+            raise SpecError(f"{vm.combination.source}: {motor.name}.driveline.gearbox: kind "
+                            f"{dl.gearbox.kind} is not modelled in a run yet (give kind: gears)")
+        ratios, shift = np.array(dl.gearbox.ratios), dl.gearbox.shift_time
         drive = np.array([dl.final_drive, shift, dl.shaft_stiffness, dl.shaft_damping])
     aero_body, aero = [], []
     for u in vm.combination.units:
