@@ -19,6 +19,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "truckdyn"
 
 LAYERS = {
     "constants": 0,  # physical constants
+    "tables": 0,  # piecewise-constant properties along a chassis
     "io": 0,  # atomic files, the Result container
     "describe": 1,  # file schemas and their validation
     "multibody": 2,  # the kinematic tree, ABA/RNEA, equilibrium

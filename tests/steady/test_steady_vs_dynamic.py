@@ -98,9 +98,9 @@ def test_srt_of_the_ramp_steer_matches_the_steady_model(ramp):
 # The shipped 4x2 as it is: lumped tractor (2 bodies) and trailer (3 bodies), on both paths
 # the same torsion joints (GJ over the frame between the spans' midpoints: trailer 299 and
 # 211, tractor 256 kN m/rad), the same mass shares per body and the roll feedback about the
-# neutral axis, where the joints are. Measured (ramp / steady − 1) at 0.1, 0.2, 0.3 g:
-# trailer front +3.6, +2.3, +1.9 %, middle +2.1, +1.1, +0.6 %, rear −2.1, −1.6, −1.4 %;
-# tractor rear +4.7, +2.8, +2.1 %, front +9.5, +6.9, +6.9 %. The tractor's front body
+# neutral axis, where the joints are. Measured (left and right ramps halved / steady − 1)
+# at 0.2, 0.3 g: trailer front +1.8, +1.3 %, middle +0.8, +0.3 %, rear −1.6, −1.5 %;
+# tractor rear +2.1, +1.4 %, front +3.7, +2.6 % (+5.7 % at 0.1 g). The tractor's front body
 # carries the engine, on which the propshaft torque reacts (its other end on the drive
 # axle): on a lumped tractor it twists the frame (0.47, 0.86, 1.77 kN m at 0.1, 0.2,
 # 0.3 g; on the steady model it brings the front body to +5.7, +3.5, +2.4 %).
@@ -109,22 +109,34 @@ LUMPED_BODIES = ("tractor.frame_1", "tractor.frame_2", "trailer.frame_1", "trail
                  "trailer.frame_3")
 
 
-@pytest.fixture(scope="module")
-def lumped_ramp():
+def _ramp(vm, index, sign: float):
+    """The shipped ramp steer turning left (``sign`` 1) or right (−1): the result and every
+    chassis body's roll (ZYX) at the output samples."""
+    from truckdyn.describe.manoeuvre import load_manoeuvre
     from truckdyn.multibody import forward_kinematics
 
-    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
-    vm = prepare(c)
-    index = [vm.model.body_index(b) for b in LUMPED_BODIES]
+    man = load_manoeuvre(find_manoeuvre("ramp_steer_rollover"))
+    steering = man.driver.steering.model_copy(update={"angle_deg": [
+        [t, sign * a] for t, a in man.driver.steering.angle_deg]})
+    man = man.model_copy(update={"driver": man.driver.model_copy(update={"steering": steering})})
     rolls = []
 
-    def record(view):  # every chassis body's roll (ZYX) at the output samples
+    def record(view):
         k = forward_kinematics(view.vehicle.model, view.q, view.v)
         rolls.append([np.arctan2(k.R[i][2, 1], k.R[i][2, 2]) for i in index])
 
-    r = simulate(vm, find_manoeuvre("ramp_steer_rollover"), output_rate_hz=20.0,
-                 controller=record, controller_rate_hz=20.0)
-    return c, SteadyModel(c), r, np.array(rolls)[:len(r["trailer.chassis.cg.ay"])]
+    r = simulate(vm, man, output_rate_hz=20.0, controller=record, controller_rate_hz=20.0)
+    return r, np.array(rolls)[:len(r["trailer.chassis.cg.ay"])]
+
+
+@pytest.fixture(scope="module")
+def lumped_ramp():
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    vm = prepare(c)
+    index = [vm.model.body_index(b) for b in LUMPED_BODIES]
+    left, rolls = _ramp(vm, index, 1.0)
+    right, rolls_right = _ramp(vm, index, -1.0)
+    return c, SteadyModel(c), left, rolls, right, rolls_right
 
 
 def _station(c, body: str) -> float:
@@ -139,17 +151,25 @@ def _station(c, body: str) -> float:
 
 @pytest.mark.parametrize("ay_g", [0.1, 0.2, 0.3])
 def test_lumped_chassis_rolls_of_the_ramp_steer_match_the_steady_model(lumped_ramp, ay_g):
-    """Every body of both units; the trailer's within 4 %, the tractor's rear within 5 %,
-    its front (the propshaft torque, above) within 11 % (measured +10.0, +6.8, +6.9 %)."""
-    c, model, r, rolls = lumped_ramp
-    ay = trailer_ay(r)
+    """Every body of both units, the left and right ramps halved at the same |a_y|: the
+    propshaft torque's roll (the same in both turns, which the steady model lacks) cancels.
+    The trailer's within 4 %, the tractor's rear within 5 %, its front within 6 % (measured
+    halved: +5.7, +3.7, +2.6 % at 0.1, 0.2, 0.3 g; the left ramp alone +11.8, +7.3, +7.1 %
+    since the trailer's rolling resistance raised the drive torque). What is left at the
+    front is not the propshaft torque and is not explained yet."""
+    c, model, r, rolls, r_right, rolls_right = lumped_ramp
+    ay, ay_right = trailer_ay(r), -trailer_ay(r_right)
     i = int(np.argmax(ay > ay_g * G))
+    k = int(np.argmax(ay_right > ay[i]))
+    s = (ay[i] - ay_right[k - 1]) / (ay_right[k] - ay_right[k - 1])
+    mirrored = rolls_right[k - 1] + s * (rolls_right[k] - rolls_right[k - 1])
+    halved = 0.5 * (rolls[i] - mirrored)
     steady = steady_state(c, ay[i], model=model)
     assert r["trailer.chassis.cg.roll"][i] == pytest.approx(rolls[i, 4], abs=1e-12)
     for j, body in enumerate(LUMPED_BODIES):
         expected = steady.roll(body.split(".")[0], [_station(c, body)])[0]
-        tol = {"tractor.frame_1": 0.11, "tractor.frame_2": 0.05}.get(body, 0.04)
-        assert rolls[i, j] == pytest.approx(expected, rel=tol), body
+        tol = {"tractor.frame_1": 0.06, "tractor.frame_2": 0.05}.get(body, 0.04)
+        assert halved[j] == pytest.approx(expected, rel=tol), body
 
 
 def test_lumped_chassis_srt_of_the_ramp_steer_matches_the_steady_model(lumped_ramp):
@@ -157,7 +177,7 @@ def test_lumped_chassis_srt_of_the_ramp_steer_matches_the_steady_model(lumped_ra
     tractor's inner drive wheel unloads and spins (open differential): the automatic
     gearbox shifted up three gears within 0.1 s there, dropping the drive torque for a
     second, and the ramp read 0.388 g, until a shift had to wait for the last one."""
-    c, model, r, _ = lumped_ramp
+    c, model, r, *_ = lumped_ramp
     ltr = load_transfer_ratio([r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
                               [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(r), ltr)

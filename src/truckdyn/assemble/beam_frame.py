@@ -59,6 +59,7 @@ from truckdyn.multibody.dynamics import (
     rnea_passes,
 )
 from truckdyn.multibody.model import Data, ModelArrays
+from truckdyn.tables import Piecewise
 
 # columns of the nodal loads: vertical force, couple about y, lateral force, couple about z,
 # torque about x [N, N m], frame axes
@@ -529,13 +530,6 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
 # ------------------------------------------------------------------------------ building
 
 
-def _segment_values(prop, mids: np.ndarray) -> np.ndarray:
-    rows = prop if isinstance(prop, list) else [[0.0, prop]]
-    starts = np.array([r[0] for r in rows])
-    values = np.array([r[1] for r in rows], dtype=float)
-    return values[np.searchsorted(starts, mids, side="right") - 1]
-
-
 def frame_nodes(unit, extra: tuple[float, ...] = ()) -> np.ndarray:
     """The beam's node stations [m]: ``beam.segments`` equal segments or the given lengths,
     plus the stations ``extra`` (the reference stations)."""
@@ -613,7 +607,7 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
         mids = 0.5 * (s[:-1] + s[1:])
         for key, prop in (("eiv", u.chassis.EI_vertical), ("eil", u.chassis.EI_lateral),
                           ("gj", u.chassis.GJ)):
-            cols[key].extend([*(1.0 / _segment_values(prop, mids)), 0.0])
+            cols[key].extend([*(1.0 / Piecewise.of(prop).at(mids)), 0.0])
         lump = np.zeros((len(s), 4))
         parts = frame_bodies(u) + [Body(-b.mass, b.at, b.inertia) for b in removed[u.name]]
         for piece in (p for item in parts for p in split_item(item, list(s[1:-1]))):

@@ -22,6 +22,7 @@ import numpy as np
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Combination, Coupling, Unit
+from truckdyn.tables import Piecewise
 
 PASSES: dict[str, Callable[[Coupling], tuple[bool, bool]]] = {
     "fifth_wheel": lambda c: (True, False),
@@ -119,15 +120,7 @@ def split_item(item: Body, cuts: list[float]) -> list[Body]:
 def torsion_compliance(gj, a: float, b: float) -> float:
     """∫ dx / GJ [rad/(N m)] between stations a and b, GJ a number or a piecewise-constant
     table [[x_from, GJ], ...]: the twist per unit torque of that stretch of frame."""
-    a, b = min(a, b), max(a, b)
-    rows = gj if isinstance(gj, list) else [[0.0, gj]]
-    starts = [r[0] for r in rows] + [np.inf]
-    total = 0.0
-    for (x0, value), x1 in zip(rows, starts[1:], strict=True):
-        lo, hi = max(a, x0), min(b, x1)
-        if hi > lo:
-            total += (hi - lo) / value
-    return total
+    return Piecewise.of(gj).integral_of_inverse(a, b)
 
 
 def item_length(item: Body) -> float:
@@ -141,12 +134,12 @@ def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
     """The frame's line mass on the neutral axis (one body per table row, cut again at the
     stations ``cuts``), the equipment and the payload: the masses fixed to the chassis."""
     c = unit.chassis
-    rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
-    starts = sorted({r[0] for r in rows} | {x for x in cuts if 0.0 < x < c.length})
+    line = Piecewise.of(c.mass_per_length)
+    starts = sorted({*line.x_from.tolist()} | {x for x in cuts if 0.0 < x < c.length})
     ends = [*starts[1:], c.length]
     out = []
     for x0, end in zip(starts, ends, strict=True):
-        q = next(r[1] for r in reversed(rows) if r[0] <= x0)
+        q = float(line.at(x0))
         m, span = q * (end - x0), end - x0
         out.append(Body(m, (0.5 * (x0 + end), 0.0, c.neutral_axis_height),
                         (0.0, m * span**2 / 12, m * span**2 / 12)))

@@ -33,6 +33,7 @@ from truckdyn.chassis.values import (
     UniformLoad,
     _finite,
 )
+from truckdyn.tables import Piecewise
 
 # --------------------------------------------------------------------------- chassis
 
@@ -146,8 +147,8 @@ class BeamChassis:
         breaks = []
         parsed = {}
         for name, value in tables.items():
-            parsed[name] = _property_table(value, name, length)
-            breaks.extend(parsed[name][0][1:])
+            parsed[name] = Piecewise(*_property_table(value, name, length))
+            breaks.extend(parsed[name].breaks)
         for b in breaks:
             if np.min(np.abs(nodes - b)) > 1e-12 * length:
                 nodes = np.sort(np.append(nodes, b))
@@ -155,8 +156,7 @@ class BeamChassis:
         lengths = np.diff(nodes)
 
         def value_at(name: str) -> np.ndarray:
-            xs, vals = parsed[name]
-            return vals[np.searchsorted(xs, mids, side="right") - 1]
+            return parsed[name].at(mids)
 
         return cls(
             lengths,

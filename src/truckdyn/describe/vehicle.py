@@ -425,7 +425,7 @@ class Chassis(Spec):
 
 
 def _check_property(key: str, value: float | list[list[float]], length: float) -> None:
-    rows = value if isinstance(value, list) else [[0.0, value]]
+    rows = value if isinstance(value, list) else [[0.0, value]]  # as read: not yet checked
     xs = [r[0] for r in rows]
     if xs[0] != 0.0:
         raise ValueError(f"{key}: the table must start at x_from = 0, not {xs[0]:g}")

@@ -89,6 +89,7 @@ from truckdyn.chassis.values import PointLoad, Support, UniformLoad
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Axle, Combination, Unit
+from truckdyn.tables import Piecewise
 from truckdyn.tyres import load_tyre, radii, vertical_force
 
 PENALTY = 1.0e12
@@ -857,11 +858,9 @@ def _sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float,
     their mass at the end. The cabin and the drive-line are points (they load the chassis
     through their mounts)."""
     c = u.chassis
-    rows = c.mass_per_length if isinstance(c.mass_per_length, list) else [[0.0, c.mass_per_length]]
-    ends = [r[0] for r in rows[1:]] + [c.length]
     out = []
     n_frame = 0
-    for (x0, q), x1 in zip(rows, ends, strict=True):
+    for x0, x1, q in Piecewise.of(c.mass_per_length).spans(0.0, c.length):
         if q * (x1 - x0) > 0.0:
             n_frame += 1
             e = _pieces(x0, x1, cuts)
