@@ -70,8 +70,9 @@ def _parse_stations(text: str | None) -> list[float] | None:
     return values
 
 
-def _summary(name: str, d) -> str:
-    lines = [f"chassis case: {name}", "support reactions (force and moment on the chassis):"]
+def _summary(name: str, description: str, d) -> str:
+    lines = [f"chassis case: {name}", *([description] if description else []),
+             "support reactions (force and moment on the chassis):"]
     lines.append(f"  {'x [m]':>8} {'fz [kN]':>10} {'fy [kN]':>10} {'mx [kN m]':>10}")
     for r in d.support_reactions:
         lines.append(f"  {r.x:8.3f} {r.fz / 1e3:10.3f} {r.fy / 1e3:10.3f} {r.mx / 1e3:10.3f}")
@@ -133,9 +134,12 @@ def chassis_solve(
     ] = None,
 ) -> None:
     """Solve a chassis case: deflections, twist, moments and support reactions."""
+    from truckdyn.describe.chassis_case import read_case
+
     d = _solve_case(case, _parse_stations(stations))
-    typer.echo(_summary(case.name, d))
-    _write_outputs(d, case.stem, json_out, plot)
+    spec = read_case(case)
+    typer.echo(_summary(spec.name or case.name, spec.description, d))
+    _write_outputs(d, spec.name or case.stem, json_out, plot)
 
 
 @chassis_app.command("identify")

@@ -6,9 +6,10 @@ the actuator tables a run uses — unless it is metadata on the allow-list below
 Each field of each spec class is changed once, at its first occurrence in the shipped files
 (a module included many times is one set of fields), so the walk stays fast: the model is
 built, not run. Options of a chassis kind (``lumped``, ``beam``) are compared with the unit
-switched to that kind. Covered: the vehicle schema (``truckdyn.describe.vehicle``). Not yet:
-manoeuvre, road, driver, chassis case and field-test files. Keys that act only with another
-key are an error without it (``CROSS_CHECKED``, tested at the end).
+switched to that kind. Covered here: the vehicle schema (``truckdyn.describe.vehicle``);
+manoeuvre (road, driver), chassis case and field-test files: ``test_no_ignored_keys_files.py``.
+Keys that act only with another key are an error without it (``CROSS_CHECKED``, tested at
+the end).
 """
 
 from __future__ import annotations
@@ -99,10 +100,11 @@ def _same(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> bool:
         a[k].shape == b[k].shape and np.array_equal(a[k], b[k]) for k in a)
 
 
-def _changed(value: Any, owner: str, key: str) -> Any:
-    """A different valid value for a leaf, or None when there is no simple one."""
+def _changed(value: Any, owner: str, key: str, optional: dict | None = None) -> Any:
+    """A different valid value for a leaf (``optional``: the values of unset optional keys,
+    default :data:`OPTIONAL_VALUES`), or None when there is no simple one."""
     if value is None:
-        return OPTIONAL_VALUES.get((owner, key))
+        return (OPTIONAL_VALUES if optional is None else optional).get((owner, key))
     if isinstance(value, bool):
         return not value
     if isinstance(value, int) and not isinstance(value, bool):

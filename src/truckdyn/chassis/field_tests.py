@@ -38,7 +38,9 @@ TORSION_FORMULA = (
 def identify_file(path: str | Path) -> dict[str, Any]:
     """Identify the stiffness a field-test file measures: a JSON-ready dict.
 
-    Bending: ``EI_vertical`` (N m², a case-file table ``[[x_from, value], ...]``),
+    Every result has ``file``, ``test``, ``name`` and ``description``. Bending:
+    ``load_cases`` (their names), ``EI_vertical`` (N m², a case-file table
+    ``[[x_from, value], ...]``),
     ``sections``, ``fit``, ``single_station`` (the one-station formula per gauge inside the
     span, for load cases of one load inside the span), ``formula``. Torsion: ``torque``
     (N m), ``span`` (m), ``twist`` (rad), ``GJ`` (N m²/rad, whole span) and, with
@@ -46,7 +48,8 @@ def identify_file(path: str | Path) -> dict[str, Any]:
     :class:`SpecError` naming the file and the key path.
     """
     spec = read_field_test(path)
-    head = {"file": str(path), "test": spec.test, "name": spec.name}
+    head = {"file": str(path), "test": spec.test, "name": spec.name,
+            "description": spec.description}
     try:
         if isinstance(spec, BendingTest):
             return head | _bending(spec)
@@ -65,6 +68,7 @@ def _bending(spec: BendingTest) -> dict[str, Any]:
     ]
     fit = ei_sections_from_bending(cases, spec.supports, spec.chassis_length, spec.sections)
     return {
+        "load_cases": [case.name for case in spec.load_cases],
         "EI_vertical": fit.table(),
         **fit.to_dict("EI"),
         "single_station": [
@@ -117,6 +121,11 @@ def _file_key(err: IdentificationError, spec: BendingTest | TorsionTest) -> str:
 def describe(result: dict[str, Any]) -> str:
     """A short plain-text summary of an :func:`identify_file` result, for the terminal."""
     lines = [f"{result['name'] or result['test']}: {result['test']} test, {result['file']}"]
+    if result["description"]:
+        lines.append(result["description"])
+    if any(result.get("load_cases", [])):
+        lines.append("load cases: " + "; ".join(
+            f"{i}: {name}" for i, name in enumerate(result["load_cases"]) if name))
     if result["test"] == "torsion":
         lines.append(
             f"torque T = {result['torque']:.6g} N m, twist θ = {result['twist']:.6g} rad "

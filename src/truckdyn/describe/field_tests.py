@@ -27,12 +27,12 @@ A torsion test (shim under one wheel at one support, load cells under that wheel
     chassis_length: 13.6          # m
     supports: [1.6, 9.23]         # m, the two stations held in roll, front first
     track: 2.065                  # m, lateral spacing of the wheels (load cells, shim)
-    shim_at: rear                 # front or rear: the support with the shimmed wheel
-    shim_side: left               # left or right
     shim_height: 0.08             # m
     load_cell_change: 3401.0      # N, rise of the force under the shimmed wheel
     inclinometers:                # optional: roll angles along the chassis
       - {x: 1.6, roll_deg: 0.0}
+    shim_at: rear                 # with inclinometers: front or rear, the shimmed support
+    shim_side: left               # with inclinometers: left or right
     sections: [0.0, 3.5]          # m, x_from of each section of constant GJ (default [0.0])
 """
 
@@ -101,11 +101,26 @@ class InclinometerSpec(StrictModel):
 class TorsionTest(_FieldTest):
     test: Literal["torsion"]
     track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
-    shim_at: Literal["front", "rear"]
-    shim_side: Literal["left", "right"]
+    shim_at: Literal["front", "rear"] | None = None
+    shim_side: Literal["left", "right"] | None = None
     shim_height: Number = Field(gt=0, description="m")
     load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
     inclinometers: list[InclinometerSpec] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _shim_place_with_inclinometers(self) -> TorsionTest:
+        """Where the shim is sets only which way the chassis rolls along it: the
+        inclinometers need it, the whole-span GJ does not."""
+        for key in ("shim_at", "shim_side"):
+            given = getattr(self, key) is not None
+            if self.inclinometers and not given:
+                raise ValueError(f"{key}: needed with inclinometers (the shim's place sets "
+                                 f"which way the chassis rolls between the supports)")
+            if given and not self.inclinometers:
+                raise ValueError(f"{key}: has no effect without inclinometers (the "
+                                 f"whole-span GJ = T L / θ takes the load-cell change, the "
+                                 f"track and the shim height only)")
+        return self
 
 
 _TESTS: dict[str, type[BendingTest | TorsionTest]] = {

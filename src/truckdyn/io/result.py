@@ -128,7 +128,9 @@ class RunInfo:
     what stopped it, e.g. ``diverged``, ``rollover``) and ``message`` says it in words;
     ``solver`` holds the solver settings (JSON-serialisable: step, method, tolerances);
     ``inputs`` maps each input file (vehicle, manoeuvre, road …) to the SHA-256 of its bytes;
-    ``names`` what ran, by name (``{"vehicle": …, "manoeuvre": …}`` for a simulation).
+    ``names`` what ran, by name (``{"vehicle": …, "manoeuvre": …}`` for a simulation, with
+    ``"road"`` when the road is named) and ``descriptions`` the same inputs' description
+    texts (those given).
     """
 
     status: str = "success"
@@ -136,6 +138,7 @@ class RunInfo:
     solver: dict[str, Any] = field(default_factory=dict)
     inputs: dict[str, str] = field(default_factory=dict)
     names: dict[str, str] = field(default_factory=dict)
+    descriptions: dict[str, str] = field(default_factory=dict)
     truckdyn_version: str = field(default_factory=_version)
 
     @classmethod
@@ -163,7 +166,8 @@ class RunInfo:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RunInfo:
         """The inverse of :meth:`to_dict` (``input_hash`` is derived, not read)."""
-        keys = {"status", "message", "solver", "inputs", "names", "truckdyn_version"}
+        keys = {"status", "message", "solver", "inputs", "names", "descriptions",
+                "truckdyn_version"}
         return cls(**{k: data[k] for k in keys if k in data})
 
 

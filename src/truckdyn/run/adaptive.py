@@ -24,7 +24,7 @@ from truckdyn.io.result import Result
 
 from . import loop
 from .inputs import BRAKE
-from .simulation import DEFAULT_OUTPUT_HZ, start_run
+from .simulation import DEFAULT_OUTPUT_HZ, controller_rate, start_run
 
 MAX_SPLIT = 1024
 """The finest step is the output period / MAX_SPLIT."""
@@ -39,6 +39,7 @@ def adaptive_run(vm: VehicleModel, manoeuvre: str | Path | Manoeuvre, *, rtol: f
         raise ValueError(f"adaptive_run: rtol and atol must be positive, got {rtol!r} and "
                          f"{atol!r}")
     man = manoeuvre if isinstance(manoeuvre, Manoeuvre) else load_manoeuvre(manoeuvre)
+    controller_rate(man, None)  # no controller here: a rate for one is an error
     rate = output_rate_hz or man.output_rate_hz or DEFAULT_OUTPUT_HZ
     run = start_run(vm, man, 1.0 / rate, rate)  # one step per output period
     period, kept = run.dt, run.state()

@@ -274,6 +274,22 @@ def _hash(vm: VehicleModel, man: Manoeuvre) -> dict[str, str]:
             "manoeuvre": hashlib.sha256(man.model_dump_json().encode()).hexdigest()} | vehicle
 
 
+def _given(**texts: str) -> dict[str, str]:
+    """The non-empty ones of ``texts``."""
+    return {k: v for k, v in texts.items() if v}
+
+
+def controller_rate(man: Manoeuvre, controller: Controller | None,
+                    rate_hz: float | None = None) -> float:
+    """How often [Hz] ``controller`` is called: ``rate_hz``, else the manoeuvre's
+    ``controller_rate_hz``, else 100 Hz. A manoeuvre's ``controller_rate_hz`` with no
+    controller to call is a :class:`SpecError` (it would change nothing)."""
+    if controller is None and man.controller_rate_hz is not None:
+        raise SpecError(f"manoeuvre {man.name}: controller_rate_hz: sets how often a Python "
+                        f"controller passed to simulate is called, and this run has none")
+    return rate_hz or man.controller_rate_hz or 100.0
+
+
 @dataclass
 class Run:
     """A run's compiled arrays and states, ready to step (made by :func:`start_run`):
@@ -335,7 +351,11 @@ class Run:
             if lifted >= 0 else "",
         }[status]
         info = RunInfo(status=STATUS[status], message=message, inputs=_hash(vm, man),
-                       names={"vehicle": vm.combination.name, "manoeuvre": man.name},
+                       names=_given(vehicle=vm.combination.name, manoeuvre=man.name,
+                                    road=man.road.name),
+                       descriptions=_given(vehicle=vm.combination.description,
+                                           manoeuvre=man.description,
+                                           road=man.road.description),
                        solver=solver | {
                            "output_every": every,
                            "chassis": {u.name: u.chassis.kind for u in vm.units},
@@ -407,9 +427,9 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
     after each chunk of steps."""
     vm = vehicle if isinstance(vehicle, VehicleModel) else prepare(vehicle, chassis)
     man = manoeuvre if isinstance(manoeuvre, Manoeuvre) else load_manoeuvre(manoeuvre)
+    crate = controller_rate(man, controller, controller_rate_hz)
     run = start_run(vm, man, dt, output_rate_hz)
     dt, n_steps = run.dt, run.n_steps
-    crate = controller_rate_hz or man.controller_rate_hz or 100.0
     chunk = (max(1, round(1.0 / (crate * dt))) if controller
              else max(run.every, round(1.0 / dt)) if progress else n_steps + 1)
     step, status, lifted = 0, loop.RUNNING, -1
