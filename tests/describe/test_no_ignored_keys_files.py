@@ -30,6 +30,7 @@ from test_no_ignored_keys import _arrays, _changed, _leaves, _replace, _same
 
 from truckdyn.chassis.case import load_case
 from truckdyn.chassis.field_tests import describe, identify_file
+from truckdyn.cli import shipped_chassis
 from truckdyn.describe.chassis_case import _POINT_KEYS, _UNIFORM_KEYS, LoadSpec, read_case
 from truckdyn.describe.field_tests import read_field_test
 from truckdyn.describe.files import SpecError
@@ -38,7 +39,7 @@ from truckdyn.road import build_road
 from truckdyn.run.simulation import prepare, start_run
 
 VEHICLE = "tractor_semitrailer_4x2"
-CHASSIS = "src/truckdyn/data/chassis/"
+CHASSIS = f"{shipped_chassis('flatbed').parent}/"  # the shipped chassis folder
 
 METADATA = {
     # names and free text: they label results and summaries (the last tests check where),
