@@ -1,4 +1,5 @@
-"""The README and docs/ are true: every ```python block runs, every relative link resolves.
+"""The README and docs/ are true: every ```python block runs, every shown `truckdyn` command
+parses, every relative link resolves.
 
 Blocks of one file run in order in one fresh interpreter from the repository root (as a
 reader pastes them); ``console``/``bash``/``yaml`` blocks are shown, not run.
@@ -57,3 +58,35 @@ def test_nothing_points_outside_the_repository():
             if pattern.search(line):
                 found.append(f"{name}:{n}: {line.strip()[:80]}")
     assert not found, f"{len(found)} lines point outside the repository:\n" + "\n".join(found[:40])
+
+
+SHELL = re.compile(r"^```(?:console|bash|sh)\n(.*?)^```", re.M | re.S)
+
+
+def _command_lines():
+    for page in PAGES:
+        for block in SHELL.findall(page.read_text(encoding="utf-8")):
+            for line in block.splitlines():
+                if line.startswith("$ truckdyn "):
+                    yield page.name, line[2:].split("#")[0].strip()
+
+
+@pytest.mark.parametrize(("page", "line"), list(_command_lines()))
+def test_shown_commands_parse(page, line):
+    """Every ``$ truckdyn ...`` line shown is a command with options that exist (parsed by
+    the command line itself, not run: some need files the reader brings)."""
+    import shlex
+
+    import typer
+
+    from truckdyn.cli import app
+
+    command = typer.main.get_command(app)
+    args = shlex.split(line)[1:]
+    context = command.make_context("truckdyn", list(args))
+    while hasattr(command, "get_command"):  # a group: descend into the named command
+        rest = [*context._protected_args, *context.args]
+        name, rest = rest[0], rest[1:]
+        command = command.get_command(context, name)
+        assert command is not None, f"{page}: no command {name!r} in {line!r}"
+        context = command.make_context(name, rest, parent=context)
