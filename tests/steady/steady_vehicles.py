@@ -78,13 +78,15 @@ def cabin(*, mass: float, height: float, corner_rate: float, half_spacing: float
           roll_stiffness: float, lateral_rate: float = 1.0e10, bump: float = 1.0) -> dict:
     """A cabin section: mounted at station 0.5, 1.2 m up, its CG ``height`` above the mounts
     midway between the front and rear corner pairs (at 0 and 1.6 m behind the mount), four
-    corners of ``corner_rate`` at ±``half_spacing``, front lateral links of
-    ``lateral_rate`` (in y and x)."""
+    corners of ``corner_rate`` at ±``half_spacing``, front pivots of ``lateral_rate`` (in y
+    and x) and rear lateral links of ``lateral_rate``, all at the mounts' height."""
     corner = {"y": half_spacing, "spring": {"kind": "linear", "rate": corner_rate},
               "damper": {"kind": "linear", "rate": 1.0e3},
               "bump_stops": {"bump": bump, "rebound": bump, "rate": 1.0e6}}
     return {"mount": [0.5, 0.0, 1.2], "mass": mass, "cg": [0.8, 0.0, height],
             "inertia": [1000.0, 1000.0, 1000.0], "front": {"x": 0.0, **corner},
             "rear": {"x": 1.6, **corner},
-            "front_lateral": {"rate": lateral_rate, "damping": 1.0e3},
-            "rear_lateral_damping": 1.0e3, "roll_stiffness": roll_stiffness}
+            "front_pivots": {"longitudinal": lateral_rate, "lateral": lateral_rate,
+                             "damping": 1.0e3},
+            "rear_lateral": {"rate": lateral_rate, "damping": 1.0e3},
+            "roll_stiffness": roll_stiffness}

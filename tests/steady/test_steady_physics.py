@@ -244,8 +244,9 @@ def test_modules_on_very_stiff_mounts_are_the_rigid_ones():
 
     cab = cab.model_copy(update={
         "front": stiff(cab.front), "rear": stiff(cab.rear),
-        "front_lateral": cab.front_lateral.model_copy(
-            update={"rate": cab.front_lateral.rate * f}),
+        "front_pivots": cab.front_pivots.model_copy(
+            update={k: getattr(cab.front_pivots, k) * f for k in ("lateral", "longitudinal")}),
+        "rear_lateral": cab.rear_lateral.model_copy(update={"rate": cab.rear_lateral.rate * f}),
         "roll_stiffness": cab.roll_stiffness * f})
     dl = dl.model_copy(update={"front_mounts": bushes(dl.front_mounts),
                                "rear_mounts": bushes(dl.rear_mounts)})

@@ -85,9 +85,10 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
 
 def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
     """The cabin: a rigid body on a free joint at its mount, four vertical corners (spring,
-    damper, bump stops, levelling), front pivots that hold it laterally and longitudinally
-    (``front_lateral``: rate and damping, in y and in x), lateral dampers at the rear corners
-    and its roll stiffness on the joint. Corner preloads share its weight by its CG."""
+    damper, bump stops, levelling), the front pivots (springs and dampers along x and y at
+    the front corners: the cab pitches about the line through them), the rear lateral
+    links (along y at the rear corners) and its roll stiffness on the joint. Corner
+    preloads share its weight by its CG."""
     name = f"{unit}.cabin"
     mx, my, mz = cabin.mount
     vb.add_body(name, chassis, "free", vb.world(unit, mx, my, mz), mass=cabin.mass,
@@ -97,11 +98,10 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
     xf, xr = cabin.front.x, cabin.rear.x
     front_share = (xr - cabin.cg[0]) / (xr - xf)
     level = cabin.levelling.time_constant if cabin.levelling else 0.0
-    lateral = LinearLaw(kind="linear", rate=cabin.front_lateral.rate)
-    lateral_damping = (LinearLaw(kind="linear", rate=cabin.front_lateral.damping)
-                       if cabin.front_lateral.damping > 0 else None)  # fmt: skip
-    rear_damping = (LinearLaw(kind="linear", rate=cabin.rear_lateral_damping)
-                    if cabin.rear_lateral_damping > 0 else None)  # fmt: skip
+    pivots, links = cabin.front_pivots, cabin.rear_lateral
+    restraints = {"front": (("x", pivots.longitudinal, pivots.damping),
+                            ("y", pivots.lateral, pivots.damping)),
+                  "rear": (("y", links.rate, links.damping),)}  # fmt: skip
     for tag, corner, share in (("front", cabin.front, front_share),
                                ("rear", cabin.rear, 1.0 - front_share)):  # fmt: skip
         for side, sgn in (("left", 1.0), ("right", -1.0)):
@@ -110,14 +110,15 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                          preload=0.5 * share * cabin.mass * G, spring=corner.spring,
                          damper=corner.damper, stops=corner.bump_stops, levelling=level,
                          valve=name)
-            if tag == "front":
-                for axis in ("y", "x"):
-                    vb.add_strut(f"{name}.{tag}_{side}.{axis}", chassis, name, at, axis, 1.0,
-                                 spring=lateral, damper=lateral_damping)
-            elif rear_damping is not None:
-                vb.add_strut(f"{name}.{tag}_{side}.y", chassis, name, at, "y", 1.0,
-                             damper=rear_damping)
+            for axis, rate, damping in restraints[tag]:
+                vb.add_strut(f"{name}.{tag}_{side}.{axis}", chassis, name, at, axis, 1.0,
+                             spring=_linear(rate), damper=_linear(damping))
     return name
+
+
+def _linear(rate: float) -> LinearLaw | None:
+    """A linear law of ``rate``, None for zero (no element)."""
+    return LinearLaw(kind="linear", rate=rate) if rate > 0.0 else None
 
 
 FLYWHEEL_MASS = 60.0

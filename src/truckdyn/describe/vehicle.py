@@ -237,9 +237,23 @@ class LateralLink(Spec):
     damping: NonNegative = Field(description="N s/m")
 
 
+class CabPivots(Spec):
+    """The cab's front pivots, one at each front corner: the bushed hinge (or the arms of
+    the front anti-roll tube) that locates the cab on the frame. Stiff along x and y at the
+    corner, so the cab can neither slide nor yaw on the frame; free in the cab's pitch
+    about the line through them; the front corners' vertical travel is their springs'."""
+
+    longitudinal: Positive = Field(description="N/m, per pivot, along x")
+    lateral: Positive = Field(description="N/m, per pivot, along y")
+    damping: NonNegative = Field(description="N s/m, per pivot, along x and along y")
+
+
 class Cabin(Spec):
-    """The cabin: a rigid body on four corners, lateral links at the front, lateral dampers
-    at the rear; positions relative to ``mount``."""
+    """The cabin: a rigid body on four vertical corners (spring, damper, bump stops), held
+    at the front by ``front_pivots``, at the rear laterally by ``rear_lateral`` (the lateral
+    links, or a Panhard rod as its rate split between the two sides, along y at the rear
+    corners) and in roll by ``roll_stiffness`` (the front anti-roll tube); positions
+    relative to ``mount``, the centre of the front corner pair."""
 
     mount: Vec3
     mass: Positive
@@ -247,9 +261,9 @@ class Cabin(Spec):
     inertia: PositiveVec3 = Field(description="kg m², [ixx, iyy, izz] about the CG")
     front: CornerPair
     rear: CornerPair
-    front_lateral: LateralLink
-    rear_lateral_damping: NonNegative = Field(description="N s/m, per side")
-    roll_stiffness: NonNegative = Field(0.0, description="N m/rad, anti-roll bar / Panhard")
+    front_pivots: CabPivots
+    rear_lateral: LateralLink
+    roll_stiffness: NonNegative = Field(0.0, description="N m/rad, anti-roll bar")
     levelling: Levelling | None = None
 
 

@@ -19,7 +19,8 @@ Channels (SI, body axes of the part they belong to unless said; see README for t
 1 g upwards at rest); ``UNIT.cabin.front_centre.{ax,ay,az}``, ``UNIT.cabin.{roll_rate,
 pitch_rate,yaw_rate}``; ``UNIT.AXLE.{left,right}.{fx,fy,fz}`` (tyre forces, ISO-W, summed
 over twins), ``UNIT.AXLE.{left,right}.suspension`` (spring compression), ``UNIT.AXLE.ltr``;
-``UNIT.cabin.CORNER.suspension``; ``UNIT.articulation`` (yaw about the coupling,
+``UNIT.cabin.CORNER.suspension``, ``UNIT.cabin.{roll,pitch,yaw}`` (ZYX angles of the cab
+on its mounts, relative to the chassis); ``UNIT.articulation`` (yaw about the coupling,
 ψ_UNIT − ψ_towing: negative in a steady left turn);
 ``driver.{steering_wheel_angle,throttle,brake,gear,clutch}``; ``UNIT.engine.{speed,torque}``,
 ``UNIT.gearbox.gear``; ``UNIT.frame.{twist,front_roll,rear_roll,deflection}`` (beam
@@ -520,6 +521,13 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         parts = name.split(".")
         if parts[1] == "cabin" and len(parts) == 3:
             put(f"{name}.suspension", rec.struts[:n, k, 0], "m")
+    for u in vm.combination.units:
+        if u.cabin is not None:
+            sl = m.q_slice(f"{u.name}.cabin")
+            w, x, y, z = rec.q[:n, sl.start + 3:sl.stop].T
+            on_mounts = Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_matrix()
+            for name, angle in zip(("roll", "pitch", "yaw"), _euler(on_mounts), strict=True):
+                put(f"{u.name}.cabin.{name}", angle, "rad")
     for cp in vm.combination.couplings:
         joint = {"fifth_wheel": f"{cp.towed}.kingpin", "drawbar": f"{cp.towed}.drawbar_eye",
                  "turntable": _unit(vm, cp.towed).chassis.names[0]}[cp.kind]

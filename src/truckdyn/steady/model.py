@@ -49,8 +49,8 @@ definite: none means the combination rolls over.
 Suspended modules (:func:`modules`): the cabin and the drive-line are rigid bodies on their
 own mounts, as in the time simulation — 6 DOFs each relative to the chassis body at the
 mount (small displacements and rotations about the mount point, chassis axes): the cabin's
-corner springs with their bump stops and preloads, its front lateral links (y and x) and
-roll stiffness; the drive-line's linear bushings. Their loads reach the chassis as if the
+corner springs with their bump stops and preloads, its front pivots (y and x), rear lateral
+links (y) and roll stiffness; the drive-line's linear bushings. Their loads reach the chassis as if the
 module were rigid at its displaced CG: its weight on the rolled chassis adds ``m g φ δy``
 (δy the CG's lateral shift on the mounts), its own rotation the feedback
 ``m g (z_cg − z_springs)``. On the reference tractor the cabin (1.3 t, CG 1 m above soft
@@ -242,7 +242,7 @@ def _module(name: str, part, springs: list[MountSpring], roll_stiffness: float =
 def modules(unit: Unit) -> list[Module]:
     """The unit's cabin and drive-line as suspended bodies (see :class:`Module`): the cabin
     on its four corners (spring laws with bump stops, preloaded by its weight), its front
-    lateral links in y and x and its roll stiffness; the drive-line on its four bushings
+    pivots in y and x, its rear lateral links in y and its roll stiffness; the drive-line on its four bushings
     (linear in x, y, z; in the simulation their sag under the weight is part of the static
     state, here the design pose is, with the same loads on the bushings)."""
     out = []
@@ -253,7 +253,10 @@ def modules(unit: Unit) -> list[Module]:
             springs.append(MountSpring(at, 2, preload=load,
                                        law=_spring_law(corner.spring, corner.bump_stops, load)))
             if corner is cab.front:
-                springs += [MountSpring(at, k, rate=cab.front_lateral.rate) for k in (1, 0)]
+                springs += [MountSpring(at, 1, rate=cab.front_pivots.lateral),
+                            MountSpring(at, 0, rate=cab.front_pivots.longitudinal)]
+            elif cab.rear_lateral.rate > 0.0:
+                springs.append(MountSpring(at, 1, rate=cab.rear_lateral.rate))
         out.append(_module("cabin", cab, springs, cab.roll_stiffness))
     dl = unit.driveline
     if dl is not None:

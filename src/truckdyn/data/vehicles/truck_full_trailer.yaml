@@ -30,7 +30,7 @@ units:
       # 9 500 kg at x 5.00 behind the front axle (guess, §3.2); at 350 kg/m³ (LHV) on a
       # 1.30 m deck a block 7.02 x 2.48 x 1.56 m (derived here)
       - {name: cargo, mass: 9500.0, cg: [6.44, 0.0, 2.08], box: [7.02, 2.48, 1.56]}
-    cabin: {include: modules/sleeper_cab.yaml, mount: [0.44, 0.0, 1.20]}
+    cabin: {include: modules/sleeper_cab.yaml, mount: [0.21, 0.0, 1.20]}  # cab CG kept 0.40 m ahead of the front axle (derived)
     driveline:
       include: modules/driveline_325kw_amt12.yaml
       mount: [1.44, 0.0, 0.85]

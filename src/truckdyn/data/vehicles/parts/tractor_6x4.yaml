@@ -24,7 +24,7 @@ masses:
     mass: 3295.88
     cg: [2.5002, 0.0, 0.95]
     inertia: [1230.0, 4489.0, 4489.0]
-cabin: {include: ../modules/sleeper_cab.yaml, mount: [0.44, 0.0, 1.20]}
+cabin: {include: ../modules/sleeper_cab.yaml, mount: [0.21, 0.0, 1.20]}  # cab CG kept 0.40 m ahead of the front axle (derived)
 driveline:
   include: ../modules/driveline_325kw_amt12.yaml
   mount: [1.44, 0.0, 0.85]
