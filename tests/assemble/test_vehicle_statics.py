@@ -38,7 +38,7 @@ units:
     chassis: {kind: rigid, length: 6.24}
     masses:
       - {name: frame, mass: 3200.0, cg: [2.94, 0.0, 0.95], box: [6.0, 0.9, 0.5]}
-    cabin: {include: MODULES/sleeper_cab.yaml, mount: [0.44, 0.0, 1.20]}
+    cabin: {include: MODULES/sleeper_cab.yaml, mount: [0.21, 0.0, 1.20]}
     driveline: {include: MODULES/driveline_325kw_amt12.yaml, mount: [1.44, 0.0, 0.85],
                 driven_axles: [drive]}
     axles:

@@ -182,7 +182,7 @@ BAD = [
      r"masses\[0\]: give exactly one of inertia"),
     ("parts/tractor_4x2.yaml", "cg: [2.9197, 0.0, 0.95]", "cg: [2.9197, 0.0]",
      r"masses\[0\]\.cg: .*at least 3 items"),
-    ("parts/tractor_4x2.yaml", "mount: [0.44, 0.0, 1.20]", "mount: [-2.0, 0.0, 1.20]",
+    ("parts/tractor_4x2.yaml", "mount: [0.21, 0.0, 1.20]", "mount: [-2.0, 0.0, 1.20]",
      r"sleeper_cab\.yaml: front\.x: cabin front corners at -2 m is outside the chassis"),
     ("parts/semitrailer_curtainsider.yaml", "axles: [axle1, axle2, axle3]",
      "axles: [axle1, axle2, axle4]",
@@ -365,10 +365,15 @@ def test_mass_properties_of_the_shipped_files_match_the_sheet():
     assert sprung.mass == pytest.approx(6000.0)
     assert sprung.cg[0] - 1.44 == pytest.approx(0.84, abs=0.01)
     assert sprung.cg[2] == pytest.approx(1.22, abs=0.005)
-    assert sprung.inertia == pytest.approx((4410, 16800, 16100), rel=0.02)
+    # the sheet's box cab (1 300 / 1 200 / 1 250 kg m²) replaced by the MAN cab model's
+    box_cab = (1300.0, 1200.0, 1250.0)
+    sheet = [s + c - b for s, c, b in zip((4410, 16800, 16100), tractor.cabin.inertia, box_cab,
+                                          strict=True)]
+    assert sprung.inertia == pytest.approx(sheet, rel=0.02)
     whole = mass_properties(tractor)
     assert whole.cg[0] - 1.44 == pytest.approx(1.196, abs=0.001)
-    assert whole.inertia[1:] == pytest.approx((26700, 25900), rel=0.04)
+    assert whole.inertia[1:] == pytest.approx(
+        (26700 + sheet[1] - 16800, 25900 + sheet[2] - 16100), rel=0.04)
     laden = mass_properties(trailer, sprung_only=True)
     assert laden.inertia == pytest.approx((31700, 488500, 488300), rel=1e-3)
     total = mass_properties(trailer)

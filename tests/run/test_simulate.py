@@ -64,6 +64,9 @@ def test_emergency_braking_comes_to_a_stop(rigid):
     assert vx[0] == pytest.approx(60 / 3.6, rel=1e-3)
     assert abs(vx[-1]) < 0.1
     assert r["tractor.chassis.cg.ax"].min() < -3.0  # m/s²: it did brake hard
+    # the validation test's constant pedal brought the truck to rest 4-5 s after it
+    pedal = r["time"][np.argmax(r["driver.brake"] > 0.0)]
+    assert 4.0 < r["time"][np.argmax(vx < 0.1)] - pedal < 5.0
     # after the stop the tyres, brakes and suspensions spring back elastically: 12 cm at
     # 0.6 m/s here. Before the tyres' sliding limit, the locked wheels' slide stayed in their
     # deflection and pushed the truck 0.44 m back at 1.15 m/s

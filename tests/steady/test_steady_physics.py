@@ -257,9 +257,10 @@ def test_modules_on_very_stiff_mounts_are_the_rigid_ones():
     rigid = rollover_threshold(c, tilt_table=False,
                                model=SteadyModel(c, suspended_modules=False)).srt_g
     assert suspended == pytest.approx(rigid, abs=5e-4)
-    # and on the shipped mounts the cabin's compliance lowers the threshold
+    # and on the shipped mounts the cabin's compliance lowers the threshold: on its
+    # anti-roll tube it rolls about 0.2° per 0.1 g, its CG (1.3 t) shifting 3.3 mm per 0.1 g
     soft = rollover_threshold(c, tilt_table=False).srt_g
-    assert rigid - 0.006 < soft < rigid - 0.001
+    assert rigid - 0.001 < soft < rigid - 1e-4
 
 
 def test_load_sharing_air_springs_carry_equal_loads_on_a_twisting_chassis(truck):

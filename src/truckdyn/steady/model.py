@@ -50,12 +50,12 @@ Suspended modules (:func:`modules`): the cabin and the drive-line are rigid bodi
 own mounts, as in the time simulation — 6 DOFs each relative to the chassis body at the
 mount (small displacements and rotations about the mount point, chassis axes): the cabin's
 corner springs with their bump stops and preloads, its front pivots (y and x), rear lateral
-links (y) and roll stiffness; the drive-line's linear bushings. Their loads reach the chassis as if the
-module were rigid at its displaced CG: its weight on the rolled chassis adds ``m g φ δy``
-(δy the CG's lateral shift on the mounts), its own rotation the feedback
-``m g (z_cg − z_springs)``. On the reference tractor the cabin (1.3 t, CG 1 m above soft
-mounts) rolls 1.3° per 0.1 g on them (its corners reach their stops near 0.3 g), which
-lowers the combination's SRT by 0.003 g. On
+links (y) and roll stiffness; the drive-line's linear bushings. Their loads reach the
+chassis as if the module were rigid at its displaced CG: its weight on the rolled chassis
+adds ``m g φ δy`` (δy the CG's lateral shift on the mounts), its own rotation the feedback
+``m g (z_cg − z_springs)``. On the reference tractor the cabin (1.3 t, CG 1 m above its
+mounts) rolls 0.2° per 0.1 g on them (mostly held by its anti-roll tube), which lowers the
+combination's SRT by 0.0003 g. On
 a beam chassis the module's chassis roll is the nearest mount station's.
 
 Not modelled: the articulation angle (a large-radius turn: axles square to the chassis),
@@ -242,9 +242,10 @@ def _module(name: str, part, springs: list[MountSpring], roll_stiffness: float =
 def modules(unit: Unit) -> list[Module]:
     """The unit's cabin and drive-line as suspended bodies (see :class:`Module`): the cabin
     on its four corners (spring laws with bump stops, preloaded by its weight), its front
-    pivots in y and x, its rear lateral links in y and its roll stiffness; the drive-line on its four bushings
-    (linear in x, y, z; in the simulation their sag under the weight is part of the static
-    state, here the design pose is, with the same loads on the bushings)."""
+    pivots in y and x, its rear lateral links in y and its roll stiffness; the drive-line on
+    its four bushings (linear in x, y, z; in the simulation their sag under the weight is
+    part of the static state, here the design pose is, with the same loads on the
+    bushings)."""
     out = []
     cab = unit.cabin
     if cab is not None:

@@ -7,8 +7,14 @@ schema_version: 1
 mass: 1500.0                    # engine + clutch + gearbox (guess, §1.2)
 cg: [0.50, 0.0, 0.10]           # x 0.50 behind the front axle, z 0.95 (guess, §1.2)
 inertia: [230.0, 630.0, 600.0]  # box 2.0 x 0.9 x 1.0 m (derived, §1.3)
+# Mount rates: no published heavy-truck values were found. vertical: derived, bounce 10 Hz
+# on the four mounts, inside the isolating range: below 21 Hz, the 30 Hz idle firing of a
+# six-cylinder four-stroke at 600 rpm (VECTO's idle) over sqrt 2, and under the 19.1 Hz a
+# medium-duty truck's engine showed on rubber mounts (JSME Kanto conference 2010, air-spring
+# engine mount). lateral, longitudinal: guess, a third of the vertical. damping: derived,
+# zeta 0.07 of the bounce (guess: a rubber mount's).
 front_mounts: {x: 0.0, y: 0.40, z: 0.0, vertical: 1.5e6, lateral: 5.0e5, longitudinal: 5.0e5,
-               damping: 3.3e3}  # rates (derived / guess, §1.6); damping zeta 0.07 (derived)
+               damping: 3.3e3}
 rear_mounts: {x: 1.30, y: 0.45, z: 0.10, vertical: 1.5e6, lateral: 5.0e5, longitudinal: 5.0e5,
               damping: 3.3e3}
 torque:
