@@ -16,7 +16,7 @@ import numpy as np
 
 import truckdyn.run.simulation as sim
 from truckdyn.constants import G
-from truckdyn.describe.manoeuvre import find_manoeuvre
+from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
 
 VEHICLE = "tractor_semitrailer_4x2"
@@ -53,16 +53,29 @@ def peaks(r) -> dict[str, float]:
     out["cab-frame yaw_rate"] = float(np.degrees(np.max(np.abs(rel))))
     if "tractor.cabin.yaw" in r.channels:
         out["cab-frame yaw_deg"] = float(np.degrees(np.max(np.abs(r["tractor.cabin.yaw"]))))
-    v = r["tractor.chassis.cg.vx"]
-    stop = np.flatnonzero(v < 0.1)
-    out["time to v<0.1 m/s"] = float(r["time"][stop[0]]) if stop.size else float("nan")
+    v, t = r["tractor.chassis.cg.vx"], r["time"]
+    pedal, stop = np.flatnonzero(r["driver.brake"] > 0.0), np.flatnonzero(v < 0.1)
+    if pedal.size and stop.size:
+        out["stop after the pedal, s"] = float(t[stop[0]] - t[pedal[0]])
     return out
+
+
+def full_pedal(name: str):
+    """The braking manoeuvre with its pedal table scaled to full pedal (like for like with
+    a file that brakes at another constant pedal)."""
+    man = load_manoeuvre(find_manoeuvre(name))
+    brake = man.driver.pedals.brake
+    top = max(p for _, p in brake)
+    pedals = man.driver.pedals.model_copy(update={"brake": [[t, p / top] for t, p in brake]})
+    return man.model_copy(update={"driver": man.driver.model_copy(update={"pedals": pedals})})
 
 
 if __name__ == "__main__":
     table = {}
-    for man in MANOEUVRES:
-        r = sim.simulate(shipped_vehicle(VEHICLE), find_manoeuvre(man))
+    cases = {m: find_manoeuvre(m) for m in MANOEUVRES}
+    cases["emergency_braking_60kmh (full pedal)"] = full_pedal("emergency_braking_60kmh")
+    for man, spec in cases.items():
+        r = sim.simulate(shipped_vehicle(VEHICLE), spec)
         table[man] = peaks(r)
         print(man, r.info.status, json.dumps(table[man], indent=1), flush=True)
     if len(sys.argv) > 1:
