@@ -525,8 +525,9 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         if u.cabin is not None:
             sl = m.q_slice(f"{u.name}.cabin")
             w, x, y, z = rec.q[:n, sl.start + 3:sl.stop].T
-            on_mounts = Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_matrix()
-            for name, angle in zip(("roll", "pitch", "yaw"), _euler(on_mounts), strict=True):
+            yaw, pitch, roll = Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_euler(
+                "ZYX").T
+            for name, angle in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
                 put(f"{u.name}.cabin.{name}", angle, "rad")
     for cp in vm.combination.couplings:
         joint = {"fifth_wheel": f"{cp.towed}.kingpin", "drawbar": f"{cp.towed}.drawbar_eye",
