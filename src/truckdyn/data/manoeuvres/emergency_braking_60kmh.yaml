@@ -1,7 +1,7 @@
 # Validation manoeuvre (docs/validation.md): emergency braking from 60 km/h to standstill with a
 # constant pedal, as the validation test ran it: it brought the truck to rest in 4-5 s. Half
 # pedal (the brakes' torques are linear in it; full pedal stops the reference 4x2 in 3.0 s at
-# 7.3 m/s²) does so 4.6 s after the pedal is applied, at 4.2 m/s² peak (derived). The pedal
+# 7.3 m/s²) does so 4.5 s after the pedal is applied, at 4.2 m/s² peak (derived). The pedal
 # is reached 0.2 s after the start at t = 1 s, the clutch disengaged with it (times are
 # guesses). The run goes on after the stop so that the pitch motion settles.
 schema_version: 1
