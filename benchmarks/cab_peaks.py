@@ -1,5 +1,5 @@
-"""Peaks of the frame (tractor chassis CG) and the cab (front centre, CG) in the four MODEL.md
-§6 manoeuvres on the reference 4x2, lumped chassis as shipped:
+"""Peaks of the frame (tractor chassis CG) and the cab (front centre, CG) in the four
+validation manoeuvres (docs/validation.md) on the reference 4x2, lumped chassis as shipped:
 
     PYTHONPATH=src python benchmarks/cab_peaks.py [out.json]
 
