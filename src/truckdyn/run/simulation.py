@@ -525,8 +525,9 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         if u.cabin is not None:
             sl = m.q_slice(f"{u.name}.cabin")
             w, x, y, z = rec.q[:n, sl.start + 3:sl.stop].T
-            yaw, pitch, roll = Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_euler(
-                "ZYX").T
+            w = np.where(w * w + x * x + y * y + z * z > 0.0, w, 1.0)  # rows never recorded
+            yaw, pitch, roll = (Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_euler(
+                "ZYX").T if n else np.zeros((3, 0)))
             for name, angle in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
                 put(f"{u.name}.cabin.{name}", angle, "rad")
     for cp in vm.combination.couplings:
