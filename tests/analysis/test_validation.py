@@ -31,5 +31,5 @@ def test_the_report_is_written_with_its_tables_and_figures(tmp_path):
                           manoeuvres=("acceleration_first_gear",))
     text = page.read_text(encoding="utf-8")
     assert "## Closed forms" in text and text.count("| pass |") == len(checks)
-    assert "drive torque" in text and "Flatbed semi-trailer" in text
+    assert "drive torque" in text and "Flatbed semi-trailer" in text and "goes first" in text
     assert (tmp_path / "validation" / "acceleration_first_gear.png").stat().st_size > 10_000

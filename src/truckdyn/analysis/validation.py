@@ -19,7 +19,7 @@ from truckdyn.analysis.offtracking import circle_radius, offtracking_radius
 from truckdyn.assemble.statics import mass_properties
 from truckdyn.constants import G
 from truckdyn.describe.manoeuvre import Manoeuvre
-from truckdyn.describe.vehicle import load_vehicle
+from truckdyn.describe.vehicle import load_vehicle, with_chassis
 from truckdyn.io.files import write_atomic
 from truckdyn.io.result import Result, save_figure
 from truckdyn.run.simulation import prepare, simulate
@@ -309,6 +309,38 @@ def flatbed_case() -> Case:
     return case
 
 
+def rollover_case(kinds: tuple[str, ...]) -> Case:
+    """The shipped ramp steer to rollover on the reference 4x2 with each chassis kind: which
+    axle lifts first and at what trailer a_y, beside the steady model's lift-off order."""
+    case = Case("Ramp steer to rollover: which unit goes first",
+                "real tractor semi-trailers: the trailer rolls over first and takes the tractor "
+                "with it; the static rollover threshold of the steady model")
+    for k in kinds:
+        c = with_chassis(load_vehicle(REFERENCE), {u.name: k for u in
+                                                   load_vehicle(REFERENCE).units})
+        r = simulate(prepare(c), "ramp_steer_rollover", output_rate_hz=20.0)
+        ay = (r["trailer.chassis.cg.ay"] - G * np.sin(r["trailer.chassis.cg.roll"])) \
+            / np.cos(r["trailer.chassis.cg.roll"]) / G
+        lifts = []
+        for a in (*(f"tractor.{x.name}" for x in c.units[0].axles),
+                  *(f"trailer.{x.name}" for x in c.units[1].axles)):
+            ltr = np.abs(r[f"{a}.ltr"])
+            if np.any(ltr >= 0.999):
+                i = int(np.argmax(ltr >= 0.999))
+                lifts.append((float(r["time"][i]), a, float(ay[i])))
+        lifts.sort()
+        steady = rollover_threshold(c, tilt_table=False)
+        first = min(((v, f"{u}.{a}") for u, a, v in steady.lift_off if v is not None))
+        order = ", ".join(f"{a} {g:.3f} g" for _, a, g in lifts[:3])
+        t_steer = min((t for t, a, _ in lifts if a.startswith("tractor.steer")), default=math.inf)
+        t_trailer = min((t for t, a, _ in lifts if a.startswith("trailer.")), default=math.inf)
+        case.statements.append(Statement(
+            f"axles lifting, in order ({k})", "the trailer's before the tractor's steer axle",
+            f"ramp: {order}; steady: first {first[1]} at {first[0]:.3f} g, SRT "
+            f"{steady.srt_g:.3f} g", t_trailer < t_steer))
+    return case
+
+
 # ------------------------------------------------------------------------------ page
 
 
@@ -318,6 +350,7 @@ def report(out: Path, *, kinds: tuple[str, ...] = CHASSIS_KINDS,
     ``out/validation/``; returns the page and the closed-form checks."""
     checks = closed_form_checks()
     cases = [manoeuvre_case(m, kinds, out / "validation") for m in manoeuvres]
+    cases.append(rollover_case(kinds))
     cases.append(flatbed_case())
     page = write_atomic(out / "validation.md",
                         lambda tmp: tmp.write_text(_page(checks, cases, out), encoding="utf-8"))
