@@ -195,9 +195,12 @@ def demo(
 
 
 def _flatbed_case(out: Path) -> None:
+    from truckdyn.describe.chassis_case import read_case
+
     case = shipped_chassis("flatbed")
     d = _solve_case(case, None)
-    typer.echo(_summary("flatbed (shipped)", d))
+    spec = read_case(case)
+    typer.echo(_summary(f"{spec.name or 'flatbed'} (shipped)", spec.description, d))
     _write_outputs(d, "flatbed semi-trailer chassis, 0.2 g left turn",
                    out / "flatbed.json", out / "flatbed.png")
     text = case.read_text(encoding="utf-8")

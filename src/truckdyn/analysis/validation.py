@@ -309,6 +309,27 @@ def flatbed_case() -> Case:
     return case
 
 
+def straight_case(kinds: tuple[str, ...]) -> Case:
+    """The reference 4x2 coasting straight from 80 km/h in neutral, no steering, 500 m: a
+    symmetric vehicle (its right tyres the mirror images of its left) runs straight."""
+    man = Manoeuvre.model_validate({
+        "schema_version": 1, "name": "coast_straight", "duration": 40.0,
+        "initial_speed": 80 / 3.6, "stop": {"x_above": 500.0},
+        "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]}, "output_rate_hz": 20.0})
+    case = Case("Straight coasting from 80 km/h, no steering, 500 m",
+                "a symmetric vehicle runs straight: articulation below 0.01°, every axle "
+                "within 0.05 m of its line")
+    for k in kinds:
+        r = simulate(prepare(REFERENCE, k), man)
+        art = np.degrees(np.abs(r["trailer.articulation"]).max())
+        drift = max(np.abs(r[f"{a}.y"] - r[f"{a}.y"][0]).max()
+                    for a in ("tractor.steer", "trailer.axle3"))
+        case.statements.append(Statement(
+            f"peak articulation, largest lateral drift ({k})", "< 0.01°, < 0.05 m",
+            f"{art:.4f}°, {drift:.3f} m", art < 0.01 and drift < 0.05))
+    return case
+
+
 def rollover_case(kinds: tuple[str, ...]) -> Case:
     """The shipped ramp steer to rollover on the reference 4x2 with each chassis kind: which
     axle lifts first and at what trailer a_y, beside the steady model's lift-off order."""
@@ -350,6 +371,7 @@ def report(out: Path, *, kinds: tuple[str, ...] = CHASSIS_KINDS,
     ``out/validation/``; returns the page and the closed-form checks."""
     checks = closed_form_checks()
     cases = [manoeuvre_case(m, kinds, out / "validation") for m in manoeuvres]
+    cases.append(straight_case(kinds))
     cases.append(rollover_case(kinds))
     cases.append(flatbed_case())
     page = write_atomic(out / "validation.md",
