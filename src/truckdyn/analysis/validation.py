@@ -22,6 +22,7 @@ from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import load_vehicle, with_chassis
 from truckdyn.io.files import write_atomic
 from truckdyn.io.result import Result, save_figure
+from truckdyn.multibody.modes import linearise
 from truckdyn.run.simulation import prepare, simulate
 from truckdyn.steady.compare import compare_chassis
 from truckdyn.steady.rollover import rollover_threshold
@@ -316,11 +317,19 @@ def straight_case(kinds: tuple[str, ...]) -> Case:
         "schema_version": 1, "name": "coast_straight", "duration": 40.0,
         "initial_speed": 80 / 3.6, "stop": {"x_above": 500.0},
         "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]}, "output_rate_hz": 20.0})
-    case = Case("Straight coasting from 80 km/h, no steering, 500 m",
-                "a symmetric vehicle runs straight: articulation below 0.01°, every axle "
-                "within 0.05 m of its line")
+    case = Case("Standing and coasting straight from 80 km/h, no steering, 500 m",
+                "a parked vehicle stands; a symmetric vehicle runs straight: articulation below "
+                "0.01°, every axle within 0.05 m of its line")
     for k in kinds:
-        r = simulate(prepare(REFERENCE, k), man)
+        vm = prepare(REFERENCE, k)
+        eq = vm.equilibrium()
+        lam = np.linalg.eigvals(linearise(vm.model, eq.q, None, system=vm.system(eq.work)))
+        diverging = lam.real[lam.real > 1e-6]
+        case.statements.append(Statement(
+            f"the parked vehicle's fastest divergence, linearised at rest ({k})",
+            "none (a parked vehicle stands)",
+            f"{diverging.max():.3f} 1/s" if diverging.size else "none", not diverging.size))
+        r = simulate(vm, man)
         art = np.degrees(np.abs(r["trailer.articulation"]).max())
         drift = max(np.abs(r[f"{a}.y"] - r[f"{a}.y"][0]).max()
                     for a in ("tractor.steer", "trailer.axle3"))
