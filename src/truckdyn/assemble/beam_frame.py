@@ -117,7 +117,8 @@ class BeamWork(NamedTuple):
     scratch ``tau`` (nv), ``a``, ``k`` (nm, nm) and ``b`` (nm, 2) of the mount solve;
     ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies' inertias and bias forces of the
     last kinematics, kept before the forward dynamics overwrites them (empty without a
-    frame: :func:`keep_body_terms`)."""
+    frame: :func:`keep_body_terms`); ``couple`` (nb) the roll feedback's resultant on each
+    frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies)."""
 
     deformation: np.ndarray
     solved: np.ndarray
@@ -133,6 +134,7 @@ class BeamWork(NamedTuple):
     k: np.ndarray
     inertia: np.ndarray
     bias: np.ndarray
+    couple: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
@@ -142,7 +144,7 @@ def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
                     np.zeros((ns, 3)), np.zeros(2, dtype=np.int64),
                     np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
                     np.zeros((nm, 2)), np.zeros((nn, 3)), np.zeros(nv), np.zeros((nm, nm)),
-                    np.zeros((kept, 6, 6)), np.zeros((kept, 6)))
+                    np.zeros((kept, 6, 6)), np.zeros((kept, 6)), np.zeros(kept))
 
 
 @njit(cache=True, inline="always")
@@ -176,11 +178,12 @@ def _locate(nodes: np.ndarray, lo: int, hi: int, s: float) -> tuple:
 
 
 @njit(cache=True, inline="always")
-def _add_load(ba: BeamArrays, d: Data, f: int, loads: np.ndarray, px: float, py: float,
-              pz: float, fx: float, fy: float, fz: float, nx: float, ny: float,
-              nz: float) -> None:  # fmt: skip
-    """A world-axes force at the point p (relative to ``d.origin``) plus a couple n, on frame
-    f, split between the two nodes around its station."""
+def _add_load(ba: BeamArrays, d: Data, f: int, loads: np.ndarray, deformation: np.ndarray,
+              px: float, py: float, pz: float, fx: float, fy: float, fz: float, nx: float,
+              ny: float, nz: float) -> float:  # fmt: skip
+    """A world-axes force at the point p (relative to ``d.origin``) of the undeformed frame
+    plus a couple n, on frame f: the point turned with the section's twist (see
+    :func:`_add_local`, whose feedback torque it returns)."""
     i = ba.body[f]
     R = d.R[i]
     rx, ry, rz = px - d.r[i, 0], py - d.r[i, 1], pz - d.r[i, 2]
@@ -190,49 +193,79 @@ def _add_load(ba: BeamArrays, d: Data, f: int, loads: np.ndarray, px: float, py:
     gx = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
     gy = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
     gz = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-    _add_local(ba, f, loads, lx, ly, lz, gx, gy, gz, R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz,
+    return _add_local(ba, f, loads, deformation, 1.0, lx, ly, lz, gx, gy, gz,
+               R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz,
                R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz,
                R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
 
 
 @njit(cache=True, inline="always")
-def _add_local(ba: BeamArrays, f: int, loads: np.ndarray, lx: float, ly: float, lz: float,
-               gx: float, gy: float, gz: float, nx: float, ny: float,
-               nz: float) -> None:  # fmt: skip
-    """As :func:`_add_load`, in frame axes: the point (lx, ly, lz above the neutral axis)."""
+def _add_local(ba: BeamArrays, f: int, loads: np.ndarray, deformation: np.ndarray,
+               turn: float, lx: float, ly: float, lz: float, gx: float, gy: float, gz: float,
+               nx: float, ny: float, nz: float) -> float:  # fmt: skip
+    """As :func:`_add_load`, in frame axes: the force g and couple n at the undeformed
+    point (lx, ly, lz above the neutral axis), split between the two nodes around its
+    station. With ``turn`` 1 the point turns with the section's twist φ (``deformation``)
+    about the neutral axis, to (ly − lz φ, lz + ly φ): the roll feedback of §2.4 for the
+    loads the frame carries (a suspension's at its roll centre: −W (h − z_na) φ); 0: the
+    point is already where the deformation put it. Returns the torque about x the turn
+    added [N m]."""
+    k, t = _locate(ba.s, ba.ptr[f], ba.ptr[f + 1], ba.c[f] - lx)
+    phi = turn * ((1.0 - t) * deformation[k, DPHI] + t * deformation[k + 1, DPHI])
+    feedback = -phi * (lz * gz + ly * gy)
+    ly, lz = ly - lz * phi, lz + ly * phi
     cx = nx + ly * gz - lz * gy
     cy = ny + lz * gx
     cz = nz - ly * gx
-    k, t = _locate(ba.s, ba.ptr[f], ba.ptr[f + 1], ba.c[f] - lx)
     for node, w in ((k, 1.0 - t), (k + 1, t)):
         loads[node, PV] += w * gz
         loads[node, PL] += w * gy
         loads[node, TX] += w * cx
         loads[node, CY] += w * cy
         loads[node, CZ] += w * cz
+    return feedback
 
 
 @njit(cache=True, inline="always")
-def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, strut_points: np.ndarray,
-                  strut_force: np.ndarray, bw: BeamWork) -> None:  # fmt: skip
+def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, st_pa: np.ndarray,
+                  strut_points: np.ndarray, strut_force: np.ndarray,
+                  bw: BeamWork) -> None:  # fmt: skip
     """Step 1 of the module docstring, after :func:`rnea_passes` (joint wrenches in ``d.pa``,
     accelerations with gravity in ``d.acc``): every frame's nodal loads into ``bw.loads``.
-    ``strut_points`` (ns, 3) and ``strut_force`` (ns, 3) are each strut's point and its
-    world-axes force on body b."""
+    ``st_pa`` (ns, 3) are the struts' chassis points (body a's axes, undeformed),
+    ``strut_points`` and ``strut_force`` (ns, 3) their points on body b and world-axes
+    forces on it: on the frame they act at the chassis point, where the deformation moved
+    it (``bw.mount``). The roll feedback's resultant on each frame (the torque the twist
+    adds: the masses' turned arms, the joints' turned points, the struts' moved points) goes
+    into ``bw.couple``, for the frame body's dynamics (:func:`apply_feedback`): the
+    multibody tree has its loads on the undeformed frame."""
     loads = bw.loads
     loads[:, :] = 0.0
+    bw.couple[:] = 0.0
     for e in range(strut_force.shape[0]):
         f = ba.strut_frame[e]
         if f >= 0:
-            _add_load(ba, d, f, loads, strut_points[e, 0], strut_points[e, 1],
-                      strut_points[e, 2], -strut_force[e, 0], -strut_force[e, 1],
-                      -strut_force[e, 2], 0.0, 0.0, 0.0)
+            i = ba.body[f]
+            R = d.R[i]
+            fx, fy, fz = -strut_force[e, 0], -strut_force[e, 1], -strut_force[e, 2]
+            gy = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
+            gz = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
+            ly, lz = st_pa[e, 1] + bw.mount[e, 0], st_pa[e, 2] + bw.mount[e, 1] - ba.z_na[f]
+            _add_local(ba, f, loads, bw.deformation, 0.0, st_pa[e, 0], ly, lz,
+                       R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz, gy, gz, 0.0, 0.0, 0.0)
+            rx = strut_points[e, 0] - d.r[i, 0]
+            ry = strut_points[e, 1] - d.r[i, 1]
+            rz = strut_points[e, 2] - d.r[i, 2]
+            by = R[0, 1] * rx + R[1, 1] * ry + R[2, 1] * rz  # the tree's point, b's
+            bz = R[0, 2] * rx + R[1, 2] * ry + R[2, 2] * rz - ba.z_na[f]
+            bw.couple[i] += (ly - by) * gz - (lz - bz) * gy
     for e in range(m.bu_a.shape[0]):
         for body, sign in ((m.bu_a[e], -1.0), (m.bu_b[e], 1.0)):
             if body >= 0 and ba.frame_of[body] >= 0:
                 px, py, pz, fx, fy, fz, _ = bushing_force(m, d, e)
-                _add_load(ba, d, ba.frame_of[body], loads, px, py, pz, sign * fx, sign * fy,
-                          sign * fz, 0.0, 0.0, 0.0)
+                bw.couple[body] += _add_load(ba, d, ba.frame_of[body], loads, bw.deformation,
+                                             px, py, pz, sign * fx, sign * fy, sign * fz, 0.0,
+                                             0.0, 0.0)
     for c in range(m.parent.shape[0]):
         for f, sign in ((ba.body_frame[c], -1.0), (ba.frame_of[c] if m.parent[c] >= 0 else -1,
                                                     1.0)):  # fmt: skip
@@ -243,7 +276,8 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, strut_points: np.ndar
             n0 = sign * d.pa[c, 3] - (ry * F2 - rz * F1)
             n1 = sign * d.pa[c, 4] - (rz * F0 - rx * F2)
             n2 = sign * d.pa[c, 5] - (rx * F1 - ry * F0)
-            _add_load(ba, d, f, loads, rx, ry, rz, F0, F1, F2, n0, n1, n2)
+            bw.couple[ba.body[f]] += _add_load(ba, d, f, loads, bw.deformation, rx, ry, rz,
+                                               F0, F1, F2, n0, n1, n2)
     for f in range(ba.body.shape[0]):
         i = ba.body[f]
         R = d.R[i]
@@ -261,12 +295,25 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, strut_points: np.ndar
             loads[n, PL] -= ba.m[n] * gy
             loads[n, TX] += -ba.my[n] * gz + ba.mz[n] * gy - ba.j[n] * al
             # roll feedback (MODEL §2.4): the section's masses turn with its twist φ about
-            # the neutral axis, so their weight and inertia act on moved arms (φ of the
-            # last solve: the feedback lags a solve)
-            loads[n, TX] += bw.deformation[n, DPHI] * (ba.mz[n] * gz + ba.my[n] * gy)
+            # the neutral axis, so their weight and inertia act on moved arms
+            feedback = bw.deformation[n, DPHI] * (ba.mz[n] * gz + ba.my[n] * gy)
+            loads[n, TX] += feedback
+            bw.couple[i] += feedback
             loads[n, CY] -= ba.mz[n] * gx
             loads[n, CZ] += ba.my[n] * gx
         _balance(ba, f, bw)
+
+
+@njit(cache=True, inline="always")
+def apply_feedback(d: Data, bw: BeamWork, fext: np.ndarray) -> None:
+    """Adds each frame body's roll-feedback couple (``bw.couple``, of the last collection)
+    to its wrench in ``fext``: the twisted frame's loads, resultant on the rigid body."""
+    for i in range(bw.couple.shape[0]):
+        c = bw.couple[i]
+        if c != 0.0:
+            fext[i, 3] += c * d.R[i, 0, 0]
+            fext[i, 4] += c * d.R[i, 1, 0]
+            fext[i, 5] += c * d.R[i, 2, 0]
 
 
 @njit(cache=True, inline="always")
@@ -496,7 +543,7 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
             for b in range(6):
                 d.IA[i, a, b] = bw.inertia[i, a, b]
     rnea_passes(m, d, qdd, fext, bw.tau)
-    collect_loads(m, ba, d, strut_points, strut_force, bw)
+    collect_loads(m, ba, d, ea.st_pa, strut_points, strut_force, bw)
     bw.counts[0] += 1
     moved = force
     for f in range(ba.body.shape[0]):

@@ -17,7 +17,7 @@ from truckdyn.road.kernel import RoadArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
-from .beam_frame import BeamArrays, BeamWork, keep_body_terms, new_beam_work
+from .beam_frame import BeamArrays, BeamWork, apply_feedback, keep_body_terms, new_beam_work
 from .elements import (
     N_STRUT_OUT,
     N_TYRE_OUT,
@@ -92,6 +92,7 @@ def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v:
         x.level[e] -= x.active[e]
     tyre_forces(ea, d, x.road, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0],
                 x.scratch[1])
+    apply_feedback(d, x.beam, d.fext)
 
 
 @njit(cache=True, error_model="numpy")

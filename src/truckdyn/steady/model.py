@@ -15,7 +15,8 @@ Per unit, one chassis of the kind its file gives:
   (:func:`~truckdyn.assemble.statics.lumped_joint_stiffness`, the time simulation's joints);
 - ``beam``: the beam of :mod:`truckdyn.chassis.beam`, condensed onto its mount stations
   (axles, couplings): the reactions on rigid mounts are affine in the mount displacements,
-  so unit base displacements give the exact stiffness, roll feedback included.
+  so unit base displacements give the exact stiffness, roll feedback included (solved as a
+  linear system, :class:`_Beam`).
 
 Per axle: heave and roll of a rigid beam axle on its tyres (the vertical law of the ``.tir``
 file, no tension: lift-off), two springs at ``±spring_spacing/2`` (linear or table, with the
@@ -27,15 +28,15 @@ compression of the group's springs on that side, its preload and stops on its ow
 Lateral forces: each unit's lateral inertia is carried by its axles and couplings as the
 vertical load is (force and yaw balance, equal shares within groups; every coupling passes a
 lateral force, none a yaw moment). The force from an axle acts on the chassis at the axle's
-roll centre, a coupling's at its height. Roll feedback (docs/physics.md): a rigid or lumped
-chassis body rolls about the neutral axis, where its torsion joints are (as in the time
-simulation): a mass at height z adds ``m g (z − z_na) φ``, the load an axle's roll centre
-(height h) carries into the body ``−W (h − z_na) φ``, a coupling's load likewise at its
-height; the load a pivot carries adds ``W h φ_axle`` to its axle. (For one rigid body this
-is the roll about the line through its roll centres and coupling.) The beam keeps its
-feedback about that *roll axis* (constant beyond the end pivots): a mass at station x adds
-``m g (z − h_r(x)) φ``. The feedback is linear and enters the system as a negative
-stiffness. Couplings: vertical link (and pitch for a turntable) as a stiff penalty; roll
+roll centre, a coupling's at its height. Roll feedback (docs/physics.md): every chassis —
+rigid or lumped body, or beam section — rolls about the neutral axis, where the lumped
+torsion joints are and the beam twists (as in the time simulation): a mass at height z adds
+``m g (z − z_na) φ``, the load an axle's roll centre (height h) carries into the chassis
+``−W (h − z_na) φ``, a coupling's load likewise at its height; the load a pivot carries
+adds ``W h φ_axle`` to its axle. (For one rigid body this is the roll about the line
+through its roll centres and coupling.) The feedback is linear and enters the system as a
+negative stiffness (a beam's between its mounts through an exact linear solve, see
+:class:`_Beam`). Couplings: vertical link (and pitch for a turntable) as a stiff penalty; roll
 through the fifth wheel's stiffness with its lash (free within ±``lash_deg``), a turntable
 rigid in roll, a drawbar free in roll unless it has a ``roll_stiffness``.
 
@@ -287,9 +288,9 @@ def _point_rows(at: tuple[float, float, float], first: int, n: int) -> np.ndarra
 
 @dataclass(frozen=True)
 class Item:
-    """A load on a chassis: ``fz`` (N, +z) at (``x``, ``y``, ``z``) whose roll feedback acts
-    about the roll axis at ``h_fb`` below ``z`` (feedback arm ``z − h_r``), and ``fy`` (N)
-    at height ``z``, at station ``x``, or spread uniformly over [``x0``, ``x1``]."""
+    """A load on a chassis: ``fz`` (N, +z) at (``x``, ``y``, ``z``) and ``fy`` (N) at height
+    ``z``, at station ``x``, or spread uniformly over [``x0``, ``x1``]. Its roll feedback acts
+    about the neutral axis: arm ``z − z_na``."""
 
     x0: float
     x1: float
@@ -297,7 +298,6 @@ class Item:
     z: float
     fz: float = 0.0
     fy: float = 0.0
-    arm: float = 0.0
 
     @property
     def x(self) -> float:
@@ -417,7 +417,15 @@ class _Bodies(_Chassis):
 
 
 class _Beam(_Chassis):
-    """Beam chassis condensed onto its mounts: DOFs (w, φ) at each mount station."""
+    """Beam chassis condensed onto its mounts: DOFs (w, φ) at each mount station.
+
+    Its sections twist about the neutral axis. The roll feedback of every weight (a couple
+    ``−(z − z_na) f_z φ(x)`` at the centre of its piece, pieces no longer than
+    :data:`PIECE`) is solved exactly: the twist each feedback couple causes between the
+    rigid mounts is an influence matrix A, and the couples c of a load case solve
+    (I − diag(k) A) c = diag(k) φ₀ (φ₀ the twist without feedback), a linear system with no
+    iteration to diverge. The loads the axles' roll centres carry add their feedback
+    ``W (h − z_na)`` on the mount's roll DOF, as on a rigid body."""
 
     def __init__(self, unit, mounts, grav, lat, mount_preload, start, pivots=()):
         super().__init__(unit, mounts, grav, lat, mount_preload, start)
@@ -425,6 +433,22 @@ class _Beam(_Chassis):
             raise SpecError(f"unit {unit.name}: a beam chassis needs axles or couplings at two "
                             "stations at least")
         self.n = 2 * len(mounts)
+        fb = [(it.x, -(it.z - self.z_na) * it.fz) for it in grav
+              if (it.z - self.z_na) * it.fz != 0.0]
+        self.fb_x = np.array([x for x, _ in fb])
+        self.fb_k = np.array([k for _, k in fb])  # N m/rad at G
+        fixed = self._chassis(np.zeros(self.n))
+        n_fb = len(fb)
+        self.fb_twist = np.zeros((n_fb, n_fb))  # A[i, j]: φ(x_i) of a unit couple at x_j
+        self.fb_reactions = np.zeros((self.n, n_fb))
+        for j, x in enumerate(self.fb_x):
+            d = fixed.solve([PointLoad(float(x), mx=1.0)], roll_feedback=False,
+                            stations=self.fb_x)
+            self.fb_twist[:, j] = d.twist
+            self.fb_reactions[:, j] = self._reaction_vector(d)
+        self.pivot = np.zeros(self.n)  # what the roll centres carry: W (h − z_na) at G
+        for x, h, f in pivots:
+            self.pivot[2 * int(np.argmin(np.abs(self.mounts - x))) + 1] += (h - self.z_na) * f
         r0_g = self._reactions(np.zeros(self.n), gravity=1.0)
         r0_0 = self._reactions(np.zeros(self.n), gravity=0.0)
         K_full = np.zeros((self.n, self.n))
@@ -456,21 +480,34 @@ class _Beam(_Chassis):
         out = []
         for it in self.grav:
             if gravity:
-                out.append(_beam_load(it, it.fz * gravity, 0.0, self.z_na + it.arm))
+                out.append(_beam_load(it, it.fz * gravity, 0.0, it.z))
         for it in self.lat:
             if lateral:
                 out.append(_beam_load(it, 0.0, it.fy * lateral, it.z))
         return out
 
-    def _solve(self, u, gravity, lateral):
-        return self._chassis(u).solve(self.loads(gravity, lateral))
+    def _feedback(self, u, gravity: float, lateral: float):
+        """The solve without feedback and the feedback couples c [N m] at ``fb_x``."""
+        d = self._chassis(u).solve(self.loads(gravity, lateral), roll_feedback=False,
+                                   stations=self.fb_x if self.fb_x.size else None)
+        if not gravity or self.fb_x.size == 0:
+            return d, np.zeros(self.fb_x.size)
+        k = gravity * self.fb_k
+        system = np.eye(k.size) - k[:, None] * self.fb_twist
+        return d, np.linalg.solve(system, k * d.twist)
 
-    def _reactions(self, u, gravity: float, lateral: float = 0.0) -> np.ndarray:
-        d = self._solve(u, gravity, lateral)
-        out = np.empty(self.n)
+    @staticmethod
+    def _reaction_vector(d) -> np.ndarray:
+        out = np.empty(2 * len(d.support_reactions))
         out[0::2] = [r.fz for r in d.support_reactions]
         out[1::2] = [r.mx for r in d.support_reactions]
         return out
+
+    def _reactions(self, u, gravity: float, lateral: float = 0.0) -> np.ndarray:
+        """The mounts' reactions on the beam displaced by ``u`` on them, feedback included
+        (the roll centres' loads: on the mounts' roll)."""
+        d, c = self._feedback(u, gravity, lateral)
+        return self._reaction_vector(d) + self.fb_reactions @ c + gravity * self.pivot * u
 
     def rows(self, x: float) -> tuple[np.ndarray, np.ndarray]:
         """Rows of the mount at station ``x`` (a beam has DOFs at its mounts only)."""
@@ -487,7 +524,10 @@ class _Beam(_Chassis):
 
     def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
         u = q[self.start:self.start + self.n]
-        d = self._chassis(u).solve(self.loads(gv / G, ay), stations=stations)
+        _, c = self._feedback(u, gv / G, ay)
+        couples = [PointLoad(float(x), mx=float(v)) for x, v in zip(self.fb_x, c, strict=True)]
+        d = self._chassis(u).solve(self.loads(gv / G, ay) + couples, roll_feedback=False,
+                                   stations=stations)
         return {"vertical": d.vertical_deflection, "roll": d.twist}
 
 
@@ -533,28 +573,16 @@ class SteadyModel:
         self.static: StaticLoads = static_axle_loads(c)
         self.lat_axles, self.lat_couplings = lateral_shares(c)
         order = {u.name: i for i, u in enumerate(c.units)}
-        towed_by = {order[cp.towed]: j for j, cp in enumerate(c.couplings)}
         static_axles = {(a.unit, a.axle): a for a in self.static.axles}
-        # pivots of each unit's roll axis
-        pivots: list[list[tuple[float, float]]] = []
-        for i, u in enumerate(c.units):
-            p = [(a.x, a.suspension.roll_centre_height) for a in u.axles]
-            if i in towed_by:
-                cp = c.couplings[towed_by[i]]
-                p.append((cp.x_towed, cp.height))
-            pivots.append(sorted(p))
-
-        def h_r(i: int, x: float) -> float:
-            xs, hs = zip(*pivots[i], strict=True)
-            return float(np.interp(x, xs, hs))
-
+        cuts_at: list[list[float]] = [[a.x for a in u.axles] for u in c.units]
+        for cp in c.couplings:
+            cuts_at[order[cp.towed]].append(cp.x_towed)
         grav: list[list[Item]] = [[] for _ in c.units]
         lat: list[list[Item]] = [[] for _ in c.units]
         for i, u in enumerate(c.units):
-            cuts = np.concatenate(([p[0] for p in pivots[i]], lumped_splits(u)))
+            cuts = np.concatenate((cuts_at[i], lumped_splits(u)))
             for x0, x1, m, y, z in _sprung_masses(u, cuts):
-                arm = z - h_r(i, 0.5 * (x0 + x1))
-                grav[i].append(Item(x0, x1, y, z, fz=-m * G, arm=arm))
+                grav[i].append(Item(x0, x1, y, z, fz=-m * G))
                 lat[i].append(Item(x0, x1, y, z, fy=-m))
             for k, a in enumerate(u.axles):
                 s = self.lat_axles[i][k] - a.unsprung_mass
@@ -562,10 +590,9 @@ class SteadyModel:
         for j, cp in enumerate(c.couplings):
             a, b = order[cp.towing], order[cp.towed]
             wc, sc = self.static.couplings[j], self.lat_couplings[j]
-            arm = cp.height - h_r(a, cp.x_towing)
             xa, xb = cp.x_towing, cp.x_towed
-            grav[a].append(Item(xa, xa, 0.0, cp.height, fz=-wc, arm=arm))
-            grav[b].append(Item(xb, xb, 0.0, cp.height, fz=wc, arm=0.0))
+            grav[a].append(Item(xa, xa, 0.0, cp.height, fz=-wc))
+            grav[b].append(Item(xb, xb, 0.0, cp.height, fz=wc))
             lat[a].append(Item(xa, xa, 0.0, cp.height, fy=-sc))
             lat[b].append(Item(xb, xb, 0.0, cp.height, fy=sc))
         # chassis DOFs

@@ -43,8 +43,8 @@ chassis:
 gravity: 9.81
 lateral_acceleration: 1.962
 loads:
-  - {kind: point, x: 2.6, fz: -98100.0, fy: -19620.0, z: 2.438}
-  - {kind: point, x: 12.6, fz: -98100.0, fy: -19620.0, z: 2.438}
+  - {kind: point, x: 2.6, fz: -98100.0, fy: -19620.0, z: 2.558}
+  - {kind: point, x: 12.6, fz: -98100.0, fy: -19620.0, z: 2.558}
 supports:
   - {x: 1.60, kz: rigid, ky: rigid, k_roll: 3.55e6}
   - {x: 7.92, kz: 5.73e5, ky: rigid, k_roll: 9.0e5}

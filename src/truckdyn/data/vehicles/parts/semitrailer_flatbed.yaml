@@ -22,11 +22,11 @@ payload:
   # (stations: the study of docs/physics.md, steady-state turning; masses guess, as the
   # case file; the study's deflection under the load, < 70 mm, bounds them); footprint 1.0 x 2.4 m (guess, not in the sheet);
   # CG height and block height calibrated to the study's SRT (below)
-  # calibrated: CG height 2.438 m (blocks 2.275 m tall on the deck) gives the study's SRT
+  # calibrated: CG height 2.558 m (blocks 2.516 m tall on the deck) gives the study's SRT
   #  0.31 g (steady model: 0.3100 g); static deflection 8.3 mm < 70 mm
   #  (scripts/calibrate_flatbed.py)
-  - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 2.438], box: [1.0, 2.4, 2.275]}
-  - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 2.438], box: [1.0, 2.4, 2.275]}
+  - {name: block_front, mass: 10000.0, cg: [2.6, 0.0, 2.558], box: [1.0, 2.4, 2.516]}
+  - {name: block_rear, mass: 10000.0, cg: [12.6, 0.0, 2.558], box: [1.0, 2.4, 2.516]}
 axles:
   - {name: axle1, x: 7.92, include: ../modules/trailer_axle.yaml}
   - {name: axle2, x: 9.23, include: ../modules/trailer_axle.yaml}
