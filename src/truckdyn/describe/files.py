@@ -101,13 +101,37 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = Fal
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
-def read_yaml(path: str | Path) -> Any:
-    """The parsed content of a YAML file; a :class:`SpecError` if it cannot be read."""
-    path = Path(path)
+def read_text(path: str | Path, error: type[SpecError] = SpecError) -> str:
+    """The content of a UTF-8 text file; an ``error`` naming the file if it cannot be read or
+    is not UTF-8 text (a binary file, UTF-16, a NUL byte)."""
     try:
-        text = path.read_text(encoding="utf-8")
+        data = Path(path).read_bytes()
     except OSError as err:
-        raise SpecError(f"{path}: cannot read: {err.strerror or err}") from None
+        raise error(f"{path}: cannot read: {err.strerror or err}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        text = None
+    if text is None or "\x00" in text:
+        raise error(f"{path}: not a UTF-8 text file")
+    return text
+
+
+def looks_like_tir(text: str) -> bool:
+    """Whether ``text`` is a TNO/ADAMS tyre property file: a line ``[MDI_HEADER]``,
+    ``[UNITS]``, ``[MODEL]``, ``[DIMENSION]`` or ``[VERTICAL]``, or ``FILE_TYPE = 'tir'``."""
+    return bool(re.search(r"^\s*\[(?:MDI_HEADER|UNITS|MODEL|DIMENSION|VERTICAL)\]\s*$"
+                          r"|^\s*FILE_TYPE\s*=\s*'?tir", text, re.M | re.I))
+
+
+def read_yaml(path: str | Path) -> Any:
+    """The parsed content of a YAML file; a :class:`SpecError` if it cannot be read, is not
+    UTF-8 text, or is a tyre property file."""
+    path = Path(path)
+    text = read_text(path)
+    if path.suffix.lower() == ".tir" or looks_like_tir(text):
+        raise SpecError(f"{path}: a tyre property file (.tir), not a YAML file; a .tir is "
+                        "named from an axle's tyre: {file: NAME.tir}")
     try:
         return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as err:

@@ -16,6 +16,8 @@ from typing import Annotated
 import numpy as np
 import typer
 
+from truckdyn.describe.files import read_text
+
 from .mf import ELLIPSE
 from .model import flags_for, load_tyre, measured_side, radii, steady_state
 from .tir import MagicFormulaTyre, TyreFileError
@@ -177,10 +179,7 @@ def curves(
 def read_points(path: Path) -> dict[str, np.ndarray]:
     """The operating points of a CSV with a header naming at least ``fz, kappa, alpha,
     gamma, vx`` (optional ``pressure``); errors name the file, line and column."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise TyreFileError(f"{path}: cannot read: {err.strerror or err}") from None
+    text = read_text(path, TyreFileError)
     rows = list(csv.reader(io.StringIO(text)))
     if not rows:
         raise TyreFileError(f"{path}: empty file (expected a header line)")

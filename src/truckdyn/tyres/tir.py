@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from truckdyn.describe.files import SpecError
+from truckdyn.describe.files import SpecError, read_text
 
 from .params import DEFAULTS, PARAM_NAMES, REQUIRED, P
 
@@ -136,14 +136,10 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
     """Parse ``path`` (or ``text``, reported as coming from ``path``) into raw sections."""
     path = str(path)
     if text is None:
-        try:
-            data = Path(path).read_bytes()
-        except OSError as err:
-            raise TyreFileError(f"{path}: cannot read: {err.strerror or err}") from None
-        try:
-            text = data.decode("utf-8")
-        except UnicodeDecodeError:
-            text = data.decode("latin-1")
+        text = read_text(path, TyreFileError)
+    if not re.search(r"^\s*\[", text, re.M) and re.search(r"^[A-Za-z_]\w*\s*:", text, re.M):
+        raise TyreFileError(f"{path}: a YAML file, not a tyre property file (.tir: [SECTION] "
+                            "headers over KEY = value lines)")
     sections: dict[str, dict[str, TirEntry]] = {}
     tables: dict[str, tuple[list[list[float]], int]] = {}
     notes: list[str] = []
