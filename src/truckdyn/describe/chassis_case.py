@@ -17,11 +17,13 @@ from pydantic import BeforeValidator, Field, model_validator
 from truckdyn.describe.files import (
     Number,
     Property,
+    SchemaVersion,
     StrictModel,
     finite_number,
     load,
     pairs_table,
 )
+from truckdyn.describe.plausible import plausible
 
 
 def _stiffness(value: object) -> float | str | list[list[float]]:
@@ -39,8 +41,10 @@ Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffnes
 
 
 class ChassisSpec(StrictModel):
-    length: Number = Field(gt=0, description="m")
-    segments: int | list[Number] = Field(description="a count (equal lengths) or lengths, m")
+    length: plausible(Number, "length") = Field(gt=0, description="m")
+    segments: plausible(Annotated[int, Field(ge=1)], "count") | Annotated[
+        list[plausible(Number, "length")], Field(max_length=1000)] = Field(
+        description="a count (equal lengths) or lengths, m")
     EI_vertical: Property = Field(description="N m², number or [[x_from, value], ...]")
     EI_lateral: Property = Field(description="N m²")
     GJ: Property = Field(description="N m²/rad")
@@ -98,19 +102,22 @@ class SupportSpec(StrictModel):
     kz: Stiffness | None = None
     ky: Stiffness | None = None
     k_roll: Stiffness | None = None
-    psi: Number = Field(0.0, description="rad, articulation angle of the support's axis")
-    base_z: Number = 0.0
-    base_y: Number = 0.0
-    base_roll: Number = 0.0
+    psi: plausible(Number, "angle") = Field(
+        0.0, description="rad, articulation angle of the support's axis")
+    base_z: plausible(Number, "position") = 0.0
+    base_y: plausible(Number, "position") = 0.0
+    base_roll: plausible(Number, "angle") = 0.0
 
 
 class ChassisCase(StrictModel):
-    schema_version: Literal[1]
+    schema_version: SchemaVersion
     name: str = ""
     description: str = ""
     chassis: ChassisSpec
-    gravity: Number = Field(0.0, description="m/s², weight of the chassis mass")
-    lateral_acceleration: Number = Field(0.0, description="m/s², inertia of the chassis mass")
+    gravity: plausible(Number, "gravity") = Field(
+        0.0, description="m/s², weight of the chassis mass")
+    lateral_acceleration: plausible(Number, "acceleration") = Field(
+        0.0, description="m/s², inertia of the chassis mass")
     segment_load: Literal["uniform", "point"] = "uniform"
     roll_feedback: bool = True
     loads: list[LoadSpec] = Field(default_factory=list)

@@ -20,6 +20,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
 from truckdyn.constants import G
+from truckdyn.describe.plausible import plausible
 from truckdyn.describe.road import NonNegative, Number, Positive, Table, step_table
 from truckdyn.describe.tree import Spec, kinds
 
@@ -129,10 +130,10 @@ class Circle(Spec):
     ``radius`` (m) towards ``direction``."""
 
     kind: Literal["circle"]
-    radius: Positive
+    radius: plausible(Positive, "road_length")
     direction: Direction = "left"
-    entry_length: NonNegative = 30.0
-    laps: Positive = 3.0
+    entry_length: plausible(NonNegative, "road_length") = 30.0
+    laps: Annotated[Positive, Field(le=100)] = 3.0
 
 
 class PBSTurn90(Spec):
@@ -143,9 +144,9 @@ class PBSTurn90(Spec):
     straights (US studies)."""
 
     kind: Literal["pbs_turn_90"]
-    outer_wheel_radius: Positive = 12.5
-    entry_length: Positive = 18.288
-    exit_length: Positive = 32.004
+    outer_wheel_radius: plausible(Positive, "road_length") = 12.5
+    entry_length: plausible(Positive, "road_length") = 18.288
+    exit_length: plausible(Positive, "road_length") = 32.004
     direction: Direction = "left"
 
 
@@ -209,7 +210,7 @@ class Driver(Spec):
     """The driver of a manoeuvre (see the module docstring)."""
 
     steering: Steering = SteeringTable(kind="table", angle_deg=[[0.0, 0.0]])
-    steering_cutoff_hz: Positive = 20.0
+    steering_cutoff_hz: plausible(Positive, "rate_hz") = 20.0
     pedals: Pedals = PedalTables(kind="tables")
     gear: Gear = "auto"
     clutch: FractionTable = Field(default_factory=lambda: [[0.0, 1.0]])

@@ -44,7 +44,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from truckdyn.describe.files import SpecError, StrictModel, read_yaml, validate
+from truckdyn.describe.files import SchemaVersion, SpecError, StrictModel, read_yaml, validate
 
 Number = float | int
 Pair = list[Number]
@@ -69,7 +69,7 @@ class LoadCaseSpec(StrictModel):
 class _FieldTest(StrictModel):
     """What every field-test file has: the chassis, its two supports, its sections."""
 
-    schema_version: Literal[1]
+    schema_version: SchemaVersion
     name: str = ""
     description: str = ""
     chassis_length: Number = Field(gt=0, description="m")

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, ValidationError
@@ -49,6 +49,16 @@ def _property(value: object) -> float | list[list[float]]:
 
 #: a property along a chassis: a number, or a piecewise-constant table [[x_from, value], ...]
 Property = Annotated[float | list[list[float]], BeforeValidator(_property)]
+
+
+def _no_bool(value: object) -> object:
+    if isinstance(value, bool):
+        raise ValueError(f"unsupported schema_version {value!r} (this truckdyn reads 1)")
+    return value
+
+
+#: ``schema_version: 1``: the integer 1 (``true`` equals 1 in Python, and is refused)
+SchemaVersion = Annotated[Literal[1], BeforeValidator(_no_bool)]
 
 
 class SpecError(ValueError):

@@ -13,15 +13,18 @@ from __future__ import annotations
 
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Field, PrivateAttr, model_validator
 
 from truckdyn.describe.driver import Driver
-from truckdyn.describe.files import SpecError
+from truckdyn.describe.files import SchemaVersion, SpecError
+from truckdyn.describe.plausible import MAX_SAMPLES, plausible
 from truckdyn.describe.road import NonNegative, Number, Positive, Road
 from truckdyn.describe.tree import Spec, validate_tree
+
+DEFAULT_OUTPUT_HZ = 250.0  # Hz: one sample per default step (4 ms)
 
 
 class Stop(Spec):
@@ -44,22 +47,41 @@ class Stop(Spec):
 class Manoeuvre(Spec):
     """A manoeuvre file (see the module docstring)."""
 
-    schema_version: Literal[1]
+    schema_version: SchemaVersion
     name: Annotated[str, Field(min_length=1)]
     description: str = ""
-    duration: Positive = Field(description="s")
-    initial_speed: NonNegative = Field(description="m/s")
+    duration: plausible(Positive, "duration") = Field(description="s")
+    initial_speed: plausible(NonNegative, "speed") = Field(description="m/s")
     road: Road = Road()
     driver: Driver = Driver()
     stop: Stop | None = None
-    output_rate_hz: Positive | None = None  # Hz; the run's step is shortened to divide it
-    controller_rate_hz: Positive | None = None
+    output_rate_hz: plausible(Positive, "rate_hz") | None = None  # Hz; the step divides it
+    controller_rate_hz: plausible(Positive, "rate_hz") | None = None
+    _source: Path | None = PrivateAttr(None)
+
+    @property
+    def source(self) -> str:
+        """The file this manoeuvre was loaded from (for messages)."""
+        return str(self._source) if self._source is not None else "(manoeuvre)"
+
+    @model_validator(mode="after")
+    def _samples_fit(self) -> Manoeuvre:
+        samples = self.duration * (self.output_rate_hz or DEFAULT_OUTPUT_HZ)
+        if samples > MAX_SAMPLES:
+            raise ValueError(
+                f"duration × output_rate_hz is {samples:.3g} samples, above the {MAX_SAMPLES:g} "
+                "a run may record (docs/file-formats.md, Plausibility): shorten the run or "
+                "lower output_rate_hz")
+        return self
 
 
 def load_manoeuvre(name_or_path: str | Path) -> Manoeuvre:
     """Read and validate a manoeuvre file (a path, or a shipped manoeuvre's name) with its
     includes; a :class:`SpecError` names the file and key of every problem."""
-    return validate_tree(Manoeuvre, find_manoeuvre(name_or_path))
+    path = find_manoeuvre(name_or_path)
+    man = validate_tree(Manoeuvre, path)
+    man._source = path
+    return man
 
 
 def stop_limits(stop: Stop | None) -> np.ndarray:

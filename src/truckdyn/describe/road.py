@@ -22,7 +22,8 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
-from truckdyn.describe.files import finite_number, pairs_table
+from truckdyn.describe.files import SchemaVersion, finite_number, pairs_table
+from truckdyn.describe.plausible import MAX_ROAD_POINTS, plausible, table_in
 from truckdyn.describe.tree import Spec, kinds, validate_tree
 
 Number = float  # strict: an int is taken, a bool or a string is not
@@ -71,6 +72,7 @@ def _positive_values(rows: list[list[float]]) -> list[list[float]]:
     for i, (_, mu) in enumerate(rows):
         if mu <= 0:
             raise ValueError(f"friction must be positive; row {i} has {mu:g}")
+    table_in(rows, "road_length", "friction")
     return rows
 
 
@@ -84,7 +86,8 @@ class TableProfile(Spec):
 
     kind: Literal["table"]
     side: Side
-    points: Table
+    points: Annotated[Table, AfterValidator(
+        lambda rows: table_in(rows, "road_length", "profile_height") or rows)]
 
     def heights(self) -> list[list[float]]:
         """The profile as a height table [[x, z], ...]."""
@@ -98,11 +101,11 @@ class Trapezium(Spec):
 
     kind: Literal["trapezium"]
     side: Side
-    x_start: Number
-    ramp_up: Positive
-    plateau: NonNegative
-    ramp_down: Positive
-    height: Number
+    x_start: plausible(Number, "road_length")
+    ramp_up: plausible(Positive, "road_length")
+    plateau: plausible(NonNegative, "road_length")
+    ramp_down: plausible(Positive, "road_length")
+    height: plausible(Number, "profile_height")
 
     def heights(self) -> list[list[float]]:
         """The bump as a height table [[x, z], ...]."""
@@ -127,9 +130,9 @@ class ISO8608Profile(Spec):
     waviness: Positive = 2.0
     band: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
         default_factory=lambda: [0.011, 2.83], description="cycles/m")
-    spacing: Positive = 0.05
-    x_start: Number = 0.0
-    length: Positive
+    spacing: plausible(Positive, "road_spacing") = 0.05
+    x_start: plausible(Number, "road_length") = 0.0
+    length: plausible(Positive, "road_length")
     seed: Annotated[int, Field(ge=0)]
     tracks: Literal["independent", "identical"] = "independent"
 
@@ -143,6 +146,10 @@ class ISO8608Profile(Spec):
         if n_max > 0.5 / self.spacing:
             raise ValueError(f"spacing {self.spacing:g} m cannot carry n_max {n_max:g} "
                              f"cycles/m (at most 1 / (2 n_max) = {0.5 / n_max:g} m)")
+        if self.length / self.spacing > MAX_ROAD_POINTS:
+            raise ValueError(f"length / spacing is {self.length / self.spacing:.3g} points, above "
+                             f"the {MAX_ROAD_POINTS:g} a road may have (docs/file-formats.md, "
+                             "Plausibility)")
         if self.length * n_min < 1.0:
             raise ValueError(f"length {self.length:g} m is shorter than the longest wave "
                              f"1 / n_min = {1 / n_min:g} m")
@@ -175,7 +182,8 @@ class Road(Spec):
 
     name: str = ""
     description: str = ""
-    track_y: Positive = Field(1.0, description="m, lateral position of each track's centre")
+    track_y: plausible(Positive, "half_width") = Field(
+        1.0, description="m, lateral position of each track's centre")
     grade: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dx, fraction")
     crossfall: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dy, fraction")
     profiles: list[Profile] = Field(default_factory=list)
@@ -192,7 +200,7 @@ class Road(Spec):
 class RoadFile(Road):
     """A road in a file of its own."""
 
-    schema_version: Literal[1]
+    schema_version: SchemaVersion
 
 
 def load_road(path: str | Path) -> RoadFile:

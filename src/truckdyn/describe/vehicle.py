@@ -30,7 +30,15 @@ from pydantic import (
     model_validator,
 )
 
-from truckdyn.describe.files import Property, SpecError, StrictModel
+from truckdyn.describe.files import Property, SchemaVersion, SpecError, StrictModel
+from truckdyn.describe.plausible import (
+    BOUNDS,
+    OVERHANG,
+    out_of_bounds,
+    plausible,
+    table_in,
+    triangle,
+)
 from truckdyn.describe.tree import Sources, Spec, kinds, read_tree
 
 Number = float  # strict: an int is taken, a bool or a string is not
@@ -38,8 +46,20 @@ Positive = Annotated[Number, Field(gt=0)]
 NonNegative = Annotated[Number, Field(ge=0)]
 Fraction = Annotated[Number, Field(ge=0, le=1)]
 AngleDeg = Annotated[Number, Field(gt=0, le=90)]
-Vec3 = Annotated[list[Number], Field(min_length=3, max_length=3)]
+Vec3 = plausible(Annotated[list[Number], Field(min_length=3, max_length=3)], "position")
 PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
+Mass = plausible(Positive, "mass")
+Length = plausible(Positive, "length")
+Station = plausible(Number, "position")
+Height = plausible(Positive, "height")
+Track = plausible(Positive, "track")
+Stiffness = plausible(Positive, "stiffness")
+RotationalStiffness = plausible(NonNegative, "rotational_stiffness")
+Damping = plausible(NonNegative, "damping")
+Time = plausible(NonNegative, "time_constant")
+Ratio = plausible(Positive, "gear_ratio")
+Inertia = plausible(Positive, "inertia")
+Inertias = Annotated[plausible(PositiveVec3, "inertia"), AfterValidator(triangle)]
 Name = Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$")]
 
 
@@ -59,6 +79,7 @@ def _increasing_list(values: list[float]) -> list[float]:
 
 def _force_table(rows: list[list[float]]) -> list[list[float]]:
     _strictly_increasing([r[0] for r in rows], "the first column")
+    table_in(rows, None, "force")
     forces = [r[1] for r in rows]
     for i in range(1, len(forces)):
         if forces[i] < forces[i - 1]:
@@ -93,18 +114,26 @@ class TableLaw(Spec):
 FORCE_LAWS, ForceLaw = kinds(LinearLaw, TableLaw)
 
 
+def _spring_and_damper(spring: LinearLaw | TableLaw, damper: LinearLaw | TableLaw) -> None:
+    """A ValueError if a linear spring or damper rate is implausible (a spring too soft to
+    carry any load, a rate beyond any rubber or steel part)."""
+    for key, law, bound in (("spring", spring, "stiffness"), ("damper", damper, "damping")):
+        if law.kind == "linear" and (reason := out_of_bounds(law.rate, bound)):
+            raise ValueError(f"{key}.rate: {reason}")
+
+
 class BumpStops(Spec):
     """Clearances (m) from the design position to the stops, and the stop rate (N/m)."""
 
-    bump: Positive
-    rebound: Positive
-    rate: Positive
+    bump: Length
+    rebound: Length
+    rate: Stiffness
 
 
 class Levelling(Spec):
     """Air-spring levelling valve: restores the design ride height with this time constant."""
 
-    time_constant: Positive = Field(description="s")
+    time_constant: plausible(Positive, "levelling_time") = Field(description="s")
 
 
 class TyreRef(Spec):
@@ -134,15 +163,20 @@ class Suspension(Spec):
     """One axle's suspension: per-side spring and damper, bump stops, roll properties."""
 
     spring: ForceLaw = Field(description="per side")
-    spring_spacing: Positive = Field(description="m, lateral distance between the springs")
+    spring_spacing: Track = Field(description="m, lateral distance between the springs")
     damper: ForceLaw = Field(description="per side")
-    damper_spacing: Positive = Field(description="m")
+    damper_spacing: Track = Field(description="m")
     bump_stops: BumpStops
-    anti_roll_stiffness: NonNegative = Field(
+    anti_roll_stiffness: RotationalStiffness = Field(
         0.0, description="N m/rad, auxiliary roll stiffness (bar, bushings) beyond the springs"
     )
-    roll_centre_height: NonNegative = Field(description="m above ground")
+    roll_centre_height: plausible(NonNegative, "height") = Field(description="m above ground")
     levelling: Levelling | None = None
+
+    @model_validator(mode="after")
+    def _plausible_rates(self) -> Suspension:
+        _spring_and_damper(self.spring, self.damper)
+        return self
 
 
 class Steering(Spec):
@@ -150,9 +184,9 @@ class Steering(Spec):
     by ``ackermann`` 0 (parallel steer) to 1 (full Ackermann geometry on ``kingpin_track``
     and the unit's wheelbase), a linear blend between (:mod:`truckdyn.run.inputs`)."""
 
-    ratio: Positive
+    ratio: Ratio
     ackermann: Fraction = 0.0
-    kingpin_track: Positive | None = Field(
+    kingpin_track: Track | None = Field(
         None, description="m, between the kingpin axes at the ground (default: the track)")
     max_angle_deg: AngleDeg = Field(description="largest road-wheel angle (inner wheel)")
 
@@ -168,9 +202,9 @@ class Brake(Spec):
     """Brake torque on the axle = gain × pedal (0..1), after a pneumatic dead time and a
     first-order build-up (zero: immediate)."""
 
-    gain: Positive = Field(description="N m on the whole axle at full pedal")
-    dead_time: NonNegative = Field(0.0, description="s")
-    time_constant: NonNegative = Field(0.0, description="s")
+    gain: plausible(Positive, "moment") = Field(description="N m on the whole axle at full pedal")
+    dead_time: Time = Field(0.0, description="s")
+    time_constant: Time = Field(0.0, description="s")
 
 
 class Axle(Spec):
@@ -181,15 +215,16 @@ class Axle(Spec):
 
     name: Name
     kind: Literal["steer", "drive", "trailer"]
-    x: Number = Field(description="m, station of the axle centre")
-    z: Positive = Field(description="m, axle-centre height (static loaded radius)")
-    track: Positive = Field(description="m, between wheel centres (twin: pair centres)")
+    x: Station = Field(description="m, station of the axle centre")
+    z: Height = Field(description="m, axle-centre height (static loaded radius)")
+    track: Track = Field(description="m, between wheel centres (twin: pair centres)")
     tyres: Literal["single", "twin"] = "single"
-    twin_spacing: Positive | None = Field(None, description="m, twin tyres centre to centre")
+    twin_spacing: plausible(Positive, "twin_spacing") | None = Field(
+        None, description="m, twin tyres centre to centre")
     tyre: TyreRef
-    unsprung_mass: Positive = Field(description="kg, beam, hubs, brakes and wheels")
-    roll_inertia: Positive = Field(description="kg m², unsprung mass about its roll axis")
-    wheel_spin_inertia: Positive = Field(description="kg m², per tyre and rim")
+    unsprung_mass: Mass = Field(description="kg, beam, hubs, brakes and wheels")
+    roll_inertia: Inertia = Field(description="kg m², unsprung mass about its roll axis")
+    wheel_spin_inertia: Inertia = Field(description="kg m², per tyre and rim")
     suspension: Suspension
     steering: Steering | None = None
     brake: Brake | None = None
@@ -207,10 +242,11 @@ class MassItem(Spec):
     unit frame; inertia about its own CG, or a uniform ``box`` [lx, ly, lz] it fills."""
 
     name: Name
-    mass: Positive = Field(description="kg")
+    mass: Mass = Field(description="kg")
     cg: Vec3
-    inertia: PositiveVec3 | None = Field(None, description="kg m², [ixx, iyy, izz]")
-    box: PositiveVec3 | None = Field(None, description="m, [length, width, height]")
+    inertia: Inertias | None = Field(None, description="kg m², [ixx, iyy, izz]")
+    box: plausible(PositiveVec3, "length") | None = Field(
+        None, description="m, [length, width, height]")
 
     @model_validator(mode="after")
     def _one_inertia(self) -> MassItem:
@@ -222,19 +258,24 @@ class MassItem(Spec):
 class CornerPair(Spec):
     """A pair of vertical spring/damper corners at ±y (relative to the module's mount)."""
 
-    x: Number
-    y: Positive = Field(description="m, half the lateral spacing")
-    z: Number = 0.0
+    x: Station
+    y: plausible(Positive, "half_width") = Field(description="m, half the lateral spacing")
+    z: Station = 0.0
     spring: ForceLaw
     damper: ForceLaw
     bump_stops: BumpStops
+
+    @model_validator(mode="after")
+    def _plausible_rates(self) -> CornerPair:
+        _spring_and_damper(self.spring, self.damper)
+        return self
 
 
 class LateralLink(Spec):
     """Lateral spring/damper, per side."""
 
-    rate: NonNegative = Field(description="N/m")
-    damping: NonNegative = Field(description="N s/m")
+    rate: plausible(NonNegative, "stiffness") = Field(description="N/m")
+    damping: Damping = Field(description="N s/m")
 
 
 class CabPivots(Spec):
@@ -243,9 +284,9 @@ class CabPivots(Spec):
     corner, so the cab can neither slide nor yaw on the frame; free in the cab's pitch
     about the line through them; the front corners' vertical travel is their springs'."""
 
-    longitudinal: Positive = Field(description="N/m, per pivot, along x")
-    lateral: Positive = Field(description="N/m, per pivot, along y")
-    damping: NonNegative = Field(description="N s/m, per pivot, along x and along y")
+    longitudinal: Stiffness = Field(description="N/m, per pivot, along x")
+    lateral: Stiffness = Field(description="N/m, per pivot, along y")
+    damping: Damping = Field(description="N s/m, per pivot, along x and along y")
 
 
 class Cabin(Spec):
@@ -256,27 +297,27 @@ class Cabin(Spec):
     relative to ``mount``, the centre of the front corner pair."""
 
     mount: Vec3
-    mass: Positive
+    mass: Mass
     cg: Vec3
-    inertia: PositiveVec3 = Field(description="kg m², [ixx, iyy, izz] about the CG")
+    inertia: Inertias = Field(description="kg m², [ixx, iyy, izz] about the CG")
     front: CornerPair
     rear: CornerPair
     front_pivots: CabPivots
     rear_lateral: LateralLink
-    roll_stiffness: NonNegative = Field(0.0, description="N m/rad, anti-roll bar")
+    roll_stiffness: RotationalStiffness = Field(0.0, description="N m/rad, anti-roll bar")
     levelling: Levelling | None = None
 
 
 class BushingPair(Spec):
     """A pair of rubber bushings at ±y (relative to the module's mount)."""
 
-    x: Number
-    y: Positive
-    z: Number = 0.0
-    vertical: Positive = Field(description="N/m, per bushing")
-    lateral: Positive
-    longitudinal: Positive
-    damping: NonNegative = Field(description="N s/m, per bushing")
+    x: Station
+    y: plausible(Positive, "half_width")
+    z: Station = 0.0
+    vertical: Stiffness = Field(description="N/m, per bushing")
+    lateral: Stiffness
+    longitudinal: Stiffness
+    damping: Damping = Field(description="N s/m, per bushing")
 
 
 class TorqueMap(Spec):
@@ -303,8 +344,9 @@ class Gears(Spec):
     """A gearbox: ratios from first to top gear, each strictly below the one before."""
 
     kind: Literal["gears"]
-    ratios: Annotated[list[Positive], Field(min_length=1)]
-    shift_time: NonNegative = Field(0.0, description="s, traction interruption per shift")
+    ratios: plausible(Annotated[list[Positive], Field(min_length=1, max_length=40)],
+                      "gear_ratio")
+    shift_time: Time = Field(0.0, description="s, traction interruption per shift")
 
     @model_validator(mode="after")
     def _descending(self) -> Gears:
@@ -319,8 +361,8 @@ class CVT(Spec):
     """A continuously variable ratio between ``ratio_min`` and ``ratio_max``."""
 
     kind: Literal["cvt"]
-    ratio_min: Positive
-    ratio_max: Positive
+    ratio_min: Ratio
+    ratio_max: Ratio
 
     @model_validator(mode="after")
     def _ordered(self) -> CVT:
@@ -336,30 +378,30 @@ class Driveline(Spec):
     """Engine and gearbox as one mass on four bushings; torque map, gearbox, final drive."""
 
     mount: Vec3
-    mass: Positive
+    mass: Mass
     cg: Vec3
-    inertia: PositiveVec3
+    inertia: Inertias
     front_mounts: BushingPair
     rear_mounts: BushingPair
     torque: TorqueMap
     gearbox: Gearbox
-    final_drive: Positive
+    final_drive: Ratio
     driven_axles: list[Name] = Field(min_length=1)
-    engine_inertia: Positive = Field(
+    engine_inertia: Inertia = Field(
         3.0, description="kg m², crankshaft, flywheel and clutch about the crank axis "
         "(default: a 13 l diesel, guess)")
-    shaft_stiffness: Positive = Field(
+    shaft_stiffness: plausible(Positive, "rotational_stiffness") = Field(
         2.0e5, description="N m/rad, torsional stiffness of the drive-line (shafts, "
         "couplings) as seen at the driven wheels, all of them together (default: guess)")
-    shaft_damping: NonNegative = Field(
+    shaft_damping: Damping = Field(
         2.0e3, description="N m s/rad, at the driven wheels, all together (default: guess)")
 
 
 class Aerodynamics(Spec):
     """Aerodynamic drag ½ ρ (Cd A) v², acting at ``height``."""
 
-    drag_area: Positive = Field(description="m², Cd × frontal area")
-    height: Positive = Field(description="m, centre of pressure above ground")
+    drag_area: plausible(Positive, "length") = Field(description="m², Cd × frontal area")
+    height: Height = Field(description="m, centre of pressure above ground")
     air_density: Positive = Field(1.225, description="kg/m³ (ISA sea level)")
 
 
@@ -370,7 +412,7 @@ class LumpedOptions(Spec):
     """Rigid masses joined by torsion joints at ``split_stations`` (or ``bodies`` equal
     spans); each joint's stiffness follows from GJ over the spans."""
 
-    bodies: int = Field(2, ge=2)
+    bodies: plausible(int, "count") = Field(2, ge=2)
     split_stations: Increasing | None = None
 
     @model_validator(mode="after")
@@ -388,7 +430,8 @@ class BeamOptions(Spec):
     """The quasi-static beam: segments (a count or lengths) and the error-estimate
     tolerances that decide a re-solve (docs/physics.md, error estimate)."""
 
-    segments: Annotated[int, Field(ge=1)] | Annotated[list[Positive], Field(min_length=1)] = 50
+    segments: plausible(Annotated[int, Field(ge=1)], "count") | Annotated[
+        list[plausible(Positive, "length")], Field(min_length=1, max_length=1000)] = 50
     force_tol: Positive = Field(50.0, description="N")
     moment_tol: Positive = Field(50.0, description="N m")
 
@@ -414,12 +457,12 @@ class Chassis(Spec):
     numbers or piecewise-constant tables ``[[x_from, value], ...]`` along the stations."""
 
     kind: Literal[tuple(CHASSIS_KINDS)]
-    length: Positive = Field(description="m")
+    length: Length = Field(description="m")
     EI_vertical: Property | None = Field(None, description="N m²")
     EI_lateral: Property | None = Field(None, description="N m²")
     GJ: Property | None = Field(None, description="N m²/rad")
     mass_per_length: Property = Field(0.0, description="kg/m, the frame's own mass")
-    neutral_axis_height: Number = Field(0.0, description="m above ground")
+    neutral_axis_height: plausible(Number, "height") = Field(0.0, description="m above ground")
     lumped: LumpedOptions = LumpedOptions()
     beam: BeamOptions = BeamOptions()
 
@@ -450,6 +493,10 @@ def _check_property(key: str, value: float | list[list[float]], length: float) -
     if low < 0 or (low == 0 and key != "mass_per_length"):
         rule = "must not be negative" if key == "mass_per_length" else "must be positive"
         raise ValueError(f"{key}: {rule}, got {low:g}")
+    bound = "mass_per_length" if key == "mass_per_length" else "flexural_rigidity"
+    for _, v in rows:
+        if reason := out_of_bounds(v, bound):
+            raise ValueError(f"{key}: {reason}")
 
 
 # --------------------------------------------------------------------------- units
@@ -498,17 +545,17 @@ class Unit(Spec):
 class _Coupling(Spec):
     towing: Name
     towed: Name
-    x_towing: Number = Field(description="m, station of the coupling on the towing unit")
-    x_towed: Number = Field(description="m, station of the coupling on the towed unit")
-    height: Positive = Field(description="m above ground")
+    x_towing: Station = Field(description="m, station of the coupling on the towing unit")
+    x_towed: Station = Field(description="m, station of the coupling on the towed unit")
+    height: Height = Field(description="m above ground")
 
 
 class FifthWheel(_Coupling):
     """Kingpin on a fifth wheel: free in pitch and yaw, roll through lash and stiffness."""
 
     kind: Literal["fifth_wheel"]
-    roll_stiffness: Positive = Field(description="N m/rad")
-    lash_deg: NonNegative = 0.0
+    roll_stiffness: plausible(Positive, "rotational_stiffness") = Field(description="N m/rad")
+    lash_deg: plausible(NonNegative, "lash_deg") = 0.0
     pitch_limit_deg: AngleDeg | None = None
 
 
@@ -526,7 +573,7 @@ class Drawbar(_Coupling):
 
     kind: Literal["drawbar"]
     hinged_at_towed: bool
-    roll_stiffness: Positive | None = None
+    roll_stiffness: plausible(Positive, "rotational_stiffness") | None = None
 
 
 COUPLINGS, Coupling = kinds(FifthWheel, Turntable, Drawbar)
@@ -535,7 +582,7 @@ COUPLINGS, Coupling = kinds(FifthWheel, Turntable, Drawbar)
 class Combination(Spec):
     """A vehicle file: units in order (the towing unit first) and the couplings."""
 
-    schema_version: Literal[1]
+    schema_version: SchemaVersion
     name: str = ""
     description: str = ""
     units: list[Unit] = Field(min_length=1)
@@ -687,15 +734,47 @@ def _unit_problems(u: Unit, at: tuple) -> list[tuple[tuple, str]]:
         for key in ("front", "rear"):
             out += _inside((*at, "cabin", key, "x"), u.cabin.mount[0] + getattr(u.cabin, key).x,
                            u, f"cabin {key} corners")
+    seen: set[str] = set()
     for key in ("masses", "payload"):
         for i, item in enumerate(getattr(u, key)):
             out += _inside((*at, key, i, "cg"), item.cg[0], u, f"the CG of {item.name}")
+            if item.name in seen:
+                out.append(((*at, key, i, "name"), f"the name {item.name!r} is used twice "
+                                                   f"among the masses and payload of {u.name}"))
+            seen.add(item.name)
+            out += _envelope((*at, key, i), item, u)
+    for key in ("cabin", "driveline"):
+        module = getattr(u, key)
+        if module is not None and module.mount[2] + module.cg[2] <= 0.0:
+            out.append(((*at, key, "cg"), f"the {key}'s CG is {module.mount[2] + module.cg[2]:g} "
+                                          "m above the ground (mount z + cg z): not above it"))
     splits = u.chassis.lumped.split_stations or []
     for i, x in enumerate(splits):
         if not 0.0 < x < u.chassis.length:
             out.append(((*at, "chassis", "lumped", "split_stations", i),
                         f"split station {x:g} m is not inside the chassis "
                         f"(0, {u.chassis.length:g}) m"))
+    return out
+
+
+def _envelope(loc: tuple, item: MassItem, u: Unit) -> list[tuple[tuple, str]]:
+    """A mass item (its CG, or its box) above the ground, within the plausible half width of
+    the centre line and, for a box, within the chassis' length and its overhang."""
+    x, y, z = item.cg
+    lx, ly, lz = item.box or (0.0, 0.0, 0.0)
+    out = []
+    if z - lz / 2 < 0.0 or z <= 0.0:
+        what = f"its box's bottom at {z - lz / 2:g} m" if item.box else f"its CG at {z:g} m"
+        out.append(((*loc, "cg"), f"{item.name} is not above the ground: {what}"))
+    half = BOUNDS["half_width"].high
+    if abs(y) + ly / 2 > half:
+        out.append(((*loc, "cg"), f"{item.name} reaches {abs(y) + ly / 2:g} m from the centre "
+                                  f"line of {u.name}, beyond the plausible {half:g} m "
+                                  "(docs/file-formats.md, Plausibility)"))
+    if item.box and (x - lx / 2 < -OVERHANG or x + lx / 2 > u.chassis.length + OVERHANG):
+        out.append(((*loc, "box"), f"the box of {item.name} spans {x - lx / 2:g} to "
+                                   f"{x + lx / 2:g} m, beyond the chassis of {u.name} [0, "
+                                   f"{u.chassis.length:g}] m and an overhang of {OVERHANG:g} m"))
     return out
 
 

@@ -43,7 +43,12 @@ from truckdyn.assemble.elements import TY_RE
 from truckdyn.assemble.kernel import Work, copy_work
 from truckdyn.assemble.statics import mass_properties
 from truckdyn.describe.files import SpecError
-from truckdyn.describe.manoeuvre import Manoeuvre, load_manoeuvre, stop_limits
+from truckdyn.describe.manoeuvre import (
+    DEFAULT_OUTPUT_HZ,
+    Manoeuvre,
+    load_manoeuvre,
+    stop_limits,
+)
 from truckdyn.describe.vehicle import Combination, load_vehicle, with_chassis
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.driver.kernel import DriverArrays
@@ -56,7 +61,6 @@ from . import loop
 from .inputs import GEAR, S_GEAR, InputArrays, new_input_state
 
 Controller = Callable[["ControlView"], dict | None]
-DEFAULT_OUTPUT_HZ = 250.0  # Hz: one sample per default step
 DEFAULT_DT = 4e-3
 """s, the step: the leapfrog loop's peak errors in the 60 km/h lane change are within 0.7 %
 of a 0.1 ms run's (``benchmarks/bench_run.py``); the stiff low-speed dampers on the wheels'
@@ -364,12 +368,38 @@ class Run:
         return _result(vm, self.rec, kept, self.sensors, info)
 
 
+def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
+    """A :class:`SpecError` naming the manoeuvre file and key where the manoeuvre asks what
+    the vehicle cannot do: a gear above its gearbox's top gear, a PBS turn tighter than its
+    steer axle can run."""
+    first = c.units[0]
+    problems = []
+    box = first.driveline.gearbox if first.driveline is not None else None
+    if box is not None and box.kind == "gears" and man.driver.gear != "auto":
+        for i, (_, gear) in enumerate(man.driver.gear):
+            if gear > len(box.ratios):
+                problems.append(f"driver.gear[{i}]: gear {gear:g} is above the top gear "
+                                f"{len(box.ratios)} of {c.source}")
+    path = getattr(man.driver.steering, "path", None)
+    if path is not None and path.kind == "pbs_turn_90":
+        steer = next((a for a in first.axles if a.steering is not None), first.axles[0])
+        tightest = math.hypot(first.axles[-1].x - first.axles[0].x, 0.5 * steer.track)
+        if path.outer_wheel_radius <= tightest:
+            problems.append(
+                f"driver.steering.path.outer_wheel_radius: {path.outer_wheel_radius:g} m is not "
+                f"above {tightest:.3f} m, the tightest the outer steer wheel of {first.name} can "
+                "run (hypot(wheelbase, half the steer track))")
+    if problems:
+        raise SpecError("\n".join(f"{man.source}: {p}" for p in problems))
+
+
 def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
               output_rate_hz: float | None = None) -> Run:  # fmt: skip
     """The run of ``man`` on ``vm`` at its first step (see :func:`simulate` for the step)."""
     dt = DEFAULT_DT if dt is None else dt
     if not (dt > 0.0 and math.isfinite(dt)):
         raise ValueError(f"dt: expected a positive step [s], got {dt!r}")
+    _manoeuvre_fits(vm.combination, man)
     eq = vm.equilibrium()
     first = vm.combination.units[0]
     steer_axle = next((a for a in first.axles if a.steering is not None), first.axles[0])

@@ -382,6 +382,7 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
                 f"{raw.path}:{_line_of(raw, lo)}: {lo}: must not exceed {hi} "
                 f"({params[P[lo]]} > {params[P[hi]]})"
             )
+    _plausible(raw, params, given)
     tables = {}
     for name, (values, line) in raw.tables.items():
         dims = _TABLES[name]
@@ -396,6 +397,11 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
                 raise TyreFileError(
                     f"{raw.path}:{line}: [{name}]: penetrations must increase row by row"
                 )
+            if np.any(np.diff(values[:, 1]) < 0):
+                raise TyreFileError(
+                    f"{raw.path}:{line}: [{name}]: the load must not fall as the deflection "
+                    "grows"
+                )
         tables[name] = values
     return MagicFormulaTyre(
         path=raw.path, version=version, fittyp=fittyp, params=params, tyreside=side,
@@ -403,6 +409,40 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
         property_file_format=fmt, tables=tables, given=frozenset(given), unused=tuple(unused),
         notes=tuple(raw.notes),
     )
+
+
+#: plausible ranges of tyre parameters (SI), any heavy-vehicle tyre inside (docs/file-formats.md,
+#: Plausibility): (low, high, low included, high included)
+TYRE_BOUNDS = {
+    "VXLOW": (0.0, 100.0, False, True),
+    "WIDTH": (0.0, 2.0, False, True),
+    "VERTICAL_DAMPING": (0.0, 1.0e6, True, True),
+    "FNOMIN": (100.0, 1.0e6, True, True),
+    "UNLOADED_RADIUS": (0.1, 2.0, True, True),
+    "LMUY": (0.0, math.inf, True, True),
+    "PEY1": (-math.inf, 1.0, True, True),
+}
+
+
+def _plausible(raw: TirFile, params: np.ndarray, given: set[str]) -> None:
+    """A :class:`TyreFileError` naming the key if a parameter is one no tyre has."""
+    def fail(name: str, reason: str) -> None:
+        section = next((s for s, e in raw.sections.items() if name in e), "?")
+        raise TyreFileError(f"{raw.path}:{_line_of(raw, name)}: [{section}] {name}: {reason}")
+
+    for name, (lo, hi, lo_in, hi_in) in TYRE_BOUNDS.items():
+        v = params[P[name]]
+        if not ((v >= lo if lo_in else v > lo) and (v <= hi if hi_in else v < hi)):
+            rng = f"{'[' if lo_in else '('}{lo:g}, {hi:g}{']' if hi_in else ')'}"
+            fail(name, f"{v:g} is outside the plausible range {rng} (SI; docs/file-formats.md, "
+                       "Plausibility)")
+    for name in ("PCX1", "PCY1"):
+        if params[P[name]] == 0.0:
+            fail(name, "must not be zero (the Magic Formula's shape factor C: zero gives no "
+                       "force at any slip)")
+    if "RIM_RADIUS" in given and not params[P.RIM_RADIUS] < params[P.UNLOADED_RADIUS]:
+        fail("RIM_RADIUS", f"{params[P.RIM_RADIUS]:g} m is not below UNLOADED_RADIUS "
+                           f"{params[P.UNLOADED_RADIUS]:g} m")
 
 
 def _line_of(raw: TirFile, name: str) -> int | str:
