@@ -431,13 +431,15 @@ def _plausible(raw: TirFile, params: np.ndarray, given: set[str]) -> None:
         raise TyreFileError(f"{raw.path}:{_line_of(raw, name)}: [{section}] {name}: {reason}")
 
     for name, (lo, hi, lo_in, hi_in) in TYRE_BOUNDS.items():
+        if name not in given:
+            continue  # the default (a WIDTH of 0 where the file gives none: unused)
         v = params[P[name]]
         if not ((v >= lo if lo_in else v > lo) and (v <= hi if hi_in else v < hi)):
             rng = f"{'[' if lo_in else '('}{lo:g}, {hi:g}{']' if hi_in else ')'}"
             fail(name, f"{v:g} is outside the plausible range {rng} (SI; docs/file-formats.md, "
                        "Plausibility)")
     for name in ("PCX1", "PCY1"):
-        if params[P[name]] == 0.0:
+        if name in given and params[P[name]] == 0.0:
             fail(name, "must not be zero (the Magic Formula's shape factor C: zero gives no "
                        "force at any slip)")
     if "RIM_RADIUS" in given and not params[P.RIM_RADIUS] < params[P.UNLOADED_RADIUS]:
