@@ -209,5 +209,34 @@ def _flatbed_case(out: Path) -> None:
                f"`truckdyn chassis solve {copy} --plot my.png`)")
 
 
+def _terminate(signum, frame) -> None:
+    raise SystemExit(128 + signum)  # unwinds, so no temporary file is left behind
+
+
+def main() -> None:
+    """The ``truckdyn`` command: bad output paths print one line and exit with 2; an
+    unexpected failure prints one line with where its traceback was logged, and exits
+    with 1 (never a raw traceback)."""
+    import signal
+    import tempfile
+    import time
+    import traceback
+
+    from truckdyn.io.files import OutputError
+
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        app()
+    except OutputError as err:
+        typer.echo(f"error: {err}", err=True)
+        raise SystemExit(2) from None
+    except Exception as err:
+        log = Path(tempfile.gettempdir()) / f"truckdyn-error-{time.strftime('%Y%m%d-%H%M%S')}.log"
+        log.write_text(traceback.format_exc(), encoding="utf-8")
+        typer.echo(f"error: unexpected failure: {type(err).__name__}: {err}", err=True)
+        typer.echo(f"please report it, with the traceback in {log}", err=True)
+        raise SystemExit(1) from None
+
+
 if __name__ == "__main__":
-    app()
+    main()

@@ -34,13 +34,29 @@ def run(
              "measured solid, simulated dashed, both filtered alike")] = None,
 ) -> None:
     """Simulate a vehicle through a manoeuvre; write the results (Parquet, CSV) and plots."""
+    import math
+
     from rich.progress import Progress
 
     from truckdyn.describe.files import SpecError
     from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
     from truckdyn.describe.vehicle import find_vehicle
+    from truckdyn.io.files import OutputError, check_writable
     from truckdyn.run.simulation import prepare, simulate
 
+    if dt is not None and not (math.isfinite(dt) and dt > 0.0):
+        _fail(f"--dt: expected a positive time step in s, got {dt}")
+    try:
+        check_writable(output)
+        if output.suffix != ".parquet":
+            raise OutputError(f"-o: {output}: the results file is Parquet, its name ends in "
+                              ".parquet (--csv writes the CSV beside it)")
+        if csv:
+            check_writable(output.with_suffix(".csv"))
+        if plot is not None and plot.exists() and not plot.is_dir():
+            raise OutputError(f"{plot}: --plot is a file; give a folder for the figures")
+    except OutputError as err:
+        _fail(err)
     try:
         vm = prepare(find_vehicle(vehicle), chassis)
         man = load_manoeuvre(find_manoeuvre(manoeuvre))
