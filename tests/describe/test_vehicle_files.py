@@ -49,7 +49,7 @@ def test_the_reference_vehicle_is_the_44_dof_layout():
     tractor, trailer = c.units
     assert (tractor.chassis.kind, trailer.chassis.kind) == ("lumped", "lumped")
     assert len(tractor.chassis.lumped.split_stations) == 1
-    assert len(trailer.chassis.lumped.split_stations) == 2
+    assert trailer.chassis.lumped.split_stations is None and trailer.chassis.lumped.bodies == 3
     assert tractor.cabin is not None and tractor.driveline is not None
     assert [a.kind for a in tractor.axles] == ["steer", "drive"]
     assert tractor.axles[1].tyres == "twin" and len(trailer.axles) == 3

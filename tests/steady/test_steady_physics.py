@@ -89,7 +89,7 @@ def test_a_right_turn_mirrors_a_left_turn():
 def test_tyre_loads_carry_the_weight_in_any_turn():
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     model = SteadyModel(c)
-    for ay in (0.1, 0.3, 0.37):  # bump stops and lift-off near the end
+    for ay in (0.1, 0.3, 0.36):  # bump stops and lift-off near the end (SRT 0.367 g)
         r = steady_state(c, ay * G, model=model)
         assert r.axle_loads().sum() == pytest.approx(model.weight, rel=1e-9)
 
@@ -120,16 +120,16 @@ def test_a_very_stiff_beam_is_the_rigid_chassis():
 
 
 def test_lumped_joints_follow_gj_over_the_frame_between_the_spans_midpoints():
-    # the curtain-sider split at 4.143 and 6.687 m of 13.6: span midpoints 2.0715, 5.415,
-    # 10.1435 m; the 4x2 tractor split at 3.34 of 6.24: midpoints 1.67 and 4.79 m
+    # the curtain-sider in equal thirds of 13.6 m: span midpoints 2.267, 6.8, 11.333 m, so
+    # each joint spans 4.533 m; the 4x2 tractor split at 3.34 of 6.24: midpoints 1.67, 4.79 m
     from truckdyn.assemble import build_vehicle
 
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     model = SteadyModel(c)
     tractor, trailer = model.chassis
-    assert list(lumped_splits(trailer.unit)) == [4.143, 6.687]
+    assert list(lumped_splits(trailer.unit)) == pytest.approx([13.6 / 3, 2 * 13.6 / 3])
     k = -trailer.K_el[2, 3], -trailer.K_el[3, 4], -tractor.K_el[2, 3]
-    assert k == pytest.approx((1.0e6 / 3.3435, 1.0e6 / 4.7285, 8.0e5 / 3.12), rel=1e-9)
+    assert k == pytest.approx((1.0e6 / (13.6 / 3), 1.0e6 / (13.6 / 3), 8.0e5 / 3.12), rel=1e-9)
     # the time simulation's torsion joints are the same springs
     vm = build_vehicle(c)
     joints = ["trailer.frame_2", "trailer.frame_3", "tractor.frame_2"]

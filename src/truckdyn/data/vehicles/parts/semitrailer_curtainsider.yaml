@@ -15,12 +15,12 @@ chassis:
   GJ: 1.0e6                     # effective (guess, §1.10, §2)
   mass_per_length: 84.0         # two light main beams (derived, §2)
   neutral_axis_height: 1.05     # deck 1.30 m (LHV) less half the 0.50 m beam depth
-  # torsion joints at the thirds of kingpin -> tridem centre (guess, §1.10). Each joint is
-  # the frame between its spans' midpoints (2.07, 5.42, 10.14 m; docs/physics.md, chassis kinds, spec.statics
-  # lumped_joint_stiffness): 299 and 211 kN m/rad, 124 in series (the frame kingpin ->
-  # tridem: 131 over 7.63 m, §1.10). Not §1.10's "393 per third": two such joints in series
-  # are 196, the two end thirds rigid.
-  lumped: {split_stations: [4.143, 6.687]}
+  # three equal spans of the frame (derived: 4, 6, 8 and 12 equal spans, the beam too, are
+  # statically stable; joints at the thirds of kingpin -> tridem centre, 4.143 and 6.687 m,
+  # left a 2.5 m middle span with no suspension whose payload, above its joints, leaned
+  # onto the fifth wheel's lash at rest: a divergence of 0.60 1/s). Each joint is the frame
+  # between its spans' midpoints: 221 kN m/rad each (assemble.statics.lumped_joint_stiffness).
+  lumped: {bodies: 3}
   beam: {segments: 136}
 masses:
   # chassis + body 4 850 kg at x 7.00, z 1.40 less the main beams (1 142.4 kg at 6.80, z
