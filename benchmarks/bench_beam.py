@@ -48,8 +48,14 @@ def chassis_of(n: int) -> BeamChassis:
     lengths = np.full(n, LENGTH / n)
     x = (np.arange(n) + 0.5) / n
     shape = 1.0 + 0.3 * x + 0.1 * np.sin(7.0 * np.pi * x)
-    return BeamChassis(lengths, 2.0e7 * shape, 6.0e7 * shape, 2.0e5 * shape, SUPPORTS,
-                       mass=450.0 * lengths * (2.0 - shape))
+    return BeamChassis(
+        lengths,
+        2.0e7 * shape,
+        6.0e7 * shape,
+        2.0e5 * shape,
+        SUPPORTS,
+        mass=450.0 * lengths * (2.0 - shape),
+    )
 
 
 def median_call_us(call, batch_seconds: float = BATCH_SECONDS) -> float:

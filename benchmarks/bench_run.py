@@ -18,8 +18,13 @@ from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
 from truckdyn.run.adaptive import adaptive_run
 
-PEAKS = ("tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.chassis.cg.yaw_rate",
-         "tractor.cabin.roll_rate", "trailer.articulation")
+PEAKS = (
+    "tractor.chassis.cg.ay",
+    "trailer.chassis.cg.ay",
+    "tractor.chassis.cg.yaw_rate",
+    "tractor.cabin.roll_rate",
+    "trailer.articulation",
+)
 
 
 def run() -> dict[str, float]:
@@ -32,8 +37,9 @@ def run() -> dict[str, float]:
         r = simulate(vm, man)
         out[f"rtf_dlc_{kind}"] = man.duration / (time.perf_counter() - t)
         if kind == "beam":
-            out["beam_resolve_fraction_dlc"] = (r.info.solver["beam_resolves"]
-                                                / r.info.solver["beam_steps"])
+            out["beam_resolve_fraction_dlc"] = (
+                r.info.solver["beam_resolves"] / r.info.solver["beam_steps"]
+            )
             out["dlc_peak_error_vs_reference_beam"] = _peak_error(r, simulate(vm, man, dt=1e-4))
         if kind == "lumped":
             reference = adaptive_run(vm, man, rtol=1e-7, atol=1e-7)  # sampled as r is
@@ -44,5 +50,7 @@ def run() -> dict[str, float]:
 
 def _peak_error(run, reference) -> float:
     """The largest relative difference of the peak |value| of the PEAKS channels."""
-    return max(abs(np.abs(run[c]).max() - np.abs(reference[c]).max())
-               / np.abs(reference[c]).max() for c in PEAKS)
+    return max(
+        abs(np.abs(run[c]).max() - np.abs(reference[c]).max()) / np.abs(reference[c]).max()
+        for c in PEAKS
+    )

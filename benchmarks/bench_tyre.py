@@ -29,21 +29,27 @@ MF61 = ORACLE_TYRES / "mfeval" / "MagicFormula61_Parameters.tir"
 
 
 @njit(cache=False)  # not cached: a cached copy would not see edits to the kernels it calls
-def _repeat(reps, params, kind, version, flags, index, fz, kappa, alpha, gamma, vx, pressure,
-            mu, out):
+def _repeat(
+    reps, params, kind, version, flags, index, fz, kappa, alpha, gamma, vx, pressure, mu, out
+):
     total = 0.0
     for _ in range(reps):
-        kernel.steady(params, kind, version, flags, index, fz, kappa, alpha, gamma, vx,
-                      pressure, mu, out)
+        kernel.steady(
+            params, kind, version, flags, index, fz, kappa, alpha, gamma, vx, pressure, mu, out
+        )
         total += out[0, 0]
     return total
 
 
 def _points(fnomin: float):
     rng = np.random.default_rng(1)
-    return (rng.uniform(0.5, 1.5, N_TYRES) * fnomin, rng.uniform(-0.2, 0.2, N_TYRES),
-            rng.uniform(-0.2, 0.2, N_TYRES), rng.uniform(-0.05, 0.05, N_TYRES),
-            np.full(N_TYRES, 20.0))
+    return (
+        rng.uniform(0.5, 1.5, N_TYRES) * fnomin,
+        rng.uniform(-0.2, 0.2, N_TYRES),
+        rng.uniform(-0.2, 0.2, N_TYRES),
+        rng.uniform(-0.05, 0.05, N_TYRES),
+        np.full(N_TYRES, 20.0),
+    )
 
 
 def _ns_per_tyre(tyre) -> tuple[float, float]:
@@ -53,8 +59,21 @@ def _ns_per_tyre(tyre) -> tuple[float, float]:
     pressure = np.full(N_TYRES, tyre["INFLPRES"])
     mu = np.ones(N_TYRES)
     out = np.empty((N_TYRES, N_OUT))
-    args = (ts.params, ts.kind, ts.version, ts.flags, ts.index, fz, kappa, alpha, gamma, vx,
-            pressure, mu, out)
+    args = (
+        ts.params,
+        ts.kind,
+        ts.version,
+        ts.flags,
+        ts.index,
+        fz,
+        kappa,
+        alpha,
+        gamma,
+        vx,
+        pressure,
+        mu,
+        out,
+    )
     _repeat(1, *args)
     reps = 20000
     times = []

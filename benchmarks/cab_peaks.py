@@ -20,8 +20,12 @@ from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
 
 VEHICLE = "tractor_semitrailer_4x2"
-MANOEUVRES = ("acceleration_first_gear", "obstacle_right", "double_lane_change_60kmh",
-              "emergency_braking_60kmh")
+MANOEUVRES = (
+    "acceleration_first_gear",
+    "obstacle_right",
+    "double_lane_change_60kmh",
+    "emergency_braking_60kmh",
+)
 _sensors = sim._sensors
 
 
@@ -30,8 +34,13 @@ def _with_cab_cg(vm):
     for u in vm.combination.units:
         if u.cabin is not None:
             cg = np.array(u.cabin.mount) + np.array(u.cabin.cg)
-            out.append(sim._Sensor(f"{u.name}.cabin.cg", f"{u.name}.cabin",
-                                   vm.local(f"{u.name}.cabin", u.name, *cg)))
+            out.append(
+                sim._Sensor(
+                    f"{u.name}.cabin.cg",
+                    f"{u.name}.cabin",
+                    vm.local(f"{u.name}.cabin", u.name, *cg),
+                )
+            )
     return out
 
 
@@ -40,9 +49,11 @@ sim._sensors = _with_cab_cg
 
 def peaks(r) -> dict[str, float]:
     out = {}
-    for where, acc, rates in (("frame", "tractor.chassis.cg", "tractor.chassis.cg"),
-                              ("cab front", "tractor.cabin.front_centre", None),
-                              ("cab CG", "tractor.cabin.cg", "tractor.cabin")):
+    for where, acc, rates in (
+        ("frame", "tractor.chassis.cg", "tractor.chassis.cg"),
+        ("cab front", "tractor.cabin.front_centre", None),
+        ("cab CG", "tractor.cabin.cg", "tractor.cabin"),
+    ):
         for a in ("ax", "ay", "az"):
             x = r[f"{acc}.{a}"] - (G if a == "az" else 0.0)
             out[f"{where} {a}"] = float(np.max(np.abs(x)))

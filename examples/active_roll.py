@@ -14,8 +14,11 @@ from truckdyn.run import prepare, simulate
 
 vehicle = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "rigid")
 manoeuvre = find_manoeuvre("double_lane_change_60kmh")
-springs = [(f"trailer.axle{k}.{side}.spring", sign) for k in (1, 2, 3)
-           for side, sign in (("left", 1.0), ("right", -1.0))]
+springs = [
+    (f"trailer.axle{k}.{side}.spring", sign)
+    for k in (1, 2, 3)
+    for side, sign in (("left", 1.0), ("right", -1.0))
+]
 
 
 def roll_controller(view):
@@ -29,8 +32,10 @@ passive = simulate(vehicle, manoeuvre)
 active = simulate(vehicle, manoeuvre, controller=roll_controller, controller_rate_hz=50.0)
 for label, r in (("passive", passive), ("active", active)):
     roll = np.degrees(r["trailer.chassis.cg.roll"])
-    print(f"{label:8s} trailer roll peak {np.abs(roll).max():.2f} deg, "
-          f"largest trailer axle LTR {np.abs(r['trailer.axle3.ltr']).max():.2f}")
+    print(
+        f"{label:8s} trailer roll peak {np.abs(roll).max():.2f} deg, "
+        f"largest trailer axle LTR {np.abs(r['trailer.axle3.ltr']).max():.2f}"
+    )
 fig = passive.plot(["trailer.chassis.cg.roll"], title="trailer roll, passive")
 save_figure(fig, "active_roll.png")
 print("wrote active_roll.png")

@@ -31,5 +31,7 @@ case.solve()
 kept = case.deformation(chassis.x_nodes)
 braking = [PointLoad(ld.x, fz=1.05 * ld.fz, fy=ld.fy, z=ld.z) for ld in loads]
 check = chassis.check_resolve(kept, braking, **options, force_tol=2e3, moment_tol=1e4)
-print(f"after a 5 % load change: force residual {check.force:.0f} N, "
-      f"re-solve needed: {check.needs_resolve}")
+print(
+    f"after a 5 % load change: force residual {check.force:.0f} N, "
+    f"re-solve needed: {check.needs_resolve}"
+)

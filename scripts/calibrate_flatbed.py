@@ -26,23 +26,29 @@ CASE = PART.parents[2] / "chassis" / "flatbed.yaml"  # the chassis case of the s
 
 
 def main() -> None:
-    cal = payload_height_for_srt(load_vehicle(shipped_vehicle("flatbed")), "trailer", SRT_G,
-                                 DECK)
+    cal = payload_height_for_srt(load_vehicle(shipped_vehicle("flatbed")), "trailer", SRT_G, DECK)
     if cal.deflection >= DEFLECTION_MAX:
-        raise SystemExit(f"deflection {1e3 * cal.deflection:.1f} mm is not below "
-                         f"{1e3 * DEFLECTION_MAX:.0f} mm: the payload's masses or the chassis' "
-                         "EI do not fit the study")
+        raise SystemExit(
+            f"deflection {1e3 * cal.deflection:.1f} mm is not below "
+            f"{1e3 * DEFLECTION_MAX:.0f} mm: the payload's masses or the chassis' "
+            "EI do not fit the study"
+        )
     text = PART.read_text()
     height = 2.0 * (cal.z - DECK)
-    text, n = re.subn(r"(cg: \[[0-9.]+, 0\.0, )[0-9.]+(\], box: \[1\.0, 2\.4, )[0-9.]+\]",
-                      rf"\g<1>{cal.z:.3f}\g<2>{height:.3f}]", text)
+    text, n = re.subn(
+        r"(cg: \[[0-9.]+, 0\.0, )[0-9.]+(\], box: \[1\.0, 2\.4, )[0-9.]+\]",
+        rf"\g<1>{cal.z:.3f}\g<2>{height:.3f}]",
+        text,
+    )
     if n != 2:
         raise SystemExit(f"{PART}: expected the two payload blocks' lines, found {n}")
     text = re.sub(r"  # calibrated: .*\n(  #  .*\n)*", "", text)
-    note = (f"  # calibrated: CG height {cal.z:.3f} m (blocks {height:.3f} m tall on the deck) "
-            f"gives the study's SRT\n  #  {SRT_G} g (steady model: {cal.srt_g:.4f} g); "
-            f"static deflection {1e3 * cal.deflection:.1f} mm < 70 mm\n"
-            "  #  (scripts/calibrate_flatbed.py)\n")
+    note = (
+        f"  # calibrated: CG height {cal.z:.3f} m (blocks {height:.3f} m tall on the deck) "
+        f"gives the study's SRT\n  #  {SRT_G} g (steady model: {cal.srt_g:.4f} g); "
+        f"static deflection {1e3 * cal.deflection:.1f} mm < 70 mm\n"
+        "  #  (scripts/calibrate_flatbed.py)\n"
+    )
     first = text.index("  - {name: block_front")  # the note goes above the blocks
     text = text[:first] + note + text[first:]
     PART.write_text(text)
@@ -50,8 +56,10 @@ def main() -> None:
     if n != 2:
         raise SystemExit(f"{CASE}: expected the two payload loads' lines, found {n}")
     CASE.write_text(case)
-    print(f"payload CG height {cal.z:.3f} m, SRT {cal.srt_g:.4f} g, deflection "
-          f"{1e3 * cal.deflection:.1f} mm; wrote {PART} and {CASE}")
+    print(
+        f"payload CG height {cal.z:.3f} m, SRT {cal.srt_g:.4f} g, deflection "
+        f"{1e3 * cal.deflection:.1f} mm; wrote {PART} and {CASE}"
+    )
 
 
 if __name__ == "__main__":

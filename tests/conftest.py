@@ -37,9 +37,15 @@ class Parked:
             seen.append((view.t, view.v.copy(), view.struts.copy()))
             return {"body_wrenches": wrenches} if wrenches else None
 
-        man = Manoeuvre.model_validate({
-            "schema_version": 1, "name": "parked", "duration": duration, "initial_speed": 0.0,
-            "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]}})
+        man = Manoeuvre.model_validate(
+            {
+                "schema_version": 1,
+                "name": "parked",
+                "duration": duration,
+                "initial_speed": 0.0,
+                "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]},
+            }
+        )
         self.result = simulate(vm, man, controller=controller, controller_rate_hz=rate)
         self.t = np.array([s[0] for s in seen])
         self.v = np.array([s[1] for s in seen])

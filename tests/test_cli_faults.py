@@ -17,11 +17,14 @@ from truckdyn.io.files import OutputError, check_writable, write_atomic
 RUN = ["run", "tractor_semitrailer_4x2", "pulse_steer"]
 
 
-@pytest.mark.parametrize(("extra", "message"), [
-    (["--dt", "0"], r"--dt: expected a positive time step in s, got 0\.0"),
-    (["--dt", "nan"], r"--dt: expected a positive time step in s, got nan"),
-    (["--dt", "-0.004"], r"--dt: expected a positive time step in s, got -0\.004"),
-])
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--dt", "0"], r"--dt: expected a positive time step in s, got 0\.0"),
+        (["--dt", "nan"], r"--dt: expected a positive time step in s, got nan"),
+        (["--dt", "-0.004"], r"--dt: expected a positive time step in s, got -0\.004"),
+    ],
+)
 def test_a_bad_step_is_refused(tmp_path, extra, message):
     res = CliRunner().invoke(cli.app, [*RUN, "-o", str(tmp_path / "r.parquet"), *extra])
     assert res.exit_code == 2
@@ -30,9 +33,11 @@ def test_a_bad_step_is_refused(tmp_path, extra, message):
 
 def test_outputs_are_checked_before_the_run(tmp_path):
     (tmp_path / "afile").write_text("x")
-    cases = {str(tmp_path): "is a folder; give a file name",
-             str(tmp_path / "afile" / "r.parquet"): "afile is a file, not a folder",
-             str(tmp_path / "r.csv"): "the results file is Parquet, its name ends in .parquet"}
+    cases = {
+        str(tmp_path): "is a folder; give a file name",
+        str(tmp_path / "afile" / "r.parquet"): "afile is a file, not a folder",
+        str(tmp_path / "r.csv"): "the results file is Parquet, its name ends in .parquet",
+    }
     for output, message in cases.items():
         res = CliRunner().invoke(cli.app, [*RUN, "-o", output])
         assert res.exit_code == 2 and message in res.output, output
@@ -73,7 +78,8 @@ def test_sigterm_during_a_write_leaves_no_temporary_file(tmp_path):
         "def write(tmp):\n"
         "    tmp.write_text('half')\n"
         "    os.kill(os.getpid(), signal.SIGTERM)\n"
-        f"write_atomic(Path({str(tmp_path / 'r.json')!r}), write)\n")
+        f"write_atomic(Path({str(tmp_path / 'r.json')!r}), write)\n"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 128 + 15
     assert list(tmp_path.iterdir()) == []

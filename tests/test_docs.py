@@ -24,37 +24,51 @@ def _ids(pages):
     return [str(p.relative_to(REPO)) for p in pages]
 
 
-@pytest.mark.parametrize("page", [p for p in PAGES if BLOCK.search(p.read_text())],
-                         ids=_ids([p for p in PAGES if BLOCK.search(p.read_text())]))
+@pytest.mark.parametrize(
+    "page",
+    [p for p in PAGES if BLOCK.search(p.read_text())],
+    ids=_ids([p for p in PAGES if BLOCK.search(p.read_text())]),
+)
 def test_python_blocks_run(page):
     code = "\n\n".join(BLOCK.findall(page.read_text(encoding="utf-8")))
-    done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
-                          text=True, timeout=600)
+    done = subprocess.run(
+        [sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=600
+    )
     assert done.returncode == 0, f"{page.name}:\n{done.stderr[-3000:]}"
 
 
 @pytest.mark.parametrize("page", PAGES, ids=_ids(PAGES))
 def test_relative_links_resolve(page):
-    missing = [target for target in LINK.findall(page.read_text(encoding="utf-8"))
-               if "://" not in target and not (page.parent / target).exists()]
+    missing = [
+        target
+        for target in LINK.findall(page.read_text(encoding="utf-8"))
+        if "://" not in target and not (page.parent / target).exists()
+    ]
     assert not missing, f"{page.name} links to missing files: {missing}"
 
 
 def test_nothing_points_outside_the_repository():
     """No file of the product or its tests reads or cites the reference folder beside it."""
-    pattern = re.compile(r"\.\./shared|shared/docs|shared/data|\b(?:MODEL|DESIGN|TYRES|"
-                         r"STANDARDS|VEHICLE-DATA(?:-SOURCES)?)\.md")
-    tracked = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True,
-                             check=True).stdout.split()
+    pattern = re.compile(
+        r"\.\./shared|shared/docs|shared/data|\b(?:MODEL|DESIGN|TYRES|"
+        r"STANDARDS|VEHICLE-DATA(?:-SOURCES)?)\.md"
+    )
+    tracked = subprocess.run(
+        ["git", "ls-files"], cwd=REPO, capture_output=True, text=True, check=True
+    ).stdout.split()
     me = Path(__file__).relative_to(REPO).as_posix()
     found = []
     for name in tracked:
         path = REPO / name
-        if name == me or path.suffix not in {".py", ".md", ".yaml", ".yml", ".toml", ".tir",
-                                             ".txt", ""} or not path.is_file():
+        if (
+            name == me
+            or path.suffix not in {".py", ".md", ".yaml", ".yml", ".toml", ".tir", ".txt", ""}
+            or not path.is_file()
+        ):
             continue
-        for n, line in enumerate(path.read_text(encoding="utf-8", errors="replace")
-                                 .splitlines(), 1):
+        for n, line in enumerate(
+            path.read_text(encoding="utf-8", errors="replace").splitlines(), 1
+        ):
             if pattern.search(line):
                 found.append(f"{name}:{n}: {line.strip()[:80]}")
     assert not found, f"{len(found)} lines point outside the repository:\n" + "\n".join(found[:40])

@@ -53,9 +53,13 @@ def _modules() -> dict[str, Path]:
 def _imports(module: str, path: Path) -> set[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     package = module if path.name == "__init__.py" else module.rsplit(".", 1)[0]
-    typing_only = {id(n) for node in ast.walk(tree) if isinstance(node, ast.If)
-                   and getattr(node.test, "id", None) == "TYPE_CHECKING"
-                   for stmt in node.body for n in ast.walk(stmt)}
+    typing_only = {
+        id(n)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.If) and getattr(node.test, "id", None) == "TYPE_CHECKING"
+        for stmt in node.body
+        for n in ast.walk(stmt)
+    }
     found = set()
     for node in ast.walk(tree):
         if id(node) in typing_only:  # annotations only: never run
@@ -112,16 +116,22 @@ def test_imports_walk_down_the_layers(module):
 
 def test_no_import_cycles():
     # a submodule's own parent packages are initialised before it: not an edge
-    graph = {m: {t for n in _imports(m, p)
-                 if (t := _resolve(n)) and t != m and not m.startswith(t + ".")}
-             for m, p in MODULES.items()}
+    graph = {
+        m: {
+            t for n in _imports(m, p) if (t := _resolve(n)) and t != m and not m.startswith(t + ".")
+        }
+        for m, p in MODULES.items()
+    }
 
     def package_of(m):  # importing a package runs its __init__
         return m if MODULES[m].name == "__init__.py" else m.rsplit(".", 1)[0]
 
     for m in graph:
-        graph[m] |= {p for t in list(graph[m]) if (p := package_of(t)) in MODULES and p != m
-                     and not m.startswith(p + ".")}
+        graph[m] |= {
+            p
+            for t in list(graph[m])
+            if (p := package_of(t)) in MODULES and p != m and not m.startswith(p + ".")
+        }
     state: dict[str, int] = {}
     path: list[str] = []
 
@@ -130,7 +140,7 @@ def test_no_import_cycles():
         path.append(m)
         for t in sorted(graph[m]):
             if state.get(t) == 1:
-                cycle = [*path[path.index(t):], t]
+                cycle = [*path[path.index(t) :], t]
                 pytest.fail("import cycle: " + " → ".join(cycle))
             if t not in state:
                 visit(t)

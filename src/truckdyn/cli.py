@@ -71,8 +71,11 @@ def _parse_stations(text: str | None) -> list[float] | None:
 
 
 def _summary(name: str, description: str, d) -> str:
-    lines = [f"chassis case: {name}", *([description] if description else []),
-             "support reactions (force and moment on the chassis):"]
+    lines = [
+        f"chassis case: {name}",
+        *([description] if description else []),
+        "support reactions (force and moment on the chassis):",
+    ]
     lines.append(f"  {'x [m]':>8} {'fz [kN]':>10} {'fy [kN]':>10} {'mx [kN m]':>10}")
     for r in d.support_reactions:
         lines.append(f"  {r.x:8.3f} {r.fz / 1e3:10.3f} {r.fy / 1e3:10.3f} {r.mx / 1e3:10.3f}")
@@ -123,8 +126,9 @@ def chassis_solve(
     case: Annotated[Path, typer.Argument(help="chassis case file (YAML, schema_version 1)")],
     stations: Annotated[
         str | None,
-        typer.Option(help="comma-separated stations x (m from the front end) to report "
-                          "(default: every node)"),
+        typer.Option(
+            help="comma-separated stations x (m from the front end) to report (default: every node)"
+        ),
     ] = None,
     json_out: Annotated[
         Path | None, typer.Option("--json", help="write the results as JSON here")
@@ -182,11 +186,18 @@ def demo(
     vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "beam")
     result = simulate(vm, find_manoeuvre("double_lane_change_60kmh"))
     path = result.write_parquet(out / "double_lane_change_60kmh.parquet")
-    typer.echo(f"double lane change, 60 km/h, beam chassis: {result.info.message}; "
-               f"beam re-solves {result.info.solver['beam_resolves']} of "
-               f"{result.info.solver['beam_steps']} steps")
-    for name in ("tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.chassis.cg.yaw_rate",
-                 "tractor.cabin.roll_rate", "trailer.frame.twist"):
+    typer.echo(
+        f"double lane change, 60 km/h, beam chassis: {result.info.message}; "
+        f"beam re-solves {result.info.solver['beam_resolves']} of "
+        f"{result.info.solver['beam_steps']} steps"
+    )
+    for name in (
+        "tractor.chassis.cg.ay",
+        "trailer.chassis.cg.ay",
+        "tractor.chassis.cg.yaw_rate",
+        "tractor.cabin.roll_rate",
+        "trailer.frame.twist",
+    ):
         x = result[name]
         typer.echo(f"  {name:32s} peak {x[np.argmax(np.abs(x))]: .3f} {result.unit(name)}")
     typer.echo(f"wrote {path}")
@@ -201,12 +212,18 @@ def _flatbed_case(out: Path) -> None:
     d = _solve_case(case, None)
     spec = read_case(case)
     typer.echo(_summary(f"{spec.name or 'flatbed'} (shipped)", spec.description, d))
-    _write_outputs(d, "flatbed semi-trailer chassis, 0.2 g left turn",
-                   out / "flatbed.json", out / "flatbed.png")
+    _write_outputs(
+        d,
+        "flatbed semi-trailer chassis, 0.2 g left turn",
+        out / "flatbed.json",
+        out / "flatbed.png",
+    )
     text = case.read_text(encoding="utf-8")
     copy = write_atomic(out / "flatbed_case.yaml", lambda tmp: tmp.write_text(text))
-    typer.echo(f"wrote {copy} (the case itself: edit it, then run "
-               f"`truckdyn chassis solve {copy} --plot my.png`)")
+    typer.echo(
+        f"wrote {copy} (the case itself: edit it, then run "
+        f"`truckdyn chassis solve {copy} --plot my.png`)"
+    )
 
 
 def _terminate(signum, frame) -> None:

@@ -21,8 +21,11 @@ class Piecewise:
         """The property of a number or a table (validated where it was read)."""
         if isinstance(prop, Piecewise):
             return prop
-        rows = np.asarray(prop, dtype=float).reshape(-1, 2) if np.ndim(prop) else \
-            np.array([[0.0, float(prop)]])
+        rows = (
+            np.asarray(prop, dtype=float).reshape(-1, 2)
+            if np.ndim(prop)
+            else np.array([[0.0, float(prop)]])
+        )
         return cls(rows[:, 0].copy(), rows[:, 1].copy())
 
     @property
@@ -32,15 +35,18 @@ class Piecewise:
 
     def at(self, x) -> np.ndarray:
         """Values at stations ``x`` (at a break, the value that starts there)."""
-        return self.value[np.searchsorted(self.x_from, np.asarray(x, dtype=float),
-                                          side="right") - 1]
+        return self.value[
+            np.searchsorted(self.x_from, np.asarray(x, dtype=float), side="right") - 1
+        ]
 
     def spans(self, a: float, b: float) -> list[tuple[float, float, float]]:
         """(start, end, value) of each constant stretch of [a, b]."""
         ends = np.append(self.x_from[1:], np.inf)
-        return [(max(a, x0), min(b, x1), float(v))
-                for x0, x1, v in zip(self.x_from, ends, self.value, strict=True)
-                if min(b, x1) > max(a, x0)]
+        return [
+            (max(a, x0), min(b, x1), float(v))
+            for x0, x1, v in zip(self.x_from, ends, self.value, strict=True)
+            if min(b, x1) > max(a, x0)
+        ]
 
     def integral_of_inverse(self, a: float, b: float) -> float:
         """∫ dx / value over [a, b] (b < a is the same stretch): for GJ, the twist per unit

@@ -22,8 +22,7 @@ T = np.arange(0.0, 4.0, 1.0 / FS)
 
 def sine_fit(t: np.ndarray, y: np.ndarray, f: float) -> tuple[float, float]:
     """Amplitude and phase (rad) of the f-Hz component of y, by least squares."""
-    basis = np.column_stack([np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t),
-                             np.ones_like(t)])
+    basis = np.column_stack([np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t), np.ones_like(t)])
     (s, c, _), *_ = np.linalg.lstsq(basis, y, rcond=None)
     return float(np.hypot(s, c)), float(np.arctan2(c, s))
 
@@ -31,19 +30,19 @@ def sine_fit(t: np.ndarray, y: np.ndarray, f: float) -> tuple[float, float]:
 def test_matches_scipy_filtfilt_on_noise():
     x = np.random.default_rng(3).normal(size=(3, T.size))
     b, a = signal.butter(2, 45.0, fs=FS)
-    reference = signal.filtfilt(b, a, x, axis=-1)   # transfer-function form, SciPy's own path
+    reference = signal.filtfilt(b, a, x, axis=-1)  # transfer-function form, SciPy's own path
     assert np.max(np.abs(zero_phase_lowpass(T, x) - reference)) < 1e-10
 
 
 @pytest.mark.parametrize("f", [5.0, 30.0, 45.0, 80.0, 150.0])
 def test_gain_is_the_squared_butterworth_magnitude(f):
     y = zero_phase_lowpass(T, np.sin(2 * np.pi * f * T), 45.0)
-    middle = slice(T.size // 4, 3 * T.size // 4)          # away from the end transients
+    middle = slice(T.size // 4, 3 * T.size // 4)  # away from the end transients
     gain, _ = sine_fit(T[middle], y[middle], f)
     expected = filtfilt_gain(f, 45.0, FS)
     assert gain == pytest.approx(expected, rel=2e-3)
     _, h = signal.sosfreqz(signal.butter(2, 45.0, output="sos", fs=FS), [f], fs=FS)
-    assert expected == pytest.approx(abs(h[0]) ** 2, rel=1e-10)    # |H_ff| = |H|²
+    assert expected == pytest.approx(abs(h[0]) ** 2, rel=1e-10)  # |H_ff| = |H|²
 
 
 def test_half_gain_at_the_cutoff_and_fourth_order_roll_off():
@@ -89,8 +88,11 @@ def test_bad_input_is_refused_clearly():
 
 def test_lowpass_result_filters_the_named_channels_only():
     rng = np.random.default_rng(0)
-    r = Result(T, {"a.x": rng.normal(size=T.size), "a.y": rng.normal(size=T.size)},
-               {"a.x": "m", "a.y": "m"})
+    r = Result(
+        T,
+        {"a.x": rng.normal(size=T.size), "a.y": rng.normal(size=T.size)},
+        {"a.x": "m", "a.y": "m"},
+    )
     f = lowpass_result(r, 20.0, ["a.x"])
     assert np.array_equal(f["a.y"], r["a.y"])
     assert np.allclose(f["a.x"], zero_phase_lowpass(T, r["a.x"], 20.0))

@@ -17,15 +17,16 @@ def test_peaks():
     p = m.peaks(t, 2.0 * np.sin(2 * np.pi * t) - 0.5)
     assert (p.max, p.t_max, p.min, p.t_min) == pytest.approx((1.5, 0.25, -2.5, 0.75))
     assert p.abs_max == pytest.approx(2.5) and p.t_abs_max == pytest.approx(0.75)
-    stopped = m.peaks([0.0, 1.0, 2.0, 3.0], [1.0, -2.0, np.inf, np.nan])   # a diverged run
+    stopped = m.peaks([0.0, 1.0, 2.0, 3.0], [1.0, -2.0, np.inf, np.nan])  # a diverged run
     assert (stopped.max, stopped.min, stopped.t_abs_max) == (1.0, -2.0, 1.0)
     with pytest.raises(m.MetricError, match="no finite"):
         m.peaks(t[:2], [np.nan, np.nan])
 
 
 def test_load_transfer_ratio_of_an_axle_and_of_a_unit():
-    assert m.load_transfer_ratio(np.array([30e3, 0.0]), np.array([50e3, 40e3])) == \
-        pytest.approx([0.25, 1.0])
+    assert m.load_transfer_ratio(np.array([30e3, 0.0]), np.array([50e3, 40e3])) == pytest.approx(
+        [0.25, 1.0]
+    )
     axles_left = [np.array([20e3]), np.array([10e3])]
     axles_right = [np.array([40e3]), np.array([50e3])]
     assert m.load_transfer_ratio(axles_left, axles_right) == pytest.approx([0.5])
@@ -40,28 +41,29 @@ def test_rigid_vehicle_rolls_over_at_half_track_over_cg_height():
     right = mass * G / 2 + mass * ay * h / track
     left = np.maximum(mass * G / 2 - mass * ay * h / track, 0.0)
     ltr = m.load_transfer_ratio(left, right)
-    assert m.static_rollover_threshold_from_ramp(ay, ltr) == pytest.approx(track / (2 * h),
-                                                                           rel=1e-6)
+    assert m.static_rollover_threshold_from_ramp(ay, ltr) == pytest.approx(
+        track / (2 * h), rel=1e-6
+    )
     assert math.isnan(m.static_rollover_threshold_from_ramp(ay[:10], ltr[:10]))
 
 
 def test_wheel_lift_off_time_is_interpolated():
     t = np.arange(0.0, 5.0, 0.3)
-    fz = {"tractor.axle1.left": 10e3 - 5e3 * t,                   # reaches 0 at t = 2 s
-          "semitrailer.axle3.left": 10e3 - 4e3 * t,               # at 2.5 s
-          "tractor.axle1.right": 10e3 + 5e3 * t}
+    fz = {
+        "tractor.axle1.left": 10e3 - 5e3 * t,  # reaches 0 at t = 2 s
+        "semitrailer.axle3.left": 10e3 - 4e3 * t,  # at 2.5 s
+        "tractor.axle1.right": 10e3 + 5e3 * t,
+    }
     lift = m.wheel_lift_off(t, fz)
     assert lift.wheel == "tractor.axle1.left" and lift.time == pytest.approx(2.0)
-    assert lift.times == pytest.approx({"tractor.axle1.left": 2.0,
-                                        "semitrailer.axle3.left": 2.5})
+    assert lift.times == pytest.approx({"tractor.axle1.left": 2.0, "semitrailer.axle3.left": 2.5})
     assert m.wheel_lift_off(t, {"w.r": 10e3 + t}) is None
     assert m.wheel_lift_off(t, {"w.r": 500.0 - t}, threshold=1000.0).time == 0.0
 
 
 def test_roll_coupled_group_acceleration_is_mass_height_weighted():
     a1, a2 = np.array([1.0, 2.0]), np.array([3.0, 6.0])
-    group = m.roll_coupled_group_acceleration([a1, a2], masses=[10e3, 30e3],
-                                              cg_heights=[2.0, 1.0])
+    group = m.roll_coupled_group_acceleration([a1, a2], masses=[10e3, 30e3], cg_heights=[2.0, 1.0])
     assert group == pytest.approx((20e3 * a1 + 30e3 * a2) / 50e3)
     with pytest.raises(m.MetricError, match="one mass and CG height each"):
         m.roll_coupled_group_acceleration([a1, a2], [1.0], [1.0, 2.0])
@@ -96,7 +98,7 @@ def test_hsto_is_the_overshoot_beyond_the_final_offset():
     final = 0.15 * G / (2 * np.pi * 0.4**2)
     assert y_steer[-1] == pytest.approx(final) and final == pytest.approx(1.4637, abs=1e-4)
     bump = np.where((t > 3.0) & (t < 5.0), 0.37 * np.sin(np.pi * (t - 3.0) / 2.0), 0.0)
-    y_last = lane_change_path(t - 0.8) + bump       # lags the steer axle, then overshoots
+    y_last = lane_change_path(t - 0.8) + bump  # lags the steer axle, then overshoots
     assert m.high_speed_transient_offtracking(y_steer, y_last) == pytest.approx(0.37, abs=1e-5)
     assert m.high_speed_transient_offtracking(-y_steer, -y_last) == pytest.approx(0.37, abs=1e-5)
     assert m.high_speed_transient_offtracking(y_steer, lane_change_path(t - 0.8)) == 0.0
@@ -106,11 +108,13 @@ def test_hsto_is_the_overshoot_beyond_the_final_offset():
 
 def test_swept_width_of_a_straight_rectangle():
     x = np.linspace(0.0, 30.0, 301)
-    left, right, mid = (np.column_stack([x + dx, np.full_like(x, y)])
-                        for dx, y in ((0.0, 1.25), (-4.0, -1.25), (-9.0, 0.3)))
+    left, right, mid = (
+        np.column_stack([x + dx, np.full_like(x, y)])
+        for dx, y in ((0.0, 1.25), (-4.0, -1.25), (-9.0, 0.3))
+    )
     sp = m.swept_path_width([left, right, mid])
     assert sp.width == pytest.approx(2.5, abs=1e-12)
-    parked = np.vstack([np.repeat(left[:1], 5, axis=0), left])     # starts from standstill
+    parked = np.vstack([np.repeat(left[:1], 5, axis=0), left])  # starts from standstill
     assert m.swept_path_width([parked, right]).width == pytest.approx(2.5, abs=1e-12)
     with pytest.raises(m.MetricError, match="does not move"):
         m.swept_path_width([left[:1].repeat(3, axis=0), right])
@@ -132,7 +136,7 @@ def test_swept_width_of_concentric_turns_and_a_corner_cut():
     # (chords of 5 cm on the arcs: within their sagitta, ds² / (8 r) < 1e-4 m)
     assert m.swept_path_width([outer, turn(7.0)]).width == pytest.approx(5.5, abs=1e-4)
     assert m.swept_path_width([turn(7.0), outer]).width == pytest.approx(5.5, abs=1e-4)
-    b = 0.9                                 # the inner path cuts 0.9 m deeper mid-turn
+    b = 0.9  # the inner path cuts 0.9 m deeper mid-turn
     cut = turn(lambda phi: 7.0 - b * np.sin(2 * phi))
     sp = m.swept_path_width([outer, cut, turn(9.0)])
     assert sp.width == pytest.approx(5.5 + b, abs=1e-4)
@@ -178,13 +182,15 @@ def test_pbs_levels():
     assert m.pbs_level("tasp", 3.05) == 3
 
 
-def tractor_semitrailer_turn(turn_deg: float, r1=12.5, l1=3.8, c=0.5, l2=7.5, track=2.5,
-                             steps=3000):
+def tractor_semitrailer_turn(
+    turn_deg: float, r1=12.5, l1=3.8, c=0.5, l2=7.5, track=2.5, steps=3000
+):
     """Wheel paths of a kinematic (no tyre slip) tractor–semitrailer whose steer-axle centre
     drives a circle of radius r1 about the origin, starting straight: the outer (right)
     steer wheel and the inner (left) semitrailer wheel. Headings by RK4 over the turn angle:
     dψ1 = dF·n1 / l1 (rear axle rolls along its heading), dψ2 = dK·n2 / l2 (kingpin K at c
     ahead of the tractor's rear axle)."""
+
     def e(p):
         return np.array([math.cos(p), math.sin(p)])
 

@@ -29,7 +29,7 @@ def test_same_seed_same_noise_of_the_given_rms():
         noise = one[k] - clean[k]
         assert np.sqrt(np.mean(noise**2)) == pytest.approx(0.1, rel=0.02)
         assert abs(noise.mean()) < 5 * 0.1 / math.sqrt(N)
-    assert abs(np.corrcoef(one["a.x"], one["a.y"])[0, 1]) < 0.02   # independent channels
+    assert abs(np.corrcoef(one["a.x"], one["a.y"])[0, 1]) < 0.02  # independent channels
 
 
 def test_a_channels_noise_does_not_depend_on_the_others():
@@ -50,11 +50,17 @@ def test_noise_per_channel_and_errors():
 
 def test_reference_levels_by_unit():
     t = np.arange(2000) * 1e-3
-    units = {"tractor.cabin.front_centre.ay": "m/s^2", "tractor.cabin.roll_rate": "rad/s",
-             "tractor.axle1.left.dz": "m", "tractor.axle1.left.fz": "N"}
-    assert rms_by_unit(units) == {"tractor.cabin.front_centre.ay": 0.1,
-                                  "tractor.cabin.roll_rate": math.radians(0.025),
-                                  "tractor.axle1.left.dz": 1e-3}
+    units = {
+        "tractor.cabin.front_centre.ay": "m/s^2",
+        "tractor.cabin.roll_rate": "rad/s",
+        "tractor.axle1.left.dz": "m",
+        "tractor.axle1.left.fz": "N",
+    }
+    assert rms_by_unit(units) == {
+        "tractor.cabin.front_centre.ay": 0.1,
+        "tractor.cabin.roll_rate": math.radians(0.025),
+        "tractor.axle1.left.dz": 1e-3,
+    }
     r = Result(t, dict.fromkeys(units, np.zeros(t.size)), units)
     noisy = noisy_result(r, seed=1)
     assert np.array_equal(noisy["tractor.axle1.left.fz"], r["tractor.axle1.left.fz"])

@@ -14,10 +14,16 @@ def checks():
 
 def test_every_closed_form_is_within_its_tolerance(checks):
     assert {c.name.split(" (")[0] for c in checks} >= {
-        "static rollover threshold of a rigid vehicle", "steady circle, yaw rate",
-        "steady circle, lateral acceleration", "low-speed offtracking, 25 m circle"}
-    failed = [f"{c.name}: {100 * c.error:+.3f} % > {100 * c.tolerance:g} %"
-              for c in checks if not c.passed]
+        "static rollover threshold of a rigid vehicle",
+        "steady circle, yaw rate",
+        "steady circle, lateral acceleration",
+        "low-speed offtracking, 25 m circle",
+    }
+    failed = [
+        f"{c.name}: {100 * c.error:+.3f} % > {100 * c.tolerance:g} %"
+        for c in checks
+        if not c.passed
+    ]
     assert not failed
 
 
@@ -27,8 +33,9 @@ def test_a_check_outside_its_tolerance_fails():
 
 
 def test_the_report_is_written_with_its_tables_and_figures(tmp_path):
-    page, checks = report(tmp_path, kinds=("rigid", "lumped"),
-                          manoeuvres=("acceleration_first_gear",))
+    page, checks = report(
+        tmp_path, kinds=("rigid", "lumped"), manoeuvres=("acceleration_first_gear",)
+    )
     text = page.read_text(encoding="utf-8")
     assert "## Closed forms" in text and text.count("| pass |") == len(checks)
     assert "drive torque" in text and "Flatbed semi-trailer" in text and "goes first" in text

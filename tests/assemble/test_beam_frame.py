@@ -14,8 +14,12 @@ from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 
 def _flatbed(**chassis):
     c = load_vehicle(shipped_vehicle("flatbed"))
-    units = [u.model_copy(update={"chassis": u.chassis.model_copy(update=chassis)})
-             if u.name == "trailer" else u for u in c.units]
+    units = [
+        u.model_copy(update={"chassis": u.chassis.model_copy(update=chassis)})
+        if u.name == "trailer"
+        else u
+        for u in c.units
+    ]
     return c.model_copy(update={"units": units})
 
 
@@ -43,8 +47,11 @@ def test_the_march_matches_the_beam_solver_on_the_same_loads(flatbed):
     loads[:, CY] = loads[:, CZ] = 0.0
     loads[:, PL] = np.linspace(-1.0, 1.0, len(loads)) * 1e3  # some lateral load too
     loads[:, PL] -= loads[:, PL].mean()
-    loads[:, PL] -= (loads[:, PL] @ (ba.s - ba.s.mean())) / ((ba.s - ba.s.mean()) ** 2).sum() \
+    loads[:, PL] -= (
+        (loads[:, PL] @ (ba.s - ba.s.mean()))
+        / ((ba.s - ba.s.mean()) ** 2).sum()
         * (ba.s - ba.s.mean())
+    )
     loads[:, TX] -= loads[:, TX].mean()
     r1, r2 = ba.ref[0]
     i1, i2 = np.abs(ba.s - r1).argmin(), np.abs(ba.s - r2).argmin()
@@ -58,16 +65,24 @@ def test_the_march_matches_the_beam_solver_on_the_same_loads(flatbed):
     trailer = vm.combination.units[1].chassis
     r1, r2 = ba.s[i1], ba.s[i2]
     chassis = BeamChassis.from_properties(
-        trailer.length, list(np.diff(ba.s)), trailer.EI_vertical, trailer.EI_lateral,
-        trailer.GJ, [Support.of(r1, kz="rigid", ky="rigid", k_roll="rigid"),
-                     Support.of(r2, kz="rigid", ky="rigid")])
-    theirs = solve(chassis, [PointLoad(x=s, fz=p[PV], fy=p[PL], mx=p[TX])
-                             for s, p in zip(ba.s, loads, strict=True)]).at(ba.s)
+        trailer.length,
+        list(np.diff(ba.s)),
+        trailer.EI_vertical,
+        trailer.EI_lateral,
+        trailer.GJ,
+        [
+            Support.of(r1, kz="rigid", ky="rigid", k_roll="rigid"),
+            Support.of(r2, kz="rigid", ky="rigid"),
+        ],
+    )
+    theirs = solve(
+        chassis,
+        [PointLoad(x=s, fz=p[PV], fy=p[PL], mx=p[TX]) for s, p in zip(ba.s, loads, strict=True)],
+    ).at(ba.s)
     scale = np.abs(ours[:, DW]).max()
     assert scale > 1e-3
     assert np.abs(ours[:, DW] - theirs.vertical_deflection).max() < 1e-9 * scale
-    assert np.abs(ours[:, DV] - theirs.lateral_deflection).max() < 1e-9 * np.abs(
-        ours[:, DV]).max()
+    assert np.abs(ours[:, DV] - theirs.lateral_deflection).max() < 1e-9 * np.abs(ours[:, DV]).max()
     phi_ours = ours[:, DPHI] - np.interp(r1, ba.s, ours[:, DPHI])
     assert np.abs(phi_ours - theirs.twist).max() < 1e-9 * np.abs(theirs.twist).max()
     for reaction in theirs.support_reactions:
@@ -81,10 +96,12 @@ def test_a_beam_with_stiff_sections_is_the_rigid_chassis():
     assert np.abs(eq.work.beam.deformation).max() < 1e-9
     a, b = vehicle_info(stiff, eq), vehicle_info(rigid)
     loads = [f for x in b["static_axle_loads"] for f in (x["fz_left"], x["fz_right"])]
-    assert [f for x in a["static_axle_loads"] for f in (x["fz_left"], x["fz_right"])] == \
-        pytest.approx(loads, rel=1e-9)
+    assert [
+        f for x in a["static_axle_loads"] for f in (x["fz_left"], x["fz_right"])
+    ] == pytest.approx(loads, rel=1e-9)
     assert [m["frequency_hz"] for m in a["modes"]] == pytest.approx(
-        [m["frequency_hz"] for m in b["modes"]], rel=1e-6)
+        [m["frequency_hz"] for m in b["modes"]], rel=1e-6
+    )
 
 
 def test_the_error_estimate_re_solves_only_when_the_loads_move(flatbed, parked):

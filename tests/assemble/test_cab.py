@@ -59,8 +59,9 @@ def test_bounce_and_pitch_about_the_front_pivots_are_the_closed_forms(tractor, c
     kf, kr = _rate(c.front.spring), _rate(c.rear.spring)
     rear_load = m * G * a / L
     M = np.array([[m, m * a], [m * a, m * (a**2 + h**2) + c.inertia[1]]])
-    K = np.array([[2 * kf + 2 * kr, 2 * kr * L],
-                  [2 * kr * L, 2 * kr * L**2 - m * G * h - rear_load * d]])
+    K = np.array(
+        [[2 * kf + 2 * kr, 2 * kr * L], [2 * kr * L, 2 * kr * L**2 - m * G * h - rear_load * d]]
+    )
     closed = np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(M, K)).real)) / (2 * np.pi)
     f, shapes = cab_modes
     vertical = [k for k in range(6) if shapes[2, k] + shapes[4, k] > shapes[[1, 3, 5], k].sum()]
@@ -79,8 +80,13 @@ def test_roll_on_the_anti_roll_tube_is_the_closed_form(tractor, cab_modes):
     c = _cab(tractor)
     m, h, d = c.mass, c.cg[2], -c.rear.z
     rear_load = m * G * c.cg[0] / c.rear.x
-    k = (c.roll_stiffness + 2 * _rate(c.front.spring) * c.front.y**2
-         + 2 * _rate(c.rear.spring) * c.rear.y**2 - m * G * h - rear_load * d)
+    k = (
+        c.roll_stiffness
+        + 2 * _rate(c.front.spring) * c.front.y**2
+        + 2 * _rate(c.rear.spring) * c.rear.y**2
+        - m * G * h
+        - rear_load * d
+    )
     closed = np.sqrt(k / (c.inertia[0] + m * h**2)) / (2 * np.pi)
     f, shapes = cab_modes
     roll = int(np.argmax(shapes[3] / shapes.sum(axis=0)))

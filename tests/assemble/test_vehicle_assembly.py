@@ -17,8 +17,13 @@ from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
 from truckdyn.tyres import load_tyre, radii, vertical_force
 from truckdyn.tyres.params import P
 
-SHIPPED = ["tractor_semitrailer_4x2", "flatbed", "tractor_semitrailer_6x4", "truck_full_trailer",
-           "b_double"]
+SHIPPED = [
+    "tractor_semitrailer_4x2",
+    "flatbed",
+    "tractor_semitrailer_6x4",
+    "truck_full_trailer",
+    "b_double",
+]
 MODULES = shipped_vehicle("flatbed").parent / "modules"
 
 # a rigid two-axle unit, symmetric about its CG (bounce and pitch uncoupled), no damping
@@ -36,10 +41,12 @@ units:
       - {name: front, x: FRONT, include: MODULES/trailer_axle.yaml, DAMPER}
       - {name: rear, x: REAR, kind: drive, include: MODULES/trailer_axle.yaml, DAMPER}
 """
-ZERO_DAMPER = ("suspension: {spring: {kind: linear, rate: 3.94e5}, spring_spacing: 1.30, "
-               "damper: {kind: table, table: [[-1.0, 0.0], [1.0, 0.0]]}, damper_spacing: 1.0, "
-               "bump_stops: {bump: 0.08, rebound: 0.08, rate: 2.0e6}, "
-               "anti_roll_stiffness: 1.0e6, roll_centre_height: 0.70}")
+ZERO_DAMPER = (
+    "suspension: {spring: {kind: linear, rate: 3.94e5}, spring_spacing: 1.30, "
+    "damper: {kind: table, table: [[-1.0, 0.0], [1.0, 0.0]]}, damper_spacing: 1.0, "
+    "bump_stops: {bump: 0.08, rebound: 0.08, rate: 2.0e6}, "
+    "anti_roll_stiffness: 1.0e6, roll_centre_height: 0.70}"
+)
 
 
 def write(tmp_path, text, name="vehicle.yaml"):
@@ -51,8 +58,11 @@ def write(tmp_path, text, name="vehicle.yaml"):
 def two_axle(tmp_path, front=2.0, rear=6.0, damper=""):
     """The unit with its engine's CG at the body's, 4.0 m."""
     engine = 4.0 - read_yaml(MODULES / "driveline_325kw_amt12.yaml")["cg"][0]
-    text = QUARTER.replace("FRONT", str(front)).replace("REAR", str(rear)).replace(
-        "ENGINE", str(engine))
+    text = (
+        QUARTER.replace("FRONT", str(front))
+        .replace("REAR", str(rear))
+        .replace("ENGINE", str(engine))
+    )
     return write(tmp_path, text.replace(", DAMPER", damper))
 
 
@@ -95,7 +105,8 @@ def test_a_rigid_two_axle_unit_against_the_hand_calculation(tmp_path):
     heights = [float(radii(tyre, a.fz_left)["rl"][0]) for a in vm.static_loads.axles]
     text = two_axle(tmp_path, 1.5, 5.5).read_text()
     text = text.replace("x: 1.5,", f"x: 1.5, z: {heights[0]!r},").replace(
-        "x: 5.5,", f"x: 5.5, z: {heights[1]!r},")
+        "x: 5.5,", f"x: 5.5, z: {heights[1]!r},"
+    )
     vm = build_vehicle(write(tmp_path, text, "level.yaml"))
     eq = vm.equilibrium()
     fz = eq.tyre_loads()
@@ -109,14 +120,14 @@ def test_a_rigid_two_axle_unit_against_the_hand_calculation(tmp_path):
 
 def _with_chassis(name, **update):
     c = load_vehicle(shipped_vehicle(name))
-    units = [u.model_copy(update={"chassis": u.chassis.model_copy(update=update)})
-             for u in c.units]
+    units = [u.model_copy(update={"chassis": u.chassis.model_copy(update=update)}) for u in c.units]
     return c.model_copy(update={"units": units})
 
 
 def _without_lash(c):
-    return c.model_copy(update={"couplings": [cp.model_copy(update={"lash_deg": 0.0})
-                                              for cp in c.couplings]})
+    return c.model_copy(
+        update={"couplings": [cp.model_copy(update={"lash_deg": 0.0}) for cp in c.couplings]}
+    )
 
 
 def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
@@ -129,8 +140,9 @@ def test_a_lumped_chassis_with_stiff_torsion_joints_is_the_rigid_one():
     f_rigid = vehicle_info(rigid)
     f_stiff = vehicle_info(stiff)
     loads = [f for a in f_rigid["static_axle_loads"] for f in (a["fz_left"], a["fz_right"])]
-    assert [f for a in f_stiff["static_axle_loads"] for f in (a["fz_left"], a["fz_right"])] == \
-        pytest.approx(loads, rel=1e-6)
+    assert [
+        f for a in f_stiff["static_axle_loads"] for f in (a["fz_left"], a["fz_right"])
+    ] == pytest.approx(loads, rel=1e-6)
     low = [m["frequency_hz"] for m in f_rigid["modes"] if m["frequency_hz"] < 5.0]
     stiff_low = [m["frequency_hz"] for m in f_stiff["modes"]][: len(low)]
     assert stiff_low == pytest.approx(low, rel=5e-4)
@@ -146,9 +158,12 @@ def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(parked):
     vm = build_vehicle(c.model_copy(update={"units": [tractor, *c.units[1:]]}))
     run = parked(vm, 3.0, {"trailer.frame_2": (0.0, 0.0, -3.0e4, 0.0, 0.0, 0.0)})
     assert run.result.info.status == "success"
-    lateral = [k for k, n in enumerate(vm.model.v_names)
-               if n.endswith((".vy", ".wx", ".wz", ".roll_rate", ".yaw_rate")) or
-               (n.endswith(".rate") and ("frame" in n or "roll" in n))]
+    lateral = [
+        k
+        for k, n in enumerate(vm.model.v_names)
+        if n.endswith((".vy", ".wx", ".wz", ".roll_rate", ".yaw_rate"))
+        or (n.endswith(".rate") and ("frame" in n or "roll" in n))
+    ]
     assert np.abs(run.v).max() > 1e-2  # it did move vertically
     assert np.abs(run.v[:, lateral]).max() < 1e-9 * np.abs(run.v).max()
 
@@ -193,16 +208,23 @@ def test_levelling_restores_the_ride_height_after_a_load_change(reference, parke
 
 
 def test_an_axle_too_light_for_its_wheels_is_named(tmp_path):
-    path = write(tmp_path, QUARTER.replace("FRONT", "2.0").replace("REAR", "6.0").replace(
-        "ENGINE", "2.0").replace(", DAMPER", ", unsprung_mass: 200.0", 1).replace(", DAMPER", ""))
+    path = write(
+        tmp_path,
+        QUARTER.replace("FRONT", "2.0")
+        .replace("REAR", "6.0")
+        .replace("ENGINE", "2.0")
+        .replace(", DAMPER", ", unsprung_mass: 200.0", 1)
+        .replace(", DAMPER", ""),
+    )
     with pytest.raises(SpecError, match=r"truck\.axles\.front: unsprung_mass 200 kg"):
         build_vehicle(path)
 
 
 def test_a_lumped_span_without_mass_is_named():
     lumped = load_vehicle(shipped_vehicle("flatbed")).units[0].chassis.lumped
-    c = _with_chassis("flatbed", mass_per_length=0.0,
-                      lumped=lumped.model_copy(update={"split_stations": [6.2]}))
+    c = _with_chassis(
+        "flatbed", mass_per_length=0.0, lumped=lumped.model_copy(update={"split_stations": [6.2]})
+    )
     with pytest.raises(SpecError, match=r"tractor\.chassis: the span 6\.2–6\.24 m carries no mass"):
         build_vehicle(c)
 
@@ -241,9 +263,21 @@ def test_a_tyre_fitted_in_braking_only_also_drives_in_the_vehicle(reference):
 
     def fx(params, kappa):
         one = np.array([1.0])
-        steady(np.stack([params]), ea.ty_kind[t:t + 1], ea.ty_version[t:t + 1],
-               np.array([LIMITS]), np.array([0]), 3.5e4 * one, kappa * one, 0.0 * one,
-               0.0 * one, 10.0 * one, np.nan * one, one, out)
+        steady(
+            np.stack([params]),
+            ea.ty_kind[t : t + 1],
+            ea.ty_version[t : t + 1],
+            np.array([LIMITS]),
+            np.array([0]),
+            3.5e4 * one,
+            kappa * one,
+            0.0 * one,
+            0.0 * one,
+            10.0 * one,
+            np.nan * one,
+            one,
+            out,
+        )
         return out[0, 0]
 
     assert fx(file_row, 0.05) == fx(file_row, 0.0)

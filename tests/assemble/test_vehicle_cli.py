@@ -27,8 +27,9 @@ def test_check_prints_units_masses_and_static_axle_loads():
     result = runner.invoke(app, ["vehicle", "check", "tractor_semitrailer_4x2"])
     assert result.exit_code == 0, result.output
     out = result.output
-    assert ("tractor        tractor       chassis lumped     7700.0 kg  CG x  2.636 z 1.066 m  "
-            "axles: 2") in out
+    assert (
+        "tractor        tractor       chassis lumped     7700.0 kg  CG x  2.636 z 1.066 m  axles: 2"
+    ) in out
     assert "total mass 40000.0 kg; axles: 5; couplings: 1" in out
     assert "    7152.5" in out and "   10181.8" in out and out.count("    7555.2") == 3
     assert "tyre loads sum to 392400.0 N = weight 392400.0 N" in out
@@ -57,9 +58,17 @@ def test_schema_writes_editor_schemas(tmp_path):
     result = runner.invoke(app, ["schema", "--out", str(tmp_path)])
     assert result.exit_code == 0
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == sorted(f"{n}.schema.json" for n in (
-        "vehicle", "vehicle-unit", "vehicle-axle", "vehicle-cabin", "vehicle-driveline",
-        "chassis-case"))
+    assert names == sorted(
+        f"{n}.schema.json"
+        for n in (
+            "vehicle",
+            "vehicle-unit",
+            "vehicle-axle",
+            "vehicle-cabin",
+            "vehicle-driveline",
+            "chassis-case",
+        )
+    )
     vehicle = json.loads((tmp_path / "vehicle.schema.json").read_text())
     axle = vehicle["$defs"]["Axle"]
     assert axle["additionalProperties"] is False and "include" in axle["properties"]
@@ -75,10 +84,15 @@ def test_schema_writes_editor_schemas(tmp_path):
 
 
 VALUES = st.one_of(
-    st.none(), st.booleans(), st.integers(-10**6, 10**6),
-    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=4),
-    st.lists(st.floats(-10.0, 20.0), max_size=4), st.just({}),
-    st.just({"include": "nowhere.yaml"}), st.just({"include": "../modules/steer_axle.yaml"}),
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**6), 10**6),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=4),
+    st.lists(st.floats(-10.0, 20.0), max_size=4),
+    st.just({}),
+    st.just({"include": "nowhere.yaml"}),
+    st.just({"include": "../modules/steer_axle.yaml"}),
     st.just({"file": "CityBus_Pac02Tire.tir"}),
 )
 
@@ -90,10 +104,19 @@ def damaged(tmp_path_factory):
 
 
 @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(data=st.data(), which=st.sampled_from(
-    ["tractor_semitrailer_4x2.yaml", "parts/tractor_4x2.yaml",
-     "parts/semitrailer_curtainsider.yaml", "modules/drive_axle.yaml", "modules/sleeper_cab.yaml",
-     "modules/driveline_325kw_amt12.yaml"]))
+@given(
+    data=st.data(),
+    which=st.sampled_from(
+        [
+            "tractor_semitrailer_4x2.yaml",
+            "parts/tractor_4x2.yaml",
+            "parts/semitrailer_curtainsider.yaml",
+            "modules/drive_axle.yaml",
+            "modules/sleeper_cab.yaml",
+            "modules/driveline_325kw_amt12.yaml",
+        ]
+    ),
+)
 def test_random_damage_gives_a_spec_error_or_a_valid_vehicle(damaged, key_paths, data, which):
     original = (shipped_vehicle("flatbed").parent / which).read_text()
     tree = yaml.safe_load(original)

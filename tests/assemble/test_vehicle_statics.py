@@ -151,14 +151,19 @@ def test_shipped_static_loads_balance_and_stay_within_the_limits(name):
 
 def test_three_ungrouped_axles_are_indeterminate(tmp_path):
     text = SHEET_4X2.replace("    axle_groups: [{name: tridem, axles: [a1, a2, a3]}]\n", "")
-    with pytest.raises(SpecError, match=r"vehicle\.yaml: the static axle loads are indeterminate "
-                                        r"\(6 supports .* for 4 balance equations\): put axles "
-                                        r"that share load into axle_groups"):
+    with pytest.raises(
+        SpecError,
+        match=r"vehicle\.yaml: the static axle loads are indeterminate "
+        r"\(6 supports .* for 4 balance equations\): put axles "
+        r"that share load into axle_groups",
+    ):
         static_axle_loads(load_vehicle(write(tmp_path, text)))
 
 
 def test_a_dolly_on_a_hinged_drawbar_under_a_fifth_wheel_cannot_stand(tmp_path):
-    text = TWO_AXLE + """\
+    text = (
+        TWO_AXLE
+        + """\
   - name: dolly
     kind: dolly
     chassis: {kind: rigid, length: 4.0}
@@ -175,8 +180,12 @@ couplings:
   - {kind: fifth_wheel, towing: dolly, towed: semi, x_towing: 3.0, x_towed: 1.0,
      height: 1.15, roll_stiffness: 3.0e6}
 """
-    with pytest.raises(SpecError, match=r"the combination cannot stand: 5 supports and coupling "
-                                        r"loads for 6 balance equations"):
+    )
+    with pytest.raises(
+        SpecError,
+        match=r"the combination cannot stand: 5 supports and coupling "
+        r"loads for 6 balance equations",
+    ):
         static_axle_loads(load_vehicle(write(tmp_path, text)))
     rigid_bar = text.replace("hinged_at_towed: true", "hinged_at_towed: false")
     loads = static_axle_loads(load_vehicle(write(tmp_path, rigid_bar)))
@@ -185,15 +194,21 @@ couplings:
 
 def test_a_kingpin_over_the_tridem_centre_leaves_the_trailer_free_in_pitch(tmp_path):
     text = SHEET_4X2.replace("x_towed: 1.60", "x_towed: 9.23")
-    with pytest.raises(SpecError, match=r"cannot stand: the supports of a unit do not hold it "
-                                        r"in pitch"):
+    with pytest.raises(
+        SpecError,
+        match=r"cannot stand: the supports of a unit do not hold it "
+        r"in pitch",
+    ):
         static_axle_loads(load_vehicle(write(tmp_path, text)))
 
 
 def test_an_axle_that_lifts_off_is_an_error(tmp_path):
     text = TWO_AXLE.replace("cg: [3.0, 0.0, 1.2]", "cg: [7.9, 0.0, 1.2]")
-    with pytest.raises(SpecError, match=r"vehicle\.yaml: axles lift off in the static state: "
-                                        r"truck\.front"):
+    with pytest.raises(
+        SpecError,
+        match=r"vehicle\.yaml: axles lift off in the static state: "
+        r"truck\.front",
+    ):
         static_axle_loads(load_vehicle(write(tmp_path, text)))
 
 
@@ -204,21 +219,27 @@ def two_axle(tmp_path_factory) -> Combination:
 
 @settings(max_examples=60, deadline=None)
 @given(
-    masses=st.lists(st.tuples(st.floats(1.0, 2e4), st.floats(0.0, 8.0)), min_size=1,
-                    max_size=6),
-    front=st.floats(0.0, 3.0), wheelbase=st.floats(1.0, 5.0),
+    masses=st.lists(st.tuples(st.floats(1.0, 2e4), st.floats(0.0, 8.0)), min_size=1, max_size=6),
+    front=st.floats(0.0, 3.0),
+    wheelbase=st.floats(1.0, 5.0),
 )
 def test_any_two_axle_unit_balances_force_and_moment_or_lifts_off(
     two_axle, masses, front, wheelbase
 ):
     data = two_axle.model_dump()
     unit = data["units"][0]
-    unit["masses"] = [{"name": f"m{i}", "mass": m, "cg": [x, 0.0, 1.0], "box": [1.0, 1.0, 1.0]}
-                      for i, (m, x) in enumerate(masses)]
+    unit["masses"] = [
+        {"name": f"m{i}", "mass": m, "cg": [x, 0.0, 1.0], "box": [1.0, 1.0, 1.0]}
+        for i, (m, x) in enumerate(masses)
+    ]
     unit["axles"][0]["x"], unit["axles"][1]["x"] = front, front + wheelbase
     mass = math.fsum([m for m, _ in masses]) + 1500.0 + 500.0 + 1000.0
-    moment = (math.fsum(m * x for m, x in masses) + 1500.0 * 1.5
-              + 500.0 * front + 1000.0 * (front + wheelbase))
+    moment = (
+        math.fsum(m * x for m, x in masses)
+        + 1500.0 * 1.5
+        + 500.0 * front
+        + 1000.0 * (front + wheelbase)
+    )
     try:
         loads = static_axle_loads(Combination.model_validate(data))
     except SpecError as err:
@@ -227,4 +248,5 @@ def test_any_two_axle_unit_balances_force_and_moment_or_lifts_off(
     a, b = loads.axles
     assert 2 * (a.fz_left + b.fz_left) == pytest.approx(mass * G, rel=1e-9)
     assert 2 * (a.fz_left * front + b.fz_left * (front + wheelbase)) == pytest.approx(
-        moment * G, rel=1e-9)
+        moment * G, rel=1e-9
+    )

@@ -72,18 +72,22 @@ class PyniteChassis:
         local = self.stations[k + 1] - stations
         return {
             "vertical_deflection": np.array(
-                [m.deflection("dz", float(a)) for m, a in zip(members, local, strict=True)]),
+                [m.deflection("dz", float(a)) for m, a in zip(members, local, strict=True)]
+            ),
             "lateral_deflection": np.array(
-                [m.deflection("dy", float(a)) for m, a in zip(members, local, strict=True)]),
+                [m.deflection("dy", float(a)) for m, a in zip(members, local, strict=True)]
+            ),
         }
 
     def reactions(self) -> np.ndarray:
         """[fz, fy, mx] (N, N, N m) each support exerts on the chassis, in chassis order."""
         combo = "Combo 1"
-        return np.array([
-            [n.RxnFZ[combo], n.RxnFY[combo], n.RxnMX[combo]]
-            for n in (self.model.nodes[name] for name in self.support_nodes)
-        ])
+        return np.array(
+            [
+                [n.RxnFZ[combo], n.RxnFY[combo], n.RxnMX[combo]]
+                for n in (self.model.nodes[name] for name in self.support_nodes)
+            ]
+        )
 
 
 def _node_name(k: int) -> str:
@@ -123,11 +127,18 @@ def build_pynite_chassis(
     members = []  # (name, station of node i = rear end, station of node j = front end)
     for k in range(stations.size - 1):
         front, rear = float(stations[k]), float(stations[k + 1])
-        seg = min(int(np.searchsorted(chassis.x_nodes, 0.5 * (front + rear))) - 1,
-                  chassis.lengths.size - 1)
+        seg = min(
+            int(np.searchsorted(chassis.x_nodes, 0.5 * (front + rear))) - 1,
+            chassis.lengths.size - 1,
+        )
         name = _member_name(k)
-        model.add_section(name, AREA, chassis.EI_vertical[seg] / E_STEEL,
-                          chassis.EI_lateral[seg] / E_STEEL, chassis.GJ[seg] / G_STEEL)
+        model.add_section(
+            name,
+            AREA,
+            chassis.EI_vertical[seg] / E_STEEL,
+            chassis.EI_lateral[seg] / E_STEEL,
+            chassis.GJ[seg] / G_STEEL,
+        )
         model.add_member(name, _node_name(k + 1), _node_name(k), "steel", name)
         members.append((name, rear, front))
         weight_per_length = chassis.mass[seg] / chassis.lengths[seg] * gravity
@@ -153,8 +164,9 @@ def build_pynite_chassis(
             force = np.array([0.0, load.fy, load.fz])
             moment = np.array([load.mx, load.my, load.mz]) + np.cross([0.0, load.y, h], force)
             name, rear, _ = next(m for m in members if m[2] <= load.x <= m[1])
-            for direction, value in zip(("FY", "FZ", "MX", "MY", "MZ"),
-                                        (*force[1:], *moment), strict=True):
+            for direction, value in zip(
+                ("FY", "FZ", "MX", "MY", "MZ"), (*force[1:], *moment), strict=True
+            ):
                 if value != 0.0:
                     model.add_member_pt_load(name, direction, float(value), rear - load.x)
         elif isinstance(load, UniformLoad):

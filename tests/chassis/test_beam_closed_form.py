@@ -27,8 +27,10 @@ def rel_err(a, b):
 
 
 def simply_supported(n, x_a=0.0, x_b=L, length=L, EI_v=EI):
-    supports = [Support.of(x_a, kz="rigid", ky="rigid", k_roll="rigid"),
-                Support.of(x_b, kz="rigid", ky="rigid")]
+    supports = [
+        Support.of(x_a, kz="rigid", ky="rigid", k_roll="rigid"),
+        Support.of(x_b, kz="rigid", ky="rigid"),
+    ]
     return BeamChassis.from_properties(length, n, EI_v, 5.0e7, GJ, supports)
 
 
@@ -72,9 +74,11 @@ def test_partial_uniform_load_equals_its_closed_form(n):
 
     def from_c(c, x):  # simply supported, uniform q on [c, L]: exact integration
         R0 = q * (L - c) ** 2 / (2 * L)  # reaction magnitude share at x = 0 is -R0
+
         # M(x) = -R0 x + q (x − c)²₊ / 2 with w'' = M / EI, w(0) = w(L) = 0
         def w_part(x):
             return (-R0 * x**3 / 6 + q * np.maximum(x - c, 0.0) ** 4 / 24) / EI
+
         theta0 = -w_part(L) / L
         return w_part(x) + theta0 * x
 
@@ -100,10 +104,14 @@ def test_overhang_tip_load(n):
 def test_continuous_beam_on_three_rigid_supports(n):
     """Two equal spans ℓ, uniform q: reactions 3/8 qℓ, 10/8 qℓ, 3/8 qℓ (qℓ downward)."""
     q, span = -1.0e3, 5.0
-    supports = [Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
-                Support.of(span, kz="rigid"), Support.of(2 * span, kz="rigid", ky="rigid")]
+    supports = [
+        Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
+        Support.of(span, kz="rigid"),
+        Support.of(2 * span, kz="rigid", ky="rigid"),
+    ]
     d = BeamChassis.from_properties(2 * span, n, EI, EI, GJ, supports).solve(
-        [UniformLoad(0.0, 2 * span, qz=q)], stations=[1.7, span])
+        [UniformLoad(0.0, 2 * span, qz=q)], stations=[1.7, span]
+    )
     R = [r.fz for r in d.support_reactions]
     assert R == pytest.approx([-3 / 8 * q * span, -10 / 8 * q * span, -3 / 8 * q * span], rel=1e-9)
     assert d.bending_moment_vertical[1] == pytest.approx(q * span**2 / 8, rel=1e-9)
@@ -121,8 +129,11 @@ def unit_load_deflection(x0, P, a, breaks_EI, x_supports):
     def moment(x, load_at, force):
         r_b = -force * (load_at - x_a) / span
         r_a = -force - r_b
-        return r_a * np.maximum(x - x_a, 0) + force * np.maximum(x - load_at, 0) \
+        return (
+            r_a * np.maximum(x - x_a, 0)
+            + force * np.maximum(x - load_at, 0)
             + r_b * np.maximum(x - x_b, 0)
+        )
 
     edges = sorted({x_a, x_b, a, x0, *[b for b, _ in breaks_EI if x_a < b < x_b]})
     total = 0.0
@@ -138,8 +149,10 @@ def unit_load_deflection(x0, P, a, breaks_EI, x_supports):
 def test_piecewise_EI(n):
     table = [(0.0, 1.0e7), (2.35, 4.0e7), (6.1, 2.5e7)]
     P, a = -8.0e3, 4.4
-    supports = [Support.of(0.9, kz="rigid", ky="rigid", k_roll="rigid"),
-                Support.of(9.3, kz="rigid", ky="rigid")]
+    supports = [
+        Support.of(0.9, kz="rigid", ky="rigid", k_roll="rigid"),
+        Support.of(9.3, kz="rigid", ky="rigid"),
+    ]
     chassis = BeamChassis.from_properties(L, n, [list(r) for r in table], 5e7, GJ, supports)
     xs = [1.3, 3.0, 4.4, 7.25, 9.0]
     d = chassis.solve([PointLoad(a, fz=P)], stations=xs)
@@ -151,8 +164,10 @@ def test_piecewise_EI(n):
 def test_uniform_and_piecewise_torsion(n):
     """Held in roll at the front only: φ(x) = ∫ T / GJ; φ(L) = T L / GJ for uniform GJ."""
     T = 2.0e3
-    supports = [Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
-                Support.of(L, kz="rigid", ky="rigid")]
+    supports = [
+        Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
+        Support.of(L, kz="rigid", ky="rigid"),
+    ]
     table = [[0.0, GJ], [4.2, 2 * GJ]]
     for gj, phi_end in ((GJ, T * L / GJ), (table, T * (4.2 / GJ + (L - 4.2) / (2 * GJ)))):
         chassis = BeamChassis.from_properties(L, n, EI, EI, gj, supports)
@@ -167,16 +182,28 @@ def test_uniform_and_piecewise_torsion(n):
 
 
 def test_answers_do_not_depend_on_the_mesh():
-    loads = [PointLoad(2.222, fz=-3e3, fy=500.0, mx=200.0, my=-300.0, mz=50.0, z=0.4),
-             UniformLoad(1.05, 8.31, qz=-900.0, qy=40.0, tx=12.0)]
-    supports = [Support.of(0.77, kz=2e6, ky="rigid", k_roll=1e6),
-                Support.of(5.5, kz=1e6, k_roll=5e5), Support.of(9.1, kz="rigid", ky=3e6)]
+    loads = [
+        PointLoad(2.222, fz=-3e3, fy=500.0, mx=200.0, my=-300.0, mz=50.0, z=0.4),
+        UniformLoad(1.05, 8.31, qz=-900.0, qy=40.0, tx=12.0),
+    ]
+    supports = [
+        Support.of(0.77, kz=2e6, ky="rigid", k_roll=1e6),
+        Support.of(5.5, kz=1e6, k_roll=5e5),
+        Support.of(9.1, kz="rigid", ky=3e6),
+    ]
     xs = [0.0, 1.234, 5.5, 9.99]
     ref = None
     for n in (3, 50, 997):
         d = BeamChassis.from_properties(L, n, EI, 4e7, GJ, supports).solve(loads, stations=xs)
-        got = np.concatenate([d.vertical_deflection, d.lateral_deflection, d.twist,
-                              d.bending_moment_vertical, d.torque])
+        got = np.concatenate(
+            [
+                d.vertical_deflection,
+                d.lateral_deflection,
+                d.twist,
+                d.bending_moment_vertical,
+                d.torque,
+            ]
+        )
         if ref is None:
             ref = got
         assert rel_err(got, ref) < 1e-9
@@ -186,10 +213,13 @@ def test_articulated_support_as_pitch_spring_and_split_roll_moment():
     """A roll spring k about an axis yawed by ψ: the closed form of the coupled system."""
     k, T0 = 4.0e5, 1.0e3
     for psi in (0.0, math.pi / 4, math.pi / 2 - 0.1):
-        supports = [Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
-                    Support.of(L, kz="rigid", ky="rigid", k_roll=k, psi=psi)]
+        supports = [
+            Support.of(0.0, kz="rigid", ky="rigid", k_roll="rigid"),
+            Support.of(L, kz="rigid", ky="rigid", k_roll=k, psi=psi),
+        ]
         d = BeamChassis.from_properties(L, 17, EI, EI, GJ, supports).solve(
-            [PointLoad(L, mx=T0)], stations=[L])
+            [PointLoad(L, mx=T0)], stations=[L]
+        )
         c, s = math.cos(psi), math.sin(psi)
         M = -c * T0 * (L / GJ) / (1 / k + c * c * L / GJ + s * s * L / (3 * EI))
         r = d.support_reactions[1]

@@ -43,7 +43,13 @@ def write(tmp_path: Path, text: str, name="case.yaml") -> Path:
 def test_the_issue_example_runs_and_reads_exponents_as_numbers(tmp_path):
     assert yaml.safe_load("a: 2.0e7")["a"] == "2.0e7"  # the YAML 1.1 pitfall we handle
     assert read_yaml(write(tmp_path, "a: 2.0e7\nb: 1e6\nc: -3.5E-2\nd: 7\ne: yes\nf: true\n")) == {
-        "a": 2.0e7, "b": 1e6, "c": -0.035, "d": 7, "e": "yes", "f": True}  # YAML 1.2
+        "a": 2.0e7,
+        "b": 1e6,
+        "c": -0.035,
+        "d": 7,
+        "e": "yes",
+        "f": True,
+    }  # YAML 1.2
     chassis, loads, options = load_case(write(tmp_path, GOOD))
     assert chassis.EI_vertical[0] == 2.0e7 and chassis.lengths.size == 200
     d = chassis.solve(loads, **options)
@@ -88,14 +94,34 @@ def test_missing_file_and_broken_yaml(tmp_path):
 def test_cli_solve_writes_exactly_the_documented_keys(tmp_path):
     out = tmp_path / "r" / "out.json"
     png = tmp_path / "r" / "out.png"
-    result = runner.invoke(app, ["chassis", "solve", str(write(tmp_path, GOOD)),
-                                 "--stations", "0.5,5.0,12.0", "--json", str(out),
-                                 "--plot", str(png)])
+    result = runner.invoke(
+        app,
+        [
+            "chassis",
+            "solve",
+            str(write(tmp_path, GOOD)),
+            "--stations",
+            "0.5,5.0,12.0",
+            "--json",
+            str(out),
+            "--plot",
+            str(png),
+        ],
+    )
     assert result.exit_code == 0, result.output
     data = json.loads(out.read_text())
-    assert set(data) == {"stations", "vertical_deflection", "lateral_deflection", "twist",
-                         "vertical_slope", "bending_moment_vertical", "bending_moment_lateral",
-                         "torque", "support_reactions", "residuals"}
+    assert set(data) == {
+        "stations",
+        "vertical_deflection",
+        "lateral_deflection",
+        "twist",
+        "vertical_slope",
+        "bending_moment_vertical",
+        "bending_moment_lateral",
+        "torque",
+        "support_reactions",
+        "residuals",
+    }
     assert data["stations"] == [0.5, 5.0, 12.0]
     assert [set(r) for r in data["support_reactions"]] == [{"x", "fz", "fy", "mx"}] * 2
     assert set(data["residuals"]) == {"force", "moment"}
@@ -105,11 +131,13 @@ def test_cli_solve_writes_exactly_the_documented_keys(tmp_path):
 
 
 def test_cli_bad_stations():
-    result = runner.invoke(app, ["chassis", "solve", str(shipped_chassis("flatbed")),
-                                 "--stations", "1.0,abc"])
+    result = runner.invoke(
+        app, ["chassis", "solve", str(shipped_chassis("flatbed")), "--stations", "1.0,abc"]
+    )
     assert result.exit_code == 2 and "--stations" in result.output
-    result = runner.invoke(app, ["chassis", "solve", str(shipped_chassis("flatbed")),
-                                 "--stations", "20.0"])
+    result = runner.invoke(
+        app, ["chassis", "solve", str(shipped_chassis("flatbed")), "--stations", "20.0"]
+    )
     assert result.exit_code == 2 and "stations: must lie on the chassis" in result.output
 
 
@@ -122,7 +150,8 @@ def test_shipped_flatbed_is_plausible():
     assert sum(fz) == pytest.approx(weight, rel=1e-12)
     assert 0.15 * weight < fz[0] < 0.4 * weight  # kingpin
     assert sum(fy.fy for fy in d.support_reactions) == pytest.approx(
-        2 * 19620.0 + 305.0 * 13.6 * 1.962, rel=1e-12)
+        2 * 19620.0 + 305.0 * 13.6 * 1.962, rel=1e-12
+    )
     # the payload calibrated to an SRT of 0.31 g: at 0.2 g the whole-vehicle steady model
     # (truckdyn steady flatbed --ay 0.2) rolls the trailer 4.2° at the front, 9.7° at the rear
     assert 0.0 < max(abs(d.twist)) < math.radians(9.7)

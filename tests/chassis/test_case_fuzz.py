@@ -26,24 +26,29 @@ supports:
 """)
 
 values = st.one_of(
-    st.none(), st.booleans(), st.integers(-10**6, 10**6),
-    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8),
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**6), 10**6),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=8),
     st.lists(st.floats(-1e3, 1e3), max_size=3),
     st.lists(st.lists(st.floats(-20, 20), min_size=2, max_size=2), max_size=3),
     st.dictionaries(st.text(max_size=4), st.integers(), max_size=2),
 )
 
 
-
-
 @pytest.mark.filterwarnings("error::RuntimeWarning")  # an overflow must be caught, not warned
-@settings(max_examples=150, deadline=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(data=st.data())
 def test_mutated_cases_fail_only_with_spec_errors(tmp_path_factory, key_paths, data):
     all_paths = [p for p in key_paths(BASE) if p]
-    mutations = data.draw(st.lists(st.tuples(st.sampled_from(all_paths), values, st.booleans()),
-                                   min_size=1, max_size=3))
+    mutations = data.draw(
+        st.lists(
+            st.tuples(st.sampled_from(all_paths), values, st.booleans()), min_size=1, max_size=3
+        )
+    )
     case = copy.deepcopy(BASE)
     for path, value, delete in mutations:
         node = case

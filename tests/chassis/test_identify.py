@@ -62,8 +62,10 @@ LOAD_CELL_STEP = 1.0  # N
 def rig_chassis(length, EI, GJ, supports, base_roll=(0.0, 0.0), segments=7):
     """The chassis on rigid supports at the suspension centres (few segments: stations
     and loads fall between nodes)."""
-    sup = [Support.of(x, "rigid", "rigid", "rigid", base_roll=r)
-           for x, r in zip(supports, base_roll, strict=True)]
+    sup = [
+        Support.of(x, "rigid", "rigid", "rigid", base_roll=r)
+        for x, r in zip(supports, base_roll, strict=True)
+    ]
     return BeamChassis.from_properties(length, segments, EI, 1.5e8, GJ, sup)
 
 
@@ -71,16 +73,19 @@ def synthesise_bending(length, EI, supports, loads_per_case, stations):
     """Gauge readings (m) per load case, by truckdyn's solver."""
     chassis = rig_chassis(length, EI, 1.0e6, supports)
     return [
-        chassis.solve([PointLoad(x, fz=fz) for x, fz in loads],
-                      stations=stations).vertical_deflection
+        chassis.solve(
+            [PointLoad(x, fz=fz) for x, fz in loads], stations=stations
+        ).vertical_deflection
         for loads in loads_per_case
     ]
 
 
 def bending_cases(loads_per_case, stations, readings):
     return [
-        BendingLoadCase([BendingLoad(x, fz) for x, fz in loads],
-                        [Gauge(x, d) for x, d in zip(stations, r, strict=True)])
+        BendingLoadCase(
+            [BendingLoad(x, fz) for x, fz in loads],
+            [Gauge(x, d) for x, d in zip(stations, r, strict=True)],
+        )
         for loads, r in zip(loads_per_case, readings, strict=True)
     ]
 
@@ -89,21 +94,22 @@ def bending_sensitivity(length, EI, sections, supports, loads_per_case, stations
     """A[i, s] = d(reading i)/d(1/EI_s), from the solver (exact: readings are linear in
     the compliances on two rigid supports). Rows at the supports are left out."""
     EI = np.asarray(EI, float)
-    base = np.concatenate(synthesise_bending(length, table(sections, EI), supports,
-                                             loads_per_case, stations))
+    base = np.concatenate(
+        synthesise_bending(length, table(sections, EI), supports, loads_per_case, stations)
+    )
     cols = []
     for s in range(len(sections)):
         stiffer = EI.copy()
         stiffer[s] *= 2.0  # compliance falls by 1/(2 EI_s)
-        moved = np.concatenate(synthesise_bending(length, table(sections, stiffer), supports,
-                                                  loads_per_case, stations))
+        moved = np.concatenate(
+            synthesise_bending(length, table(sections, stiffer), supports, loads_per_case, stations)
+        )
         cols.append((base - moved) / (0.5 / EI[s]))
     at_support = np.isin(np.tile(stations, len(loads_per_case)), supports)
     return np.array(cols).T[~at_support]
 
 
-def synthesise_torsion(length, GJ, supports, shim_at, shim_side, shim_height, track,
-                       stations):
+def synthesise_torsion(length, GJ, supports, shim_at, shim_side, shim_height, track, stations):
     """(load-cell rise under the shimmed wheel in N, roll angles in rad, the solver's
     torque in the span in N m): the shimmed support's base rolls by ±h/track, and the
     shimmed pair's moment on the chassis is ΔF · track."""
@@ -111,7 +117,8 @@ def synthesise_torsion(length, GJ, supports, shim_at, shim_side, shim_height, tr
     k = 0 if shim_at == "front" else 1
     base = (roll, 0.0) if k == 0 else (0.0, roll)
     d = rig_chassis(length, 1.0e8, GJ, supports, base).solve(
-        [], stations=[*stations, 0.5 * sum(supports)])
+        [], stations=[*stations, 0.5 * sum(supports)]
+    )
     mx = d.support_reactions[k].mx  # moment of the shimmed pair on the chassis
     return abs(mx) / track, d.twist[:-1], d.torque[-1]
 
@@ -120,8 +127,10 @@ def torsion_sensitivity(length, GJ, sections, supports, torque, stations):
     """A[:, s] = d(roll)/d(1/GJ_s) at a fixed torque in the span, from the solver: the
     chassis held in roll at the front support only, the torque applied at the rear one."""
     GJ = np.asarray(GJ, float)
-    sup = [Support.of(supports[0], "rigid", "rigid", "rigid"),
-           Support.of(supports[1], "rigid", "rigid")]
+    sup = [
+        Support.of(supports[0], "rigid", "rigid", "rigid"),
+        Support.of(supports[1], "rigid", "rigid"),
+    ]
 
     def rolls(gj):
         c = BeamChassis.from_properties(length, 7, 1.0e8, 1.5e8, table(sections, gj), sup)
@@ -176,8 +185,9 @@ STATIONS = [0.0, 0.85, 1.3, 2.9, 4.05, 6.1, 7.77, 9.1, 11.3, 12.0]
 
 def test_bending_round_trip_exact():
     readings = synthesise_bending(LENGTH, table(SECTIONS, EI_TRUE), SUPPORTS, LOADS, STATIONS)
-    fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, readings), SUPPORTS,
-                                   LENGTH, SECTIONS)
+    fit = ei_sections_from_bending(
+        bending_cases(LOADS, STATIONS, readings), SUPPORTS, LENGTH, SECTIONS
+    )
     assert np.max(np.abs(fit.stiffness / EI_TRUE - 1.0)) <= 1e-9
     assert [a for a, _ in fit.table()] == SECTIONS
     assert fit.rms_residual <= 1e-9 * np.max(np.abs(np.concatenate(readings)))
@@ -190,8 +200,9 @@ def test_bending_round_trip_with_moving_supports():
     readings = synthesise_bending(LENGTH, table(SECTIONS, EI_TRUE), SUPPORTS, LOADS, STATIONS)
     x = np.array(STATIONS)
     tilted = [r + (-2.0e-3 - 1.0e-3 * c) + 4.0e-4 * (x - 3.0) for c, r in enumerate(readings)]
-    fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, tilted), SUPPORTS,
-                                   LENGTH, SECTIONS)
+    fit = ei_sections_from_bending(
+        bending_cases(LOADS, STATIONS, tilted), SUPPORTS, LENGTH, SECTIONS
+    )
     assert np.max(np.abs(fit.stiffness / EI_TRUE - 1.0)) <= 1e-9
 
 
@@ -206,8 +217,9 @@ def test_bending_round_trip_noisy_within_the_worst_case_bound():
     worst = 0.0
     for _ in range(20):
         noisy = [r + rng.uniform(-e, e, r.size) for r in readings]
-        fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, noisy), SUPPORTS,
-                                       LENGTH, SECTIONS)
+        fit = ei_sections_from_bending(
+            bending_cases(LOADS, STATIONS, noisy), SUPPORTS, LENGTH, SECTIONS
+        )
         error = np.abs(1.0 / fit.stiffness - 1.0 / np.array(EI_TRUE))
         assert np.all(error <= bound * (1 + 1e-9))
         worst = max(worst, float(np.max(error / bound)))
@@ -227,8 +239,9 @@ def test_bending_standard_error_matches_the_scatter():
     rel, reported = [], []
     for _ in range(400):
         noisy = [r + rng.normal(0.0, GAUGE_STEP, r.size) for r in readings]
-        fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, noisy), SUPPORTS,
-                                       LENGTH, SECTIONS)
+        fit = ei_sections_from_bending(
+            bending_cases(LOADS, STATIONS, noisy), SUPPORTS, LENGTH, SECTIONS
+        )
         rel.append(fit.stiffness / EI_TRUE - 1.0)
         reported.append(fit.relative_std_error)
     ratio = np.std(rel, axis=0) / np.mean(reported, axis=0)
@@ -244,10 +257,11 @@ def test_sensitivity_from_solver_matches_identify_model():
     n = len(STATIONS) - 2
     readings = []
     for c in range(len(LOADS)):
-        r = list(y[c * n:(c + 1) * n])
+        r = list(y[c * n : (c + 1) * n])
         readings.append([0.0 if x in SUPPORTS else r.pop(0) for x in STATIONS])
-    fit = ei_sections_from_bending(bending_cases(LOADS, STATIONS, readings), SUPPORTS,
-                                   LENGTH, SECTIONS)
+    fit = ei_sections_from_bending(
+        bending_cases(LOADS, STATIONS, readings), SUPPORTS, LENGTH, SECTIONS
+    )
     assert np.max(np.abs(fit.stiffness * u - 1.0)) <= 1e-9
 
 
@@ -258,7 +272,8 @@ def test_closed_form_against_textbook_numbers():
     # Simply supported, span 8 m, EI = 1e8 N m², P = 50 kN (downward, fz < 0).
     # Mid-span load: δ = P L³ / (48 EI) = 50e3 · 512 / 4.8e9 = 5.3333… mm.
     assert ei_from_bending(-5.0e4, 4.0, 4.0, -5.12e-3 / 0.96, (0.0, 8.0)) == pytest.approx(
-        1e8, rel=1e-12)
+        1e8, rel=1e-12
+    )
     # Load at a = 2 m: δ under it = P a² b² / (3 EI L) = 50e3 · 4 · 36 / 2.4e9 = 3.000 mm.
     assert ei_from_bending(-5.0e4, 2.0, 2.0, -3.0e-3, (0.0, 8.0)) == pytest.approx(1e8)
     # The same beam on supports at 1.5 and 9.5 m of a longer chassis.
@@ -295,16 +310,19 @@ T_STATIONS = [0.5, 1.6, 2.2, 4.4, 6.5, 8.1, 9.23, 13.0]
 @pytest.mark.parametrize("shim_side", ["left", "right"])
 def test_torsion_round_trip_exact(shim_at, shim_side):
     dF, rolls, beam_torque = synthesise_torsion(
-        13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), shim_at, shim_side, 0.08, 2.065,
-        T_STATIONS)
+        13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), shim_at, shim_side, 0.08, 2.065, T_STATIONS
+    )
     # the sign rule of field_test: a left shim at the rear makes the roll rise rearward
     rises = (shim_side == "left") == (shim_at == "rear")
     T = torque_from_load_cells(dF, 2.065)
     assert beam_torque == pytest.approx(-T if rises else T, rel=1e-12)
-    fit = gj_sections_from_roll(beam_torque, (1.6, 9.23),
-                                [Inclinometer(x, r) for x, r in zip(T_STATIONS, rolls,
-                                                                     strict=True)],
-                                13.6, T_SECTIONS)
+    fit = gj_sections_from_roll(
+        beam_torque,
+        (1.6, 9.23),
+        [Inclinometer(x, r) for x, r in zip(T_STATIONS, rolls, strict=True)],
+        13.6,
+        T_SECTIONS,
+    )
     assert np.max(np.abs(fit.stiffness / GJ_TRUE - 1.0)) <= 1e-9
     assert fit.identified_over == [(1.6, 3.0), (3.0, 6.5), (6.5, 9.23)]
 
@@ -312,14 +330,22 @@ def test_torsion_round_trip_exact(shim_at, shim_side):
 @pytest.mark.parametrize("shim_at", ["front", "rear"])
 @pytest.mark.parametrize("shim_side", ["left", "right"])
 def test_torsion_file_round_trip_every_shim_position(tmp_path, shim_at, shim_side):
-    dF, rolls, _ = synthesise_torsion(13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), shim_at,
-                                      shim_side, 0.08, 2.065, T_STATIONS)
+    dF, rolls, _ = synthesise_torsion(
+        13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), shim_at, shim_side, 0.08, 2.065, T_STATIONS
+    )
     data = {
-        "schema_version": 1, "test": "torsion", "chassis_length": 13.6,
-        "supports": [1.6, 9.23], "track": 2.065, "shim_at": shim_at, "shim_side": shim_side,
-        "shim_height": 0.08, "load_cell_change": float(dF),
-        "inclinometers": [{"x": x, "roll_deg": math.degrees(r)}
-                          for x, r in zip(T_STATIONS, rolls, strict=True)],
+        "schema_version": 1,
+        "test": "torsion",
+        "chassis_length": 13.6,
+        "supports": [1.6, 9.23],
+        "track": 2.065,
+        "shim_at": shim_at,
+        "shim_side": shim_side,
+        "shim_height": 0.08,
+        "load_cell_change": float(dF),
+        "inclinometers": [
+            {"x": x, "roll_deg": math.degrees(r)} for x, r in zip(T_STATIONS, rolls, strict=True)
+        ],
         "sections": T_SECTIONS,
     }
     result = identify_file(write(tmp_path, data))
@@ -328,32 +354,37 @@ def test_torsion_file_round_trip_every_shim_position(tmp_path, shim_at, shim_sid
 
 
 def test_whole_chassis_gj_from_shim_and_load_cells():
-    dF, _, _ = synthesise_torsion(13.6, 1.0e6, (1.6, 9.23), "rear", "left", 0.08, 2.065,
-                                     [5.0])
-    GJ = gj_from_torsion(torque_from_load_cells(dF, 2.065), 9.23 - 1.6,
-                         twist_from_shim(0.08, 2.065))
+    dF, _, _ = synthesise_torsion(13.6, 1.0e6, (1.6, 9.23), "rear", "left", 0.08, 2.065, [5.0])
+    GJ = gj_from_torsion(
+        torque_from_load_cells(dF, 2.065), 9.23 - 1.6, twist_from_shim(0.08, 2.065)
+    )
     assert GJ == pytest.approx(1.0e6, rel=1e-9)
     # textbook: ΔF = 3 kN on a 2 m track, 0.1 m shim, 7.5 m span: T = 6 kN m,
     # θ = 0.05 rad, GJ = 6000 · 7.5 / 0.05 = 900 000 N m²/rad
-    assert gj_from_torsion(torque_from_load_cells(3000.0, 2.0), 7.5,
-                           twist_from_shim(0.1, 2.0)) == pytest.approx(9.0e5, rel=1e-12)
+    assert gj_from_torsion(
+        torque_from_load_cells(3000.0, 2.0), 7.5, twist_from_shim(0.1, 2.0)
+    ) == pytest.approx(9.0e5, rel=1e-12)
 
 
 def test_torsion_round_trip_noisy_within_the_worst_case_bound():
     rng = np.random.default_rng(7)
     e = 0.5 * INCLINOMETER_STEP
-    _, rolls, T = synthesise_torsion(13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23),
-                                        "rear", "left", 0.08, 2.065, T_STATIONS)
+    _, rolls, T = synthesise_torsion(
+        13.6, table(T_SECTIONS, GJ_TRUE), (1.6, 9.23), "rear", "left", 0.08, 2.065, T_STATIONS
+    )
     A = torsion_sensitivity(13.6, GJ_TRUE, T_SECTIONS, (1.6, 9.23), T, T_STATIONS)
     bound = compliance_bound(np.linalg.pinv(A), e, n_free=1)
     assert np.all(bound * np.array(GJ_TRUE) < 0.06)
     worst = 0.0
     for _ in range(20):
         noisy = rolls + rng.uniform(-e, e, rolls.size)
-        fit = gj_sections_from_roll(T, (1.6, 9.23),
-                                    [Inclinometer(x, r) for x, r in zip(T_STATIONS, noisy,
-                                                                         strict=True)],
-                                    13.6, T_SECTIONS)
+        fit = gj_sections_from_roll(
+            T,
+            (1.6, 9.23),
+            [Inclinometer(x, r) for x, r in zip(T_STATIONS, noisy, strict=True)],
+            13.6,
+            T_SECTIONS,
+        )
         error = np.abs(1.0 / fit.stiffness - 1.0 / np.array(GJ_TRUE))
         assert np.all(error <= bound * (1 + 1e-9))
         worst = max(worst, float(np.max(error / bound)))
@@ -374,8 +405,9 @@ def test_shipped_bending_test_regenerates_from_flatbed():
     assert spec.chassis_length == length
     for case in spec.load_cases:
         stations = [g.x for g in case.gauges]
-        (synth,) = synthesise_bending(length, EI, spec.supports,
-                                      [[(ld.x, ld.fz) for ld in case.loads]], stations)
+        (synth,) = synthesise_bending(
+            length, EI, spec.supports, [[(ld.x, ld.fz) for ld in case.loads]], stations
+        )
         written = np.array([g.deflection for g in case.gauges])
         assert np.max(np.abs(written - rounded(synth, GAUGE_STEP))) < 1e-3 * GAUGE_STEP
 
@@ -404,9 +436,16 @@ def test_shipped_torsion_test_regenerates_from_flatbed():
     length, _, GJ = flatbed_properties()
     spec = load(TorsionTest, TORSION_FILE)
     stations = [i.x for i in spec.inclinometers]
-    dF, rolls, _ = synthesise_torsion(length, GJ, spec.supports, spec.shim_at,
-                                         spec.shim_side, spec.shim_height, spec.track,
-                                         stations)
+    dF, rolls, _ = synthesise_torsion(
+        length,
+        GJ,
+        spec.supports,
+        spec.shim_at,
+        spec.shim_side,
+        spec.shim_height,
+        spec.track,
+        stations,
+    )
     assert spec.load_cell_change == rounded(dF, LOAD_CELL_STEP)
     written = np.array([i.radians for i in spec.inclinometers])
     assert np.max(np.abs(written - rounded(rolls, INCLINOMETER_STEP))) < 1e-6 * INCLINOMETER_STEP
@@ -421,8 +460,16 @@ def test_shipped_torsion_test_identifies_flatbed_within_rounding():
     assert abs(result["GJ"] / GJ - 1) <= eta * (1 + 1e-9)
     stations = [i.x for i in spec.inclinometers]
     sections = [float(a) for a, _ in result["GJ_sections"]]
-    _, _, T = synthesise_torsion(length, GJ, spec.supports, spec.shim_at, spec.shim_side,
-                                    spec.shim_height, spec.track, stations)
+    _, _, T = synthesise_torsion(
+        length,
+        GJ,
+        spec.supports,
+        spec.shim_at,
+        spec.shim_side,
+        spec.shim_height,
+        spec.track,
+        stations,
+    )
     A = torsion_sensitivity(length, [GJ] * len(sections), sections, spec.supports, T, stations)
     bound = compliance_bound(np.linalg.pinv(A), 0.5 * INCLINOMETER_STEP, n_free=1)
     found = np.array([v for _, v in result["GJ_sections"]])
@@ -474,10 +521,18 @@ def edit(data, path, value):
 @pytest.mark.parametrize(
     ("make", "key", "value", "match"),
     [
-        (bending_data, ["load_cases", 0, "gauges", 1, "dz"], 0.001,
-         r"load_cases\[0\]\.gauges\[1\]\.dz: unknown key"),
-        (bending_data, ["load_cases", 0, "gauges", 0, "x"], 14.0,
-         r"load_cases\[0\]\.gauges\[0\]\.x: 14 m is outside the chassis \[0, 13\.6\] m"),
+        (
+            bending_data,
+            ["load_cases", 0, "gauges", 1, "dz"],
+            0.001,
+            r"load_cases\[0\]\.gauges\[1\]\.dz: unknown key",
+        ),
+        (
+            bending_data,
+            ["load_cases", 0, "gauges", 0, "x"],
+            14.0,
+            r"load_cases\[0\]\.gauges\[0\]\.x: 14 m is outside the chassis \[0, 13\.6\] m",
+        ),
         (bending_data, ["chassis_length"], -13.6, r"chassis_length: .*greater than 0"),
         (bending_data, ["chassis_length"], 0, r"chassis_length: .*greater than 0"),
         (bending_data, ["supports"], [9.23, 1.6], r"supports\[1\]: the rear support"),
@@ -485,25 +540,48 @@ def edit(data, path, value):
         (bending_data, ["supports"], [1.6], r"supports: .*at least 2"),
         (bending_data, ["sections"], [0.5, 2.0], r"sections: .*starting at 0"),
         (bending_data, ["sections"], [0.0, 2.0, 2.0], r"sections\[2\]: 2 m must lie behind"),
-        (bending_data, ["sections"], [0.0, 2.0, 11.0],
-         r"sections\[2\] \(\[11, 13\.6\] m\): no reading depends on this section's EI"),
-        (bending_data, ["load_cases", 0, "loads", 0, "fz"], float("nan"),
-         r"load_cases\[0\]\.loads\[0\]\.fz: .*finite"),
-        (bending_data, ["load_cases", 0, "loads", 0, "fz"], 0.0,
-         r"load_cases\[0\]\.loads\[0\]\.fz: the load is zero"),
-        (bending_data, ["load_cases", 0, "loads"], [],
-         r"load_cases\[0\]\.loads: .*at least 1"),
+        (
+            bending_data,
+            ["sections"],
+            [0.0, 2.0, 11.0],
+            r"sections\[2\] \(\[11, 13\.6\] m\): no reading depends on this section's EI",
+        ),
+        (
+            bending_data,
+            ["load_cases", 0, "loads", 0, "fz"],
+            float("nan"),
+            r"load_cases\[0\]\.loads\[0\]\.fz: .*finite",
+        ),
+        (
+            bending_data,
+            ["load_cases", 0, "loads", 0, "fz"],
+            0.0,
+            r"load_cases\[0\]\.loads\[0\]\.fz: the load is zero",
+        ),
+        (bending_data, ["load_cases", 0, "loads"], [], r"load_cases\[0\]\.loads: .*at least 1"),
         (bending_data, ["test"], "shear", r"test: unknown test 'shear'"),
         (bending_data, ["test"], KeyError, r"test: required key is missing"),
         (bending_data, ["schema_version"], 2, r"schema_version: unsupported schema_version 2"),
-        (torsion_data, ["load_cell_change"], -3401.0,
-         r"load_cell_change: -3401 N; the force under the shimmed wheel must rise"),
+        (
+            torsion_data,
+            ["load_cell_change"],
+            -3401.0,
+            r"load_cell_change: -3401 N; the force under the shimmed wheel must rise",
+        ),
         (torsion_data, ["shim_height"], 0.0, r"shim_height: .*greater than 0"),
         (torsion_data, ["shim_side"], "middle", r"shim_side: .*'left' or 'right'"),
-        (torsion_data, ["inclinometers", 0, "roll"], 0.0,
-         r"inclinometers\[0\]: .*give the angle once"),
-        (torsion_data, ["sections"], [0.0, 10.0],
-         r"sections\[1\] \(\[10, 13\.6\] m\): no reading depends on this section's GJ"),
+        (
+            torsion_data,
+            ["inclinometers", 0, "roll"],
+            0.0,
+            r"inclinometers\[0\]: .*give the angle once",
+        ),
+        (
+            torsion_data,
+            ["sections"],
+            [0.0, 10.0],
+            r"sections\[1\] \(\[10, 13\.6\] m\): no reading depends on this section's GJ",
+        ),
         (torsion_data, ["track"], "2.065", r"track: .*valid number"),
     ],
 )
@@ -518,8 +596,11 @@ def test_wrong_sign_deflection_names_the_gauge(tmp_path):
     gauges = data["load_cases"][0]["gauges"]
     j = next(i for i, g in enumerate(gauges) if g["deflection"] < -1e-3)
     gauges[j]["deflection"] *= -1.0
-    with pytest.raises(SpecError, match=rf"test\.yaml: load_cases\[0\]\.gauges\[{j}\]"
-                                        r"\.deflection: .* move the chassis down there"):
+    with pytest.raises(
+        SpecError,
+        match=rf"test\.yaml: load_cases\[0\]\.gauges\[{j}\]"
+        r"\.deflection: .* move the chassis down there",
+    ):
         identify_file(write(tmp_path, data))
 
 
@@ -527,22 +608,23 @@ def test_wrong_sign_roll_names_the_inclinometer(tmp_path):
     data = torsion_data()
     for inc in data["inclinometers"]:
         inc["roll_deg"] = -inc["roll_deg"]
-    with pytest.raises(SpecError, match=r"test\.yaml: inclinometers\[\d+\]\.roll_deg: "
-                                        r"the roll changes .* against the torque"):
+    with pytest.raises(
+        SpecError,
+        match=r"test\.yaml: inclinometers\[\d+\]\.roll_deg: "
+        r"the roll changes .* against the torque",
+    ):
         identify_file(write(tmp_path, data))
 
 
 def test_too_few_readings_and_singular_fit(tmp_path):
     data = bending_data()
     data["load_cases"] = [data["load_cases"][0]]
-    data["load_cases"][0]["gauges"] = [g for g in data["load_cases"][0]["gauges"]
-                                       if g["x"] == 5.5]
+    data["load_cases"][0]["gauges"] = [g for g in data["load_cases"][0]["gauges"] if g["x"] == 5.5]
     with pytest.raises(SpecError, match=r"load_cases: 1 usable reading\(s\) for 2 section"):
         identify_file(write(tmp_path, data))
     data = bending_data()
     data["load_cases"] = [data["load_cases"][0]] * 2
-    data["load_cases"][0]["gauges"] = [g for g in data["load_cases"][0]["gauges"]
-                                       if g["x"] == 5.5]
+    data["load_cases"][0]["gauges"] = [g for g in data["load_cases"][0]["gauges"] if g["x"] == 5.5]
     with pytest.raises(SpecError, match=r"load_cases: the fit is singular"):
         identify_file(write(tmp_path, data))
 
@@ -559,10 +641,14 @@ def test_unreadable_and_not_a_mapping(tmp_path):
 @pytest.mark.parametrize(
     ("call", "match"),
     [
-        (lambda: ei_from_bending(-1e4, 4.0, 4.0, 3e-3, (0.0, 8.0)),
-         r"deflection: 0\.003 m has the wrong sign for the load fz = -10000 N"),
-        (lambda: ei_from_bending(-1e4, 4.0, 9.0, -3e-3, (0.0, 8.0)),
-         r"station: 9 m is not inside the span \[0, 8\] m"),
+        (
+            lambda: ei_from_bending(-1e4, 4.0, 4.0, 3e-3, (0.0, 8.0)),
+            r"deflection: 0\.003 m has the wrong sign for the load fz = -10000 N",
+        ),
+        (
+            lambda: ei_from_bending(-1e4, 4.0, 9.0, -3e-3, (0.0, 8.0)),
+            r"station: 9 m is not inside the span \[0, 8\] m",
+        ),
         (lambda: ei_from_bending(-1e4, 0.0, 4.0, -3e-3, (0.0, 8.0)), r"load_x: 0 m is not"),
         (lambda: ei_from_bending(-1e4, 4.0, 4.0, -3e-3, (8.0, 8.0)), r"supports\[1\]"),
         (lambda: ei_from_bending(0.0, 4.0, 4.0, -3e-3, (0.0, 8.0)), r"fz: the test load is zero"),
@@ -571,11 +657,16 @@ def test_unreadable_and_not_a_mapping(tmp_path):
         (lambda: torque_from_load_cells(100.0, 0.0), r"track: must be positive"),
         (lambda: gj_from_torsion(100.0, 0.0, 0.1), r"span: must be positive"),
         (lambda: gj_from_torsion(-100.0, 7.0, 0.1), r"twist: .* of one sign"),
-        (lambda: gj_sections_from_roll(-1e3, (1.6, 9.2), [Inclinometer(3.0, 0.01)], 13.6),
-         r"inclinometers: 1 usable reading\(s\) for 1 section\(s\) and 1 offset"),
-        (lambda: gj_sections_from_roll(-1e3, (1.6, 9.2), [Inclinometer(0.5, 0.0),
-                                                          Inclinometer(1.0, 0.0)], 13.6),
-         r"sections\[0\] .*no reading depends"),
+        (
+            lambda: gj_sections_from_roll(-1e3, (1.6, 9.2), [Inclinometer(3.0, 0.01)], 13.6),
+            r"inclinometers: 1 usable reading\(s\) for 1 section\(s\) and 1 offset",
+        ),
+        (
+            lambda: gj_sections_from_roll(
+                -1e3, (1.6, 9.2), [Inclinometer(0.5, 0.0), Inclinometer(1.0, 0.0)], 13.6
+            ),
+            r"sections\[0\] .*no reading depends",
+        ),
         (lambda: ei_sections_from_bending([], (1.6, 9.2), 13.6), r"load_cases: at least one"),
     ],
 )

@@ -51,18 +51,32 @@ LOADS = (
 
 def flatbed_like_chassis() -> BeamChassis:
     # 28 unequal segments; nodes at the section breaks and at axles 1 and 3
-    nodes = np.unique(np.concatenate((
-        np.linspace(0.0, 2.9, 6), np.linspace(2.9, 8.4, 12), np.linspace(8.4, 11.6, 7),
-        np.linspace(11.6, LENGTH, 5), [9.6, 12.2],
-    )))
+    nodes = np.unique(
+        np.concatenate(
+            (
+                np.linspace(0.0, 2.9, 6),
+                np.linspace(2.9, 8.4, 12),
+                np.linspace(8.4, 11.6, 7),
+                np.linspace(11.6, LENGTH, 5),
+                [9.6, 12.2],
+            )
+        )
+    )
     assert nodes.size - 1 == 28
     on_node = np.isclose(nodes[:, None], [s.x for s in SUPPORTS]).any(axis=0)
     assert on_node.tolist() == [False, True, False, True]
     lengths = np.diff(nodes)
     section = np.searchsorted([s[0] for s in SECTIONS], 0.5 * (nodes[:-1] + nodes[1:])) - 1
     props = np.array([s[1:] for s in SECTIONS])[section]
-    return BeamChassis(lengths, props[:, 0], props[:, 1], props[:, 2], SUPPORTS,
-                       mass=MASS_PER_LENGTH * lengths, neutral_axis_height=NEUTRAL_AXIS_HEIGHT)
+    return BeamChassis(
+        lengths,
+        props[:, 0],
+        props[:, 1],
+        props[:, 2],
+        SUPPORTS,
+        mass=MASS_PER_LENGTH * lengths,
+        neutral_axis_height=NEUTRAL_AXIS_HEIGHT,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -91,8 +105,11 @@ def test_nodes_match_pynite(solved):
 def test_between_nodes_match_pynite(solved):
     chassis, frame = solved
     mids = 0.5 * (frame.stations[:-1] + frame.stations[1:])
-    load_ends = [x for load in LOADS for x in ((load.x,) if isinstance(load, PointLoad)
-                                               else (load.x_start, load.x_end))]
+    load_ends = [
+        x
+        for load in LOADS
+        for x in ((load.x,) if isinstance(load, PointLoad) else (load.x_start, load.x_end))
+    ]
     stations = np.concatenate((mids, load_ends))
     ours = chassis.solve(LOADS, gravity=GRAVITY, stations=stations)
     for name, expected in frame.deflections_between_nodes(stations).items():

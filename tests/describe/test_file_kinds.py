@@ -21,8 +21,11 @@ NOT_TEXT = {
 
 
 @pytest.mark.parametrize("kind", sorted(NOT_TEXT))
-@pytest.mark.parametrize("reader", [load_vehicle, load_manoeuvre, read_case, load_tir],
-                         ids=["vehicle", "manoeuvre", "chassis_case", "tir"])
+@pytest.mark.parametrize(
+    "reader",
+    [load_vehicle, load_manoeuvre, read_case, load_tir],
+    ids=["vehicle", "manoeuvre", "chassis_case", "tir"],
+)
 def test_a_file_that_is_not_utf8_text_is_named(tmp_path, kind, reader):
     path = tmp_path / ("bad.tir" if reader is load_tir else "bad.yaml")
     path.write_bytes(NOT_TEXT[kind])
@@ -38,21 +41,30 @@ def test_an_included_part_that_is_not_text_is_named(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["tyre.tir", "tyre.yaml"])
-@pytest.mark.parametrize("reader", [load_vehicle, load_manoeuvre, read_case],
-                         ids=["vehicle", "manoeuvre", "chassis_case"])
+@pytest.mark.parametrize(
+    "reader",
+    [load_vehicle, load_manoeuvre, read_case],
+    ids=["vehicle", "manoeuvre", "chassis_case"],
+)
 def test_a_tyre_file_where_a_yaml_file_is_expected_says_so(tmp_path, name, reader):
     path = tmp_path / name
     shutil.copy(CITYBUS, path)
-    with pytest.raises(SpecError, match=rf"^{re.escape(str(path))}: a tyre property file "
-                                        r"\(\.tir\), not a YAML file"):
+    with pytest.raises(
+        SpecError,
+        match=rf"^{re.escape(str(path))}: a tyre property file "
+        r"\(\.tir\), not a YAML file",
+    ):
         reader(path)
 
 
 def test_a_yaml_file_where_a_tyre_file_is_expected_says_so(tmp_path):
     path = tmp_path / "steer.tir"
     shutil.copy(shipped_vehicle("x").parent / "modules" / "steer_axle.yaml", path)
-    with pytest.raises(TyreFileError, match=rf"^{re.escape(str(path))}: a YAML file, not a "
-                                            r"tyre property file"):
+    with pytest.raises(
+        TyreFileError,
+        match=rf"^{re.escape(str(path))}: a YAML file, not a "
+        r"tyre property file",
+    ):
         load_tir(path)
 
 

@@ -30,20 +30,32 @@ from truckdyn.describe.vehicle import (
 )
 from truckdyn.run.simulation import input_arrays
 
-VEHICLES = ("tractor_semitrailer_4x2", "tractor_semitrailer_6x4", "b_double",
-            "truck_full_trailer", "flatbed")
+VEHICLES = (
+    "tractor_semitrailer_4x2",
+    "tractor_semitrailer_6x4",
+    "b_double",
+    "truck_full_trailer",
+    "flatbed",
+)
 
 METADATA = {
     # names and free text: they label results and messages, the physics never reads them
-    ("Combination", "name"), ("Combination", "description"), ("Unit", "description"),
+    ("Combination", "name"),
+    ("Combination", "description"),
+    ("Unit", "description"),
     # file format version: checked on load (only 1 exists)
     ("Combination", "schema_version"),
 }
 STRUCTURAL = {
     # names that other keys refer to (couplings name units, groups name axles): renaming one
     # alone makes the file invalid, not ignored
-    ("Unit", "name"), ("Axle", "name"), ("AxleGroup", "name"), ("AxleGroup", "axles"),
-    ("MassItem", "name"), ("_Coupling", "towing"), ("_Coupling", "towed"),
+    ("Unit", "name"),
+    ("Axle", "name"),
+    ("AxleGroup", "name"),
+    ("AxleGroup", "axles"),
+    ("MassItem", "name"),
+    ("_Coupling", "towing"),
+    ("_Coupling", "towed"),
     # a drawbar hinged at the towed unit or not: the other choice makes the full trailer's
     # static loads indeterminate (an error on load), so it cannot be flipped alone
     ("Drawbar", "hinged_at_towed"),
@@ -90,14 +102,20 @@ def _arrays(obj: Any, prefix: str = "") -> dict[str, np.ndarray]:
 def _fingerprint(c: Combination) -> dict[str, np.ndarray]:
     vm = build_vehicle(c)
     ia, _ = input_arrays(vm, 4e-3)
-    return (_arrays(vm.model.arrays, "model") | _arrays(vm.elements, "elements")
-            | _arrays(vm.beams, "beams") | _arrays(vm.static_loads, "loads")
-            | _arrays(ia, "inputs") | _arrays(vm.tyre_models, "tyres"))
+    return (
+        _arrays(vm.model.arrays, "model")
+        | _arrays(vm.elements, "elements")
+        | _arrays(vm.beams, "beams")
+        | _arrays(vm.static_loads, "loads")
+        | _arrays(ia, "inputs")
+        | _arrays(vm.tyre_models, "tyres")
+    )
 
 
 def _same(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> bool:
     return a.keys() == b.keys() and all(
-        a[k].shape == b[k].shape and np.array_equal(a[k], b[k]) for k in a)
+        a[k].shape == b[k].shape and np.array_equal(a[k], b[k]) for k in a
+    )
 
 
 def _changed(value: Any, owner: str, key: str, optional: dict | None = None) -> Any:
@@ -120,8 +138,11 @@ def _changed(value: Any, owner: str, key: str, optional: dict | None = None) -> 
 
 def _owner(model: BaseModel, key: str) -> str:
     """The class that declares field ``key`` of ``model`` (a base class for shared keys)."""
-    return next(k.__name__ for k in reversed(type(model).__mro__)
-                if key in getattr(k, "__annotations__", {}))
+    return next(
+        k.__name__
+        for k in reversed(type(model).__mro__)
+        if key in getattr(k, "__annotations__", {})
+    )
 
 
 def _leaves(model: BaseModel, path: tuple = ()):
@@ -172,9 +193,11 @@ def bases():
     return {}
 
 
-
-@pytest.mark.parametrize(("vehicle", "path", "owner", "key"), CASES,
-                         ids=[f"{v}:{'.'.join(map(str, p))}" for v, p, _, _ in CASES])
+@pytest.mark.parametrize(
+    ("vehicle", "path", "owner", "key"),
+    CASES,
+    ids=[f"{v}:{'.'.join(map(str, p))}" for v, p, _, _ in CASES],
+)
 def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
     c = load_vehicle(shipped_vehicle(vehicle))
     model = c
@@ -182,8 +205,7 @@ def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
         model = model[part] if isinstance(model, list) else getattr(model, part)
     value = _changed(getattr(model, key), owner, key)
     if owner == "TyreRef" and key == "file":
-        other = next(p for p in sorted(shipped_tyres().glob("*.tir"))
-                     if p.name != model.file)
+        other = next(p for p in sorted(shipped_tyres().glob("*.tir")) if p.name != model.file)
         ref = model.model_copy(update={"file": other.name})
         ref._path = other
         mutated = _replace(c, path[:-1], ref)
@@ -196,23 +218,39 @@ def test_changing_a_key_changes_the_model(vehicle, path, owner, key, bases):
         kinds = (path[3],) if path[3] in ("lumped", "beam") else ("rigid", "lumped", "beam")
     changed = False
     for kind in kinds:
+
         def switched(x, kind=kind):
             return x if kind is None else with_chassis(x, {x.units[path[1]].name: kind})
+
         if (vehicle, kind) not in bases:
             bases[(vehicle, kind)] = _fingerprint(switched(c))
         changed |= not _same(bases[(vehicle, kind)], _fingerprint(switched(mutated)))
     assert changed, (
-        f"{vehicle}: {'.'.join(map(str, path))} changed and nothing in the built model did")
+        f"{vehicle}: {'.'.join(map(str, path))} changed and nothing in the built model did"
+    )
 
 
-@pytest.mark.parametrize(("old", "new", "message"), [
-    ("split_stations: [3.34]}", "split_stations: [3.34], bodies: 3}",
-     r"bodies is 3 but 1 split_stations make 2"),
-    ("  ratio: 20.0 ", "  kingpin_track: 1.8\n  ratio: 20.0 ", r"kingpin_track: has no effect with "
-     r"ackermann 0"),
-    ("beam: {segments: 62}", "beam: {segments: 62, segment_load: point}",
-     r"segment_load: a vehicle's beam carries the frame's mass at its nodes"),
-])
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (
+            "split_stations: [3.34]}",
+            "split_stations: [3.34], bodies: 3}",
+            r"bodies is 3 but 1 split_stations make 2",
+        ),
+        (
+            "  ratio: 20.0 ",
+            "  kingpin_track: 1.8\n  ratio: 20.0 ",
+            r"kingpin_track: has no effect with "
+            r"ackermann 0",
+        ),
+        (
+            "beam: {segments: 62}",
+            "beam: {segments: 62, segment_load: point}",
+            r"segment_load: a vehicle's beam carries the frame's mass at its nodes",
+        ),
+    ],
+)
 def test_a_key_that_would_be_ignored_is_an_error(tmp_path, old, new, message):
     """A key that would change nothing where it stands is refused, naming itself."""
     import shutil
@@ -235,9 +273,13 @@ def test_a_gearbox_that_is_not_modelled_is_refused_by_a_run():
 
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     dl = c.units[0].driveline.model_copy(
-        update={"gearbox": CVT(kind="cvt", ratio_min=0.8, ratio_max=15.0)})
+        update={"gearbox": CVT(kind="cvt", ratio_min=0.8, ratio_max=15.0)}
+    )
     tractor = c.units[0].model_copy(update={"driveline": dl})
     vm = prepare(c.model_copy(update={"units": [tractor, *c.units[1:]]}))
-    with pytest.raises(SpecError, match=r"tractor\.driveline\.gearbox: kind cvt is not "
-                                        r"modelled in a run yet"):
+    with pytest.raises(
+        SpecError,
+        match=r"tractor\.driveline\.gearbox: kind cvt is not "
+        r"modelled in a run yet",
+    ):
         input_arrays(vm, 4e-3)

@@ -44,20 +44,28 @@ CHASSIS = f"{shipped_chassis('flatbed').parent}/"  # the shipped chassis folder
 METADATA = {
     # names and free text: they label results and summaries (the last tests check where),
     # the physics never reads them
-    ("Manoeuvre", "name"), ("Manoeuvre", "description"),
-    ("Road", "name"), ("Road", "description"),
-    ("ChassisCase", "name"), ("ChassisCase", "description"),
-    ("_FieldTest", "name"), ("_FieldTest", "description"), ("LoadCaseSpec", "name"),
+    ("Manoeuvre", "name"),
+    ("Manoeuvre", "description"),
+    ("Road", "name"),
+    ("Road", "description"),
+    ("ChassisCase", "name"),
+    ("ChassisCase", "description"),
+    ("_FieldTest", "name"),
+    ("_FieldTest", "description"),
+    ("LoadCaseSpec", "name"),
     # file format version: checked on load (only 1 exists)
-    ("Manoeuvre", "schema_version"), ("ChassisCase", "schema_version"),
+    ("Manoeuvre", "schema_version"),
+    ("ChassisCase", "schema_version"),
     ("_FieldTest", "schema_version"),
 }
 STRUCTURAL = {
     # ``kind`` / ``test`` select the model class (changing it needs the other class's keys)
-    ("*", "kind"), ("*", "test"),
+    ("*", "kind"),
+    ("*", "test"),
     # the same angle in rad or in degrees: exactly one is given (an error otherwise); each
     # is walked where a file gives it
-    ("InclinometerSpec", "roll"), ("InclinometerSpec", "roll_deg"),
+    ("InclinometerSpec", "roll"),
+    ("InclinometerSpec", "roll_deg"),
     # a list of profiles: each profile's keys are walked
     ("Road", "profiles"),
 }
@@ -98,31 +106,65 @@ CHANGES = {
 EXTRA_MANOEUVRES = {
     # the kinds no shipped manoeuvre uses
     "random_road_polyline": {
-        "duration": 2.0, "initial_speed": 10.0,
-        "road": {"track_y": 0.9, "grade": 0.02, "crossfall": 0.01,
-                 "friction": {"left": [[0.0, 1.0], [20.0, 0.5]], "right": 0.8},
-                 "profiles": [{"kind": "iso8608", "road_class": "C", "length": 200.0,
-                               "seed": 3},
-                              {"kind": "table", "side": "left",
-                               "points": [[10.0, 0.0], [12.0, 0.05]]}]},
-        "driver": {"steering": {"kind": "path_follower",
-                                "path": {"kind": "polyline",
-                                         "points": [[0.0, 0.0], [50.0, 0.0], [100.0, 2.0]]}},
-                   "pedals": {"kind": "tables", "throttle": [[0.0, 0.2]],
-                              "brake": [[0.0, 0.0], [1.0, 0.3]]},
-                   "gear": [[0.0, 3.0]]},
+        "duration": 2.0,
+        "initial_speed": 10.0,
+        "road": {
+            "track_y": 0.9,
+            "grade": 0.02,
+            "crossfall": 0.01,
+            "friction": {"left": [[0.0, 1.0], [20.0, 0.5]], "right": 0.8},
+            "profiles": [
+                {"kind": "iso8608", "road_class": "C", "length": 200.0, "seed": 3},
+                {"kind": "table", "side": "left", "points": [[10.0, 0.0], [12.0, 0.05]]},
+            ],
+        },
+        "driver": {
+            "steering": {
+                "kind": "path_follower",
+                "path": {"kind": "polyline", "points": [[0.0, 0.0], [50.0, 0.0], [100.0, 2.0]]},
+            },
+            "pedals": {
+                "kind": "tables",
+                "throttle": [[0.0, 0.2]],
+                "brake": [[0.0, 0.0], [1.0, 0.3]],
+            },
+            "gear": [[0.0, 3.0]],
+        },
         "stop": {"min_time": 0.5, "speed_above": 30.0},
     },
     "iso3888_1_gd_n0": {
-        "duration": 2.0, "initial_speed": 10.0,
-        "road": {"profiles": [{"kind": "iso8608", "gd_n0": 2.0e-5, "side": "right",
-                               "length": 200.0, "seed": 1, "tracks": "identical"}]},
-        "driver": {"steering": {"kind": "path_follower",
-                                "path": {"kind": "iso3888_1", "offset_between": "centre_lines"}}},
+        "duration": 2.0,
+        "initial_speed": 10.0,
+        "road": {
+            "profiles": [
+                {
+                    "kind": "iso8608",
+                    "gd_n0": 2.0e-5,
+                    "side": "right",
+                    "length": 200.0,
+                    "seed": 1,
+                    "tracks": "identical",
+                }
+            ]
+        },
+        "driver": {
+            "steering": {
+                "kind": "path_follower",
+                "path": {"kind": "iso3888_1", "offset_between": "centre_lines"},
+            }
+        },
     },
 }
-EXTRA_CASE_LOAD = {"kind": "uniform", "x_start": 3.0, "x_end": 10.0, "qz": -1000.0,
-                   "qy": -100.0, "tx": 50.0, "y": 0.1, "z": 1.5}
+EXTRA_CASE_LOAD = {
+    "kind": "uniform",
+    "x_start": 3.0,
+    "x_end": 10.0,
+    "qz": -1000.0,
+    "qy": -100.0,
+    "tx": 50.0,
+    "y": 0.1,
+    "z": 1.5,
+}
 
 
 def _manoeuvres() -> dict[str, Manoeuvre]:
@@ -134,19 +176,24 @@ def _manoeuvres() -> dict[str, Manoeuvre]:
 
 def _chassis_cases() -> dict[str, BaseModel]:
     flatbed = read_case(CHASSIS + "flatbed.yaml")
-    return {"flatbed": flatbed,
-            "flatbed+uniform": type(flatbed).model_validate(
-                flatbed.model_dump(exclude_unset=True)
-                | {"loads": [*flatbed.model_dump(exclude_unset=True)["loads"],
-                             EXTRA_CASE_LOAD]})}
+    return {
+        "flatbed": flatbed,
+        "flatbed+uniform": type(flatbed).model_validate(
+            flatbed.model_dump(exclude_unset=True)
+            | {"loads": [*flatbed.model_dump(exclude_unset=True)["loads"], EXTRA_CASE_LOAD]}
+        ),
+    }
 
 
 def _field_tests() -> dict[str, BaseModel]:
-    out = {name: read_field_test(f"{CHASSIS}flatbed_{name}_test.yaml")
-           for name in ("bending", "torsion")}
+    out = {
+        name: read_field_test(f"{CHASSIS}flatbed_{name}_test.yaml")
+        for name in ("bending", "torsion")
+    }
     data = out["torsion"].model_dump(exclude_unset=True)
-    data["inclinometers"] = [{"x": i["x"], "roll": np.radians(i["roll_deg"]).item()}
-                             for i in data["inclinometers"]]
+    data["inclinometers"] = [
+        {"x": i["x"], "roll": np.radians(i["roll_deg"]).item()} for i in data["inclinometers"]
+    ]
     out["torsion_rad"] = type(out["torsion"]).model_validate(data)
     return out
 
@@ -182,8 +229,7 @@ def _takes(model: BaseModel, key: str) -> bool:
 
 
 def _skipped(owner: str, key: str) -> bool:
-    return ((owner, key) in METADATA | STRUCTURAL | set(CROSS_CHECKED)
-            or ("*", key) in STRUCTURAL)
+    return (owner, key) in METADATA | STRUCTURAL | set(CROSS_CHECKED) or ("*", key) in STRUCTURAL
 
 
 def _cases(files: dict[str, BaseModel]) -> list[tuple[str, tuple, str, str]]:
@@ -230,19 +276,30 @@ def vm():
 
 def _run_fingerprint(vm, man: Manoeuvre) -> dict[str, np.ndarray]:
     run = start_run(vm, man)
-    prepared = {"dt": run.dt, "every": run.every, "n_steps": run.n_steps, "limits": run.limits,
-                "driver": run.drv, "driver_state": run.dstate, "inputs": run.ia,
-                "input_state": run.istate, "q": run.q, "v": run.v}
+    prepared = {
+        "dt": run.dt,
+        "every": run.every,
+        "n_steps": run.n_steps,
+        "limits": run.limits,
+        "driver": run.drv,
+        "driver_state": run.dstate,
+        "inputs": run.ia,
+        "input_state": run.istate,
+        "q": run.q,
+        "v": run.v,
+    }
     return _arrays(prepared, "run") | _arrays(build_road(man.road), "road")
 
 
-@pytest.mark.parametrize(("file", "path", "owner", "key"), MANOEUVRE_CASES,
-                         ids=_ids(MANOEUVRE_CASES))
+@pytest.mark.parametrize(
+    ("file", "path", "owner", "key"), MANOEUVRE_CASES, ids=_ids(MANOEUVRE_CASES)
+)
 def test_changing_a_manoeuvre_key_changes_the_run(file, path, owner, key, vm):
     man = MANOEUVRES[file]
     mutated = _mutated(man, path, owner, key)
     assert not _same(_run_fingerprint(vm, man), _run_fingerprint(vm, mutated)), (
-        f"{file}: {'.'.join(map(str, path))} changed and nothing a run starts from did")
+        f"{file}: {'.'.join(map(str, path))} changed and nothing a run starts from did"
+    )
 
 
 def _through_file(root: BaseModel, tmp_path, read) -> Any:
@@ -264,10 +321,13 @@ def _walk_file(files, file, path, owner, key, tmp_path, read):
     try:
         changed = _through_file(_mutated(root, path, owner, key), tmp_path, read)
     except SpecError as err:
-        pytest.fail(f"{file}: changing {'.'.join(map(str, path))} made the file invalid "
-                    f"(give the walk a valid change in CHANGES): {err}")
+        pytest.fail(
+            f"{file}: changing {'.'.join(map(str, path))} made the file invalid "
+            f"(give the walk a valid change in CHANGES): {err}"
+        )
     assert not _same(base, changed), (
-        f"{file}: {'.'.join(map(str, path))} changed and the result did not")
+        f"{file}: {'.'.join(map(str, path))} changed and the result did not"
+    )
 
 
 @pytest.mark.parametrize(("file", "path", "owner", "key"), CASE_CASES, ids=_ids(CASE_CASES))
@@ -275,12 +335,11 @@ def test_changing_a_chassis_case_key_changes_the_deformation(file, path, owner, 
     _walk_file(CHASSIS_CASES, file, path, owner, key, tmp_path, _solved)
 
 
-@pytest.mark.parametrize(("file", "path", "owner", "key"), FIELD_TEST_CASES,
-                         ids=_ids(FIELD_TEST_CASES))
-def test_changing_a_field_test_key_changes_the_identification(file, path, owner, key,
-                                                              tmp_path):
-    _walk_file(FIELD_TESTS, file, path, owner, key, tmp_path,
-               lambda p: _arrays(identify_file(p)))
+@pytest.mark.parametrize(
+    ("file", "path", "owner", "key"), FIELD_TEST_CASES, ids=_ids(FIELD_TEST_CASES)
+)
+def test_changing_a_field_test_key_changes_the_identification(file, path, owner, key, tmp_path):
+    _walk_file(FIELD_TESTS, file, path, owner, key, tmp_path, lambda p: _arrays(identify_file(p)))
 
 
 # ------------------------------------------------------- keys that would be ignored: errors
@@ -292,8 +351,10 @@ def test_a_controller_rate_without_a_controller_is_an_error(vm):
     from truckdyn.run.simulation import simulate
 
     man = MANOEUVRES["pulse_steer"].model_copy(update={"controller_rate_hz": 50.0})
-    message = (r"manoeuvre pulse_steer: controller_rate_hz: sets how often a Python "
-               r"controller passed to simulate is called, and this run has none")
+    message = (
+        r"manoeuvre pulse_steer: controller_rate_hz: sets how often a Python "
+        r"controller passed to simulate is called, and this run has none"
+    )
     with pytest.raises(SpecError, match=message):
         simulate(vm, man)
     with pytest.raises(SpecError, match=message):
@@ -303,12 +364,15 @@ def test_a_controller_rate_without_a_controller_is_an_error(vm):
 TORSION = FIELD_TESTS["torsion"].model_dump(exclude_unset=True)
 
 
-@pytest.mark.parametrize(("change", "message"), [
-    ({"inclinometers": []}, r"shim_at: has no effect without inclinometers"),
-    ({"inclinometers": [], "shim_at": None}, r"shim_side: has no effect without inclinometers"),
-    ({"shim_side": None}, r"shim_side: needed with inclinometers"),
-    ({"shim_side": "right"}, r"inclinometers\[\d\]\.roll_deg: .* against the torque"),
-])
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"inclinometers": []}, r"shim_at: has no effect without inclinometers"),
+        ({"inclinometers": [], "shim_at": None}, r"shim_side: has no effect without inclinometers"),
+        ({"shim_side": None}, r"shim_side: needed with inclinometers"),
+        ({"shim_side": "right"}, r"inclinometers\[\d\]\.roll_deg: .* against the torque"),
+    ],
+)
 def test_where_the_shim_is_acts_through_the_inclinometers(tmp_path, change, message):
     """Without inclinometers the shim's place changes nothing (an error); with them it sets
     the sign of their readings (flipped alone, the readings contradict it)."""
@@ -327,10 +391,16 @@ def test_names_and_descriptions_reach_the_run_info(vm):
 
     man = MANOEUVRES["obstacle_right"]
     info = start_run(vm, man).finish(loop.RUNNING, 0, -1, {}).info
-    assert info.names == {"vehicle": vm.combination.name, "manoeuvre": man.name,
-                          "road": man.road.name}
-    assert info.descriptions == {"vehicle": vm.combination.description,
-                                 "manoeuvre": man.description, "road": man.road.description}
+    assert info.names == {
+        "vehicle": vm.combination.name,
+        "manoeuvre": man.name,
+        "road": man.road.name,
+    }
+    assert info.descriptions == {
+        "vehicle": vm.combination.description,
+        "manoeuvre": man.description,
+        "road": man.road.description,
+    }
     assert all(info.descriptions.values())
 
 

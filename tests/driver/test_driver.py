@@ -52,16 +52,18 @@ def test_follows_a_circle_of_100_m_at_60_kmh():
 @pytest.mark.parametrize("direction", ["left", "right"])
 def test_tracks_a_straight_offset_path(direction):
     side = 1.0 if direction == "left" else -1.0
-    d = follower({"kind": "polyline", "points": [[0.0, 0.0], [5000.0, 0.0]]},
-                 lateral_offset=0.5 * side)
+    d = follower(
+        {"kind": "polyline", "points": [[0.0, 0.0], [5000.0, 0.0]]}, lateral_offset=0.5 * side
+    )
     h = bicycle(*build_driver(d, RATIO, L), RATIO, L, 25.0, 20.0, DT)
     assert np.abs(h[h[:, 0] > 10.0, 2] - 0.5 * side).max() < 0.01
     assert h[:, 2].max() * side < 0.55  # no big overshoot
 
 
 def test_sae_j2179_path_has_the_sine_lateral_acceleration():
-    p = Driver.model_validate({"steering": {"kind": "path_follower", "path": {
-        "kind": "sae_j2179"}}}).steering.path
+    p = Driver.model_validate(
+        {"steering": {"kind": "path_follower", "path": {"kind": "sae_j2179"}}}
+    ).steering.path
     xy = dp.sae_j2179_path(p)
     v, f, a = 88 / 3.6, 0.4, 0.15 * G
     assert xy[-1, 1] == pytest.approx(a / (2 * np.pi * f**2), rel=1e-9)  # STANDARDS: ≈ 1.46 m
@@ -93,8 +95,7 @@ def test_pbs_turn_puts_the_outer_steer_wheel_on_12_5_m():
     d = follower({"kind": "circle", "radius": r, "entry_length": 10.0, "laps": 1.0})
     h = bicycle(*build_driver(d, RATIO, L), RATIO, L, v, 40.0, DT)
     late = h[:, 0] > 30.0
-    assert outer_wheel_radius(h[late], np.array([10.0, r]), track) == pytest.approx(12.5,
-                                                                                     abs=5e-3)
+    assert outer_wheel_radius(h[late], np.array([10.0, r]), track) == pytest.approx(12.5, abs=5e-3)
     # the 90° turn: the steer-axle centre stays on its path; its outer wheel starts the arc a
     # few cm outside 12.5 m while the steering winds up (no entry spiral), then settles
     d = follower({"kind": "pbs_turn_90"}, preview_min=3.0)
@@ -118,8 +119,10 @@ def test_pbs_turn_puts_the_outer_steer_wheel_on_12_5_m():
 B = 2.55
 
 
-@pytest.mark.parametrize(("reference", "centre_b"), [
-    ("centre_lines", 3.5), ("right_edges", 3.5 + 0.05 * B), ("left_edges", 3.5 - 0.05 * B)])
+@pytest.mark.parametrize(
+    ("reference", "centre_b"),
+    [("centre_lines", 3.5), ("right_edges", 3.5 + 0.05 * B), ("left_edges", 3.5 - 0.05 * B)],
+)
 def test_iso3888_1_lanes_and_the_offset_reference(reference, centre_b):
     d = follower({"kind": "iso3888_1", "x_start": 20.0, "offset_between": reference})
     a, b, c = dp.iso3888_1_lanes(d.steering.path)
@@ -205,20 +208,32 @@ def test_speed_controller_brakes_when_too_fast():
 
 
 def open_loop(**keys):
-    return Driver.model_validate({
-        "steering": {"kind": "table", "angle_deg": [[0.0, 0.0], [1.0, 90.0]]},
-        "steering_cutoff_hz": 1e6,
-        "pedals": {"kind": "tables", "throttle": [[1.0, 0.0], [3.0, 1.0]],
-                   "brake": [[0.0, 0.5], [2.0, 0.0]]},
-        "gear": [[0.0, 1], [2.0, 2], [4.0, 0]],
-        "clutch": [[0.0, 0.0], [1.0, 1.0]]} | keys)
+    return Driver.model_validate(
+        {
+            "steering": {"kind": "table", "angle_deg": [[0.0, 0.0], [1.0, 90.0]]},
+            "steering_cutoff_hz": 1e6,
+            "pedals": {
+                "kind": "tables",
+                "throttle": [[1.0, 0.0], [3.0, 1.0]],
+                "brake": [[0.0, 0.5], [2.0, 0.0]],
+            },
+            "gear": [[0.0, 1], [2.0, 2], [4.0, 0]],
+            "clutch": [[0.0, 0.0], [1.0, 1.0]],
+        }
+        | keys
+    )
 
 
-@pytest.mark.parametrize(("t", "expected"), [
-    (0.0, [0.0, 0.0, 0.5, 1, 0.0]), (0.5, [np.pi / 4, 0.0, 0.375, 1, 0.5]),
-    (1.999, [np.pi / 2, 0.4995, 0.00025, 1, 1.0]), (2.0, [np.pi / 2, 0.5, 0.0, 2, 1.0]),
-    (10.0, [np.pi / 2, 1.0, 0.0, 0, 1.0]),
-])
+@pytest.mark.parametrize(
+    ("t", "expected"),
+    [
+        (0.0, [0.0, 0.0, 0.5, 1, 0.0]),
+        (0.5, [np.pi / 4, 0.0, 0.375, 1, 0.5]),
+        (1.999, [np.pi / 2, 0.4995, 0.00025, 1, 1.0]),
+        (2.0, [np.pi / 2, 0.5, 0.0, 2, 1.0]),
+        (10.0, [np.pi / 2, 1.0, 0.0, 0, 1.0]),
+    ],
+)
 def test_open_loop_tables_interpolate_and_the_gear_steps(t, expected):
     drv, state = build_driver(open_loop(), RATIO, L)
     out = np.zeros(N_OUT)
@@ -236,8 +251,15 @@ def test_automatic_gear_is_minus_one():
 
 
 def run_filter(times, angles_deg, cutoff, duration):
-    d = Driver.model_validate({"steering": {"kind": "table", "angle_deg": np.column_stack(
-        [times, angles_deg]).tolist()}, "steering_cutoff_hz": cutoff})
+    d = Driver.model_validate(
+        {
+            "steering": {
+                "kind": "table",
+                "angle_deg": np.column_stack([times, angles_deg]).tolist(),
+            },
+            "steering_cutoff_hz": cutoff,
+        }
+    )
     drv, state = build_driver(d, RATIO, L)
     out = np.zeros(N_OUT)
     t = np.arange(0.0, duration, DT)

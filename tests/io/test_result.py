@@ -11,8 +11,12 @@ import pytest
 
 from truckdyn.io.result import ChannelError, Result, ResultError, RunInfo, check_channel_name
 
-UNITS = {"tractor.chassis.cg.ay": "m/s^2", "semitrailer.axle2.left.fz": "N",
-         "tractor.chassis.cg.yaw_rate": "rad/s", "tractor.cabin.front_centre.ay": "m/s^2"}
+UNITS = {
+    "tractor.chassis.cg.ay": "m/s^2",
+    "semitrailer.axle2.left.fz": "N",
+    "tractor.chassis.cg.yaw_rate": "rad/s",
+    "tractor.cabin.front_centre.ay": "m/s^2",
+}
 
 
 def make_result(n: int = 501, seed: int = 0, **info) -> Result:
@@ -52,17 +56,31 @@ def test_missing_channel_lists_close_matches():
         r.unit("dolly.axle1.right.fz_xyz_long")
 
 
-@pytest.mark.parametrize("name", ["tractor.chassis.cg.ay", "semitrailer.axle2.left.fz",
-                                  "b_double.trailer_2.cg.yaw_rate", "driver.steering_wheel_angle"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "tractor.chassis.cg.ay",
+        "semitrailer.axle2.left.fz",
+        "b_double.trailer_2.cg.yaw_rate",
+        "driver.steering_wheel_angle",
+    ],
+)
 def test_good_channel_names(name):
     assert check_channel_name(name) == name
 
 
-@pytest.mark.parametrize("name, why", [
-    ("ay", "two or more"), ("time", "time base"), ("Tractor.cg.ay", "'Tractor'"),
-    ("tractor..ay", "segment ''"), ("tractor.2axle.fz", "'2axle'"),
-    ("tractor.cg.a y", "'a y'"), ("tractor.cg.ay.", "segment ''"),
-])
+@pytest.mark.parametrize(
+    "name, why",
+    [
+        ("ay", "two or more"),
+        ("time", "time base"),
+        ("Tractor.cg.ay", "'Tractor'"),
+        ("tractor..ay", "segment ''"),
+        ("tractor.2axle.fz", "'2axle'"),
+        ("tractor.cg.a y", "'a y'"),
+        ("tractor.cg.ay.", "segment ''"),
+    ],
+)
 def test_bad_channel_names(name, why):
     with pytest.raises(ResultError, match=why):
         check_channel_name(name)
@@ -88,10 +106,12 @@ def test_parquet_round_trip_is_bit_exact(tmp_path):
     vehicle, manoeuvre = tmp_path / "v.yaml", tmp_path / "m.yaml"
     vehicle.write_text("units: []\n")
     manoeuvre.write_text("speed: 16.7\n")
-    info = RunInfo.from_files([vehicle, manoeuvre], status="diverged",
-                              message="non-finite state at t = 0.498 s",
-                              solver={"method": "semi_implicit_euler", "dt": 1e-3,
-                                      "substeps": [1, 2]})
+    info = RunInfo.from_files(
+        [vehicle, manoeuvre],
+        status="diverged",
+        message="non-finite state at t = 0.498 s",
+        solver={"method": "semi_implicit_euler", "dt": 1e-3, "substeps": [1, 2]},
+    )
     r = make_result()
     r = Result(r.time, {n: r[n] for n in r.channels}, r.units, info)
     path = r.write_parquet(tmp_path / "out" / "run.parquet")
@@ -136,8 +156,8 @@ def test_a_failed_write_keeps_the_old_file_and_leaves_no_partial_one(tmp_path, m
     real = pq.write_table
 
     def crash(table, where, **kw):
-        real(table.slice(0, 10), where, **kw)   # part of the data reaches the disk …
-        raise OSError("disk full")              # … then the write fails
+        real(table.slice(0, 10), where, **kw)  # part of the data reaches the disk …
+        raise OSError("disk full")  # … then the write fails
 
     monkeypatch.setattr(pq, "write_table", crash)
     with pytest.raises(OSError, match="disk full"):
@@ -147,8 +167,9 @@ def test_a_failed_write_keeps_the_old_file_and_leaves_no_partial_one(tmp_path, m
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run.parquet"]
     assert path.read_bytes() == before
     monkeypatch.undo()
-    assert np.array_equal(bits(Result.read_parquet(path)["tractor.chassis.cg.ay"]),
-                          bits(old["tractor.chassis.cg.ay"]))
+    assert np.array_equal(
+        bits(Result.read_parquet(path)["tractor.chassis.cg.ay"]), bits(old["tractor.chassis.cg.ay"])
+    )
 
 
 def test_read_parquet_errors_name_the_file(tmp_path):
@@ -168,10 +189,13 @@ def test_csv_has_units_in_the_header_and_reads_back_exactly(tmp_path):
     r = make_result(n=50)
     path = r.write_csv(tmp_path / "run.csv")
     header = path.read_text().splitlines()[0]
-    assert header == ("time [s],tractor.chassis.cg.ay [m/s^2],semitrailer.axle2.left.fz [N],"
-                      "tractor.chassis.cg.yaw_rate [rad/s],tractor.cabin.front_centre.ay [m/s^2]")
-    rows = np.array([[float(v) for v in line.split(",")]
-                     for line in path.read_text().splitlines()[1:]])
+    assert header == (
+        "time [s],tractor.chassis.cg.ay [m/s^2],semitrailer.axle2.left.fz [N],"
+        "tractor.chassis.cg.yaw_rate [rad/s],tractor.cabin.front_centre.ay [m/s^2]"
+    )
+    rows = np.array(
+        [[float(v) for v in line.split(",")] for line in path.read_text().splitlines()[1:]]
+    )
     assert np.array_equal(bits(rows[:, 0]), bits(r.time))
     for k, name in enumerate(r.channels, start=1):
         assert np.array_equal(bits(rows[:, k]), bits(r[name])), name
@@ -187,8 +211,10 @@ def test_to_pandas_and_with_channels():
     assert df.index.name == "time" and list(df.columns) == list(r.channels)
     assert np.array_equal(df["tractor.chassis.cg.ay"].to_numpy(), r["tractor.chassis.cg.ay"])
     assert df.attrs["units"] == r.units and df.attrs["info"]["status"] == "success"
-    r2 = r.with_channels({"tractor.chassis.cg.ay": np.ones(20), "tractor.chassis.cg.vx":
-                          np.full(20, 16.7)}, units={"tractor.chassis.cg.vx": "m/s"})
+    r2 = r.with_channels(
+        {"tractor.chassis.cg.ay": np.ones(20), "tractor.chassis.cg.vx": np.full(20, 16.7)},
+        units={"tractor.chassis.cg.vx": "m/s"},
+    )
     assert r2.channels[-1] == "tractor.chassis.cg.vx" and r2.unit("tractor.chassis.cg.vx") == "m/s"
     assert np.all(r2["tractor.chassis.cg.ay"] == 1.0)
     assert not np.all(r["tractor.chassis.cg.ay"] == 1.0)

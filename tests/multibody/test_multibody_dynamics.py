@@ -147,6 +147,7 @@ KINDS = ("free", "revolute", "prismatic", "fixed", "bounce_roll", "pitch_yaw")
 def undamped_free_tree(gravity: tuple[float, float, float]):
     """A free-floating tree of every joint type with springs and an internal bushing, no
     dampers, no spring on the root."""
+
     def kinds(seed: int) -> set[str]:
         return set(random_tree(8, np.random.default_rng(seed)).joint_kinds)
 
@@ -173,7 +174,7 @@ def test_energy_error_shrinks_at_the_integrators_order(method: str, order: int, 
         errors.append(np.abs(e - e[0]).max())
     assert errors[1] > 0
     ratio = errors[0] / errors[1]
-    assert 2 ** order * 0.7 < ratio < 2 ** order * 1.4, (errors, ratio)
+    assert 2**order * 0.7 < ratio < 2**order * 1.4, (errors, ratio)
 
 
 def test_momentum_of_a_free_floating_tree_is_conserved() -> None:

@@ -15,14 +15,27 @@ def road(**keys):
     return build_road(Road.model_validate(keys))
 
 
-BUMP = {"kind": "trapezium", "side": "right", "x_start": 20.0, "ramp_up": 0.5, "plateau": 1.0,
-        "ramp_down": 0.25, "height": 0.06}
+BUMP = {
+    "kind": "trapezium",
+    "side": "right",
+    "x_start": 20.0,
+    "ramp_up": 0.5,
+    "plateau": 1.0,
+    "ramp_down": 0.25,
+    "height": 0.06,
+}
 
 
-@pytest.mark.parametrize(("x", "z", "slope"), [
-    (19.0, 0.0, 0.0), (20.25, 0.03, 0.12), (21.0, 0.06, 0.0), (21.625, 0.03, -0.24),
-    (22.0, 0.0, 0.0),
-])
+@pytest.mark.parametrize(
+    ("x", "z", "slope"),
+    [
+        (19.0, 0.0, 0.0),
+        (20.25, 0.03, 0.12),
+        (21.0, 0.06, 0.0),
+        (21.625, 0.03, -0.24),
+        (22.0, 0.0, 0.0),
+    ],
+)
 def test_trapezium_under_the_right_track(x, z, slope):
     r = road(profiles=[BUMP])
     assert road_point(r, x, -1.0)[:2] == pytest.approx((z, slope), abs=1e-12)
@@ -33,8 +46,12 @@ def test_trapezium_under_the_right_track(x, z, slope):
 
 
 def test_wider_tracks_and_a_table_under_both():
-    r = road(track_y=0.9, profiles=[{"kind": "table", "side": "both",
-                                     "points": [[0.0, 0.0], [10.0, 0.2], [20.0, 0.1]]}])
+    r = road(
+        track_y=0.9,
+        profiles=[
+            {"kind": "table", "side": "both", "points": [[0.0, 0.0], [10.0, 0.2], [20.0, 0.1]]}
+        ],
+    )
     for y in (-2.0, -0.9, 0.0, 0.45, 0.9, 2.0):
         assert road_point(r, 5.0, y)[:3] == pytest.approx((0.1, 0.02, 0.0))
         assert road_point(r, 25.0, y)[:2] == pytest.approx((0.1, 0.0))  # end value held
@@ -52,23 +69,42 @@ def test_grade_rises_forward_and_crossfall_raises_the_left_side():
 
 
 def test_friction_per_track_with_a_step_and_a_ramp():
-    r = road(friction={"left": 0.8, "right": [[0.0, 1.0], [50.0, 1.0], [50.0, 0.2],
-                                              [60.0, 0.2], [70.0, 0.6]]})
+    r = road(
+        friction={
+            "left": 0.8,
+            "right": [[0.0, 1.0], [50.0, 1.0], [50.0, 0.2], [60.0, 0.2], [70.0, 0.6]],
+        }
+    )
     mu = lambda x, y: road_point(r, x, y)[3]  # noqa: E731
     assert [mu(x, 0.3) for x in (-5.0, 49.0, 55.0)] == pytest.approx([0.8] * 3)
     assert [mu(x, -0.3) for x in (-5.0, 49.999, 50.0, 55.0, 65.0, 90.0)] == pytest.approx(
-        [1.0, 1.0, 0.2, 0.2, 0.4, 0.6])
+        [1.0, 1.0, 0.2, 0.2, 0.4, 0.6]
+    )
     assert road_point(road(friction=0.5), 1.0, -1.0)[3] == 0.5
     assert road_point(road(), 1.0, 1.0)[3] == 1.0
 
 
 def test_compiled_look_up_equals_a_numpy_reference():
-    spec = Road.model_validate({
-        "track_y": 1.05, "grade": -0.02, "crossfall": 0.01,
-        "profiles": [BUMP, {"kind": "table", "side": "left", "points": [[5, 0.0], [30, 0.1]]},
-                     {"kind": "iso8608", "road_class": "C", "length": 200.0, "seed": 7,
-                      "x_start": -10.0, "spacing": 0.1}],
-        "friction": {"left": [[0.0, 0.9], [40.0, 0.5]], "right": 0.7}})
+    spec = Road.model_validate(
+        {
+            "track_y": 1.05,
+            "grade": -0.02,
+            "crossfall": 0.01,
+            "profiles": [
+                BUMP,
+                {"kind": "table", "side": "left", "points": [[5, 0.0], [30, 0.1]]},
+                {
+                    "kind": "iso8608",
+                    "road_class": "C",
+                    "length": 200.0,
+                    "seed": 7,
+                    "x_start": -10.0,
+                    "spacing": 0.1,
+                },
+            ],
+            "friction": {"left": [[0.0, 0.9], [40.0, 0.5]], "right": 0.7},
+        }
+    )
     r = build_road(spec)
     x0, dx, grid = r.grid()
     xg = x0 + dx * np.arange(grid.shape[1])
@@ -87,12 +123,18 @@ def test_compiled_look_up_equals_a_numpy_reference():
         dzx = (road_point(r, x + h, y)[0] - road_point(r, x - h, y)[0]) / (2 * h)
         if abs(dzx - road_point(r, x, y)[1]) > 1e-5:  # a kink within h: check one side
             assert road_point(r, x, y)[1] == pytest.approx(
-                (road_point(r, x + h, y)[0] - z) / h, abs=1e-4)
+                (road_point(r, x + h, y)[0] - z) / h, abs=1e-4
+            )
 
 
 def random_road(**keys):
-    spec = {"kind": "iso8608", "length": 4000.0, "seed": 11, "band": [0.02, 4.0],
-            "spacing": 0.05} | keys
+    spec = {
+        "kind": "iso8608",
+        "length": 4000.0,
+        "seed": 11,
+        "band": [0.02, 4.0],
+        "spacing": 0.05,
+    } | keys
     return build_road(Road.model_validate({"profiles": [spec]})).grid()[2]
 
 
@@ -139,30 +181,51 @@ def write(tmp_path, name, text):
 
 
 def test_a_road_file_loads(tmp_path):
-    path = write(tmp_path, "r.yaml", "schema_version: 1\ngrade: 0.05\nprofiles:\n"
-                 "  - {kind: iso8608, road_class: A, length: 100, seed: 1}\n")
+    path = write(
+        tmp_path,
+        "r.yaml",
+        "schema_version: 1\ngrade: 0.05\nprofiles:\n"
+        "  - {kind: iso8608, road_class: A, length: 100, seed: 1}\n",
+    )
     r = build_road(load_road(path))
     assert road_point(r, 0.0, 0.0)[1] != 0.0
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ("grade_pct: 5", r"r\.yaml: grade_pct: unknown key.*keys here are: .*grade"),
-    ("profiles: [{kind: bump}]", r"profiles\[0\]\.kind: expected kind to be one of: table, "
-                                 r"trapezium, iso8608"),
-    ("profiles: [{kind: iso8608, road_class: Z, length: 100, seed: 1}]",
-     r"profiles\[0\]\.road_class: .*'A'"),
-    ("profiles: [{kind: iso8608, road_class: A, gd_n0: 1e-5, length: 100, seed: 1}]",
-     r"profiles\[0\]: give exactly one of road_class"),
-    ("profiles: [{kind: iso8608, road_class: A, length: 100, seed: 1, spacing: 0.5}]",
-     r"spacing 0.5 m cannot carry n_max 2.83"),
-    ("profiles: [{kind: table, side: left, points: [[0, 0], [0, 1]]}]",
-     r"profiles\[0\]\.points: .*increase strictly; row 1"),
-    ("profiles: [{kind: trapezium, side: middle, x_start: 0, ramp_up: 1, plateau: 0, "
-     "ramp_down: 1, height: 0.1}]", r"profiles\[0\]\.side: .*'left', 'right' or 'both'"),
-    ("friction: {left: [[0, 1], [10, -0.1]], right: 1}", r"friction\.left: .*row 1 has -0.1"),
-    ("friction: {left: 1}", r"friction\.right: required key is missing"),
-    ("crossfall: 2", r"crossfall: .*less than or equal to 1"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("grade_pct: 5", r"r\.yaml: grade_pct: unknown key.*keys here are: .*grade"),
+        (
+            "profiles: [{kind: bump}]",
+            r"profiles\[0\]\.kind: expected kind to be one of: table, "
+            r"trapezium, iso8608",
+        ),
+        (
+            "profiles: [{kind: iso8608, road_class: Z, length: 100, seed: 1}]",
+            r"profiles\[0\]\.road_class: .*'A'",
+        ),
+        (
+            "profiles: [{kind: iso8608, road_class: A, gd_n0: 1e-5, length: 100, seed: 1}]",
+            r"profiles\[0\]: give exactly one of road_class",
+        ),
+        (
+            "profiles: [{kind: iso8608, road_class: A, length: 100, seed: 1, spacing: 0.5}]",
+            r"spacing 0.5 m cannot carry n_max 2.83",
+        ),
+        (
+            "profiles: [{kind: table, side: left, points: [[0, 0], [0, 1]]}]",
+            r"profiles\[0\]\.points: .*increase strictly; row 1",
+        ),
+        (
+            "profiles: [{kind: trapezium, side: middle, x_start: 0, ramp_up: 1, plateau: 0, "
+            "ramp_down: 1, height: 0.1}]",
+            r"profiles\[0\]\.side: .*'left', 'right' or 'both'",
+        ),
+        ("friction: {left: [[0, 1], [10, -0.1]], right: 1}", r"friction\.left: .*row 1 has -0.1"),
+        ("friction: {left: 1}", r"friction\.right: required key is missing"),
+        ("crossfall: 2", r"crossfall: .*less than or equal to 1"),
+    ],
+)
 def test_bad_road_files_name_file_and_key(tmp_path, text, message):
     path = write(tmp_path, "r.yaml", "schema_version: 1\n" + text + "\n")
     with pytest.raises(SpecError, match=message):

@@ -21,9 +21,11 @@ def _with_ackermann(value: float, kingpin_track: float | None = None):
     tractor = c.units[0]
     steer = tractor.axles[0]
     steering = steer.steering.model_copy(
-        update={"ackermann": value, "kingpin_track": kingpin_track})
+        update={"ackermann": value, "kingpin_track": kingpin_track}
+    )
     tractor = tractor.model_copy(
-        update={"axles": [steer.model_copy(update={"steering": steering}), *tractor.axles[1:]]})
+        update={"axles": [steer.model_copy(update={"steering": steering}), *tractor.axles[1:]]}
+    )
     return prepare(c.model_copy(update={"units": [tractor, *c.units[1:]]}))
 
 
@@ -46,10 +48,12 @@ def test_full_ackermann_meets_the_ackermann_condition(kingpin_track):
             inner, outer = (left, right) if sign > 0 else (-right, -left)
             assert inner > outer > 0.0
             assert 1 / math.tan(outer) - 1 / math.tan(inner) == pytest.approx(
-                e / (drive.x - steer.x), rel=1e-12)
+                e / (drive.x - steer.x), rel=1e-12
+            )
             # the reference angle is the one midway: cot δ = (cot δ_o + cot δ_i) / 2
             assert (1 / math.tan(outer) + 1 / math.tan(inner)) / 2 == pytest.approx(
-                1 / math.tan(math.radians(road_deg)), rel=1e-12)
+                1 / math.tan(math.radians(road_deg)), rel=1e-12
+            )
 
 
 def test_parallel_steer_and_the_blend():
@@ -58,11 +62,11 @@ def test_parallel_steer_and_the_blend():
     full = _angles(_with_ackermann(1.0), swa)
     half = _angles(_with_ackermann(0.5), swa)
     assert parallel == pytest.approx((math.radians(15.0),) * 2, rel=1e-12)
-    assert half == pytest.approx(tuple(0.5 * (p + f) for p, f in zip(parallel, full,
-                                                                     strict=True)), rel=1e-12)
+    assert half == pytest.approx(
+        tuple(0.5 * (p + f) for p, f in zip(parallel, full, strict=True)), rel=1e-12
+    )
     # the inner wheel stops at max_angle_deg
-    limit = math.radians(_with_ackermann(1.0).combination.units[0].axles[0].steering
-                         .max_angle_deg)
+    limit = math.radians(_with_ackermann(1.0).combination.units[0].axles[0].steering.max_angle_deg)
     assert _angles(_with_ackermann(1.0), math.radians(44.0) * 20.0)[0] == limit
 
 
@@ -70,12 +74,19 @@ def test_full_ackermann_takes_out_the_steered_tyres_fight_at_low_speed():
     """5 km/h, road-wheel angle 15° (R ≈ 11 m): with parallel steer the inner tyre runs at
     the larger slip angle and the outer one is dragged the other way; the two tyres'
     lateral forces differ by far more than with Ackermann geometry."""
-    man = Manoeuvre.model_validate({
-        "schema_version": 1, "name": "slow_turn", "duration": 30.0, "initial_speed": 1.3889,
-        "driver": {"steering": {"kind": "table",
-                                "angle_deg": [[0.0, 0.0], [5.0, 0.0], [10.0, 300.0]]},
-                   "pedals": {"kind": "speed_controller", "speed": [[0.0, 1.3889]]}},
-        "output_rate_hz": 20.0})
+    man = Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "slow_turn",
+            "duration": 30.0,
+            "initial_speed": 1.3889,
+            "driver": {
+                "steering": {"kind": "table", "angle_deg": [[0.0, 0.0], [5.0, 0.0], [10.0, 300.0]]},
+                "pedals": {"kind": "speed_controller", "speed": [[0.0, 1.3889]]},
+            },
+            "output_rate_hz": 20.0,
+        }
+    )
     fight = {}
     for value in (0.0, 1.0):
         r = simulate(_with_ackermann(value), man)

@@ -40,6 +40,7 @@ def _turns(threshold):
     def check(r, man, u):
         _holds(r, man, u)
         assert np.abs(_first(r, u, "chassis.cg.yaw_rate")).max() > threshold, "it turns"
+
     return check
 
 
@@ -47,6 +48,7 @@ def _leaves_the_lane(offset):
     def check(r, man, u):
         _holds(r, man, u)
         assert np.abs(_first(r, u, "chassis.cg.y")).max() > offset, "it moves sideways"
+
     return check
 
 
@@ -87,8 +89,7 @@ def _vehicle(name):
 def test_a_shipped_manoeuvre_runs_on_a_shipped_vehicle(vehicle, manoeuvre):
     seconds, check = CASES[manoeuvre]
     man = load_manoeuvre(shipped_manoeuvre(manoeuvre))
-    man = man.model_copy(update={"duration": min(seconds, man.duration),
-                                 "output_rate_hz": 20.0})
+    man = man.model_copy(update={"duration": min(seconds, man.duration), "output_rate_hz": 20.0})
     vm = _vehicle(vehicle)
     r = simulate(vm, man)
     allowed = {"success", "rollover"} if manoeuvre in MAY_ROLL else {"success"}

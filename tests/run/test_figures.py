@@ -20,44 +20,100 @@ from truckdyn.io.result import Result, RunInfo
 from truckdyn.run import prepare, simulate
 
 ALWAYS = {"trajectory.png", "articulation.png", "chassis_deformation.png"}
-SUSPENSION = ["tractor.steer.left.suspension", "tractor.steer.right.suspension",
-              "tractor.drive.left.suspension", "tractor.drive.right.suspension"]
-CABIN = [f"tractor.cabin.{c}.suspension"
-         for c in ("front_left", "front_right", "rear_left", "rear_right")]
+SUSPENSION = [
+    "tractor.steer.left.suspension",
+    "tractor.steer.right.suspension",
+    "tractor.drive.left.suspension",
+    "tractor.drive.right.suspension",
+]
+CABIN = [
+    f"tractor.cabin.{c}.suspension"
+    for c in ("front_left", "front_right", "rear_left", "rear_right")
+]
 #: manoeuvre → (duration of the short run [s], {file: channels it must draw})
 EXPECTED = {
-    "acceleration_first_gear": (3.0, {
-        "drive.png": ["tractor.chassis.cg.vx", "tractor.engine.speed", "tractor.gearbox.gear",
-                      "driver.clutch"],
-        "longitudinal.png": ["tractor.chassis.cg.ax", "tractor.cabin.front_centre.ax",
-                             "tractor.cabin.pitch_rate", "tractor.chassis.cg.roll_rate",
-                             "tractor.cabin.roll_rate"],
-        "suspension.png": SUSPENSION, "cabin_suspension.png": CABIN}),
-    "obstacle_right": (4.5, {  # the bump is at x = 30 m: the front axle reaches it at 3.6 s
-        "suspension.png": SUSPENSION, "cabin_suspension.png": CABIN,
-        "vertical.png": ["tractor.chassis.cg.az", "tractor.cabin.front_centre.az",
-                         "tractor.chassis.cg.roll", "tractor.chassis.cg.pitch",
-                         "tractor.cabin.roll_rate", "tractor.cabin.pitch_rate",
-                         "tractor.cabin.yaw_rate"]}),
-    "double_lane_change_60kmh": (3.0, {
-        "lateral.png": ["driver.steering_wheel_angle", "tractor.chassis.cg.ay",
-                        "tractor.cabin.front_centre.ay", "trailer.chassis.cg.ay",
-                        "tractor.chassis.cg.yaw_rate", "trailer.chassis.cg.yaw_rate",
-                        "tractor.chassis.cg.roll_rate", "tractor.cabin.roll_rate"],
-        "suspension.png": SUSPENSION}),
-    "emergency_braking_60kmh": (2.5, {
-        "braking.png": ["tractor.chassis.cg.vx", "tractor.chassis.cg.ax",
-                        "tractor.cabin.front_centre.ax", "tractor.chassis.cg.pitch",
-                        "tractor.cabin.pitch_rate", "tractor.chassis.cg.az",
-                        "tractor.cabin.front_centre.az"],
-        "axle_loads.png": ["tractor.steer.left.fz+tractor.steer.right.fz",
-                           "trailer.axle3.left.fz+trailer.axle3.right.fz"],
-        "suspension.png": SUSPENSION, "cabin_suspension.png": CABIN}),
+    "acceleration_first_gear": (
+        3.0,
+        {
+            "drive.png": [
+                "tractor.chassis.cg.vx",
+                "tractor.engine.speed",
+                "tractor.gearbox.gear",
+                "driver.clutch",
+            ],
+            "longitudinal.png": [
+                "tractor.chassis.cg.ax",
+                "tractor.cabin.front_centre.ax",
+                "tractor.cabin.pitch_rate",
+                "tractor.chassis.cg.roll_rate",
+                "tractor.cabin.roll_rate",
+            ],
+            "suspension.png": SUSPENSION,
+            "cabin_suspension.png": CABIN,
+        },
+    ),
+    "obstacle_right": (
+        4.5,
+        {  # the bump is at x = 30 m: the front axle reaches it at 3.6 s
+            "suspension.png": SUSPENSION,
+            "cabin_suspension.png": CABIN,
+            "vertical.png": [
+                "tractor.chassis.cg.az",
+                "tractor.cabin.front_centre.az",
+                "tractor.chassis.cg.roll",
+                "tractor.chassis.cg.pitch",
+                "tractor.cabin.roll_rate",
+                "tractor.cabin.pitch_rate",
+                "tractor.cabin.yaw_rate",
+            ],
+        },
+    ),
+    "double_lane_change_60kmh": (
+        3.0,
+        {
+            "lateral.png": [
+                "driver.steering_wheel_angle",
+                "tractor.chassis.cg.ay",
+                "tractor.cabin.front_centre.ay",
+                "trailer.chassis.cg.ay",
+                "tractor.chassis.cg.yaw_rate",
+                "trailer.chassis.cg.yaw_rate",
+                "tractor.chassis.cg.roll_rate",
+                "tractor.cabin.roll_rate",
+            ],
+            "suspension.png": SUSPENSION,
+        },
+    ),
+    "emergency_braking_60kmh": (
+        2.5,
+        {
+            "braking.png": [
+                "tractor.chassis.cg.vx",
+                "tractor.chassis.cg.ax",
+                "tractor.cabin.front_centre.ax",
+                "tractor.chassis.cg.pitch",
+                "tractor.cabin.pitch_rate",
+                "tractor.chassis.cg.az",
+                "tractor.cabin.front_centre.az",
+            ],
+            "axle_loads.png": [
+                "tractor.steer.left.fz+tractor.steer.right.fz",
+                "trailer.axle3.left.fz+trailer.axle3.right.fz",
+            ],
+            "suspension.png": SUSPENSION,
+            "cabin_suspension.png": CABIN,
+        },
+    ),
 }
-ALWAYS_CHANNELS = {"articulation.png": ["trailer.articulation"],
-                   "chassis_deformation.png": ["tractor.frame.twist", "trailer.frame.twist",
-                                               "tractor.frame.deflection"],
-                   "trajectory.png": ["tractor.chassis.cg", "trailer.chassis.cg"]}
+ALWAYS_CHANNELS = {
+    "articulation.png": ["trailer.articulation"],
+    "chassis_deformation.png": [
+        "tractor.frame.twist",
+        "trailer.frame.twist",
+        "tractor.frame.deflection",
+    ],
+    "trajectory.png": ["tractor.chassis.cg", "trailer.chassis.cg"],
+}
 
 
 @pytest.fixture(scope="module")
@@ -128,14 +184,14 @@ def test_units_are_those_an_engineer_reads(results):
     finally:
         for fig in figs.values():
             plt.close(fig)
-    loads = build_figures(results["emergency_braking_60kmh"],
-                          manoeuvre="emergency_braking_60kmh")
+    loads = build_figures(results["emergency_braking_60kmh"], manoeuvre="emergency_braking_60kmh")
     try:
         rb = results["emergency_braking_60kmh"]
         (steer,) = _lines(loads["axle_loads.png"])["tractor.steer.left.fz+tractor.steer.right.fz"]
         assert steer.get_label() == "tractor.steer.left+right.fz_kn"
-        np.testing.assert_allclose(steer.get_ydata(), 1e-3 * (rb["tractor.steer.left.fz"]
-                                                               + rb["tractor.steer.right.fz"]))
+        np.testing.assert_allclose(
+            steer.get_ydata(), 1e-3 * (rb["tractor.steer.left.fz"] + rb["tractor.steer.right.fz"])
+        )
     finally:
         for fig in loads.values():
             plt.close(fig)
@@ -161,24 +217,41 @@ def test_the_set_is_found_from_the_manoeuvre_named_in_the_metadata(results):
         plt.close(fig)
 
 
-@pytest.mark.parametrize(("name", "kind"), [
-    ("acceleration_first_gear", "acceleration"), ("obstacle_right", "obstacle"),
-    ("double_lane_change_60kmh", "lane_change"), ("iso3888_2", "lane_change"),
-    ("emergency_braking_60kmh", "braking"), ("Emergency-Braking 80", "braking"),
-    ("pulse_steer", "generic"), ("sae_j2179_single_lane_change", "generic"), (None, "generic"),
-])
+@pytest.mark.parametrize(
+    ("name", "kind"),
+    [
+        ("acceleration_first_gear", "acceleration"),
+        ("obstacle_right", "obstacle"),
+        ("double_lane_change_60kmh", "lane_change"),
+        ("iso3888_2", "lane_change"),
+        ("emergency_braking_60kmh", "braking"),
+        ("Emergency-Braking 80", "braking"),
+        ("pulse_steer", "generic"),
+        ("sae_j2179_single_lane_change", "generic"),
+        (None, "generic"),
+    ],
+)
 def test_manoeuvre_kinds(name, kind):
     assert manoeuvre_kind(name) == kind
 
 
 def test_other_manoeuvres_get_the_generic_set_and_a_rigid_chassis_no_deformation(results):
     r = results["double_lane_change_60kmh"]
-    rigid = Result(r.time, {n: r[n] for n in r.channels if ".frame." not in n},
-                   {n: u for n, u in r.units.items() if ".frame." not in n}, r.info)
+    rigid = Result(
+        r.time,
+        {n: r[n] for n in r.channels if ".frame." not in n},
+        {n: u for n, u in r.units.items() if ".frame." not in n},
+        r.info,
+    )
     figs = build_figures(rigid, manoeuvre="pulse_steer")
     try:
-        assert set(figs) == {"lateral.png", "longitudinal.png", "suspension.png",
-                             "articulation.png", "trajectory.png"}
+        assert set(figs) == {
+            "lateral.png",
+            "longitudinal.png",
+            "suspension.png",
+            "articulation.png",
+            "trajectory.png",
+        }
         assert "tractor.chassis.cg.ay" in _lines(figs["lateral.png"])
         assert "tractor.chassis.cg.vx" in _lines(figs["longitudinal.png"])
     finally:
@@ -186,14 +259,20 @@ def test_other_manoeuvres_get_the_generic_set_and_a_rigid_chassis_no_deformation
             plt.close(fig)
 
 
-MEASURED = ["tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.steer.left.suspension",
-            "tractor.chassis.cg.x", "tractor.chassis.cg.y"]
+MEASURED = [
+    "tractor.chassis.cg.ay",
+    "trailer.chassis.cg.ay",
+    "tractor.steer.left.suspension",
+    "tractor.chassis.cg.x",
+    "tractor.chassis.cg.y",
+]
 
 
 def _resampled(r: Result, rate_hz: float) -> Result:
     t = np.arange(0.0, r.time[-1] + 1e-9, 1.0 / rate_hz)
-    return Result(t, {n: np.interp(t, r.time, r[n]) for n in MEASURED},
-                  {n: r.unit(n) for n in MEASURED})
+    return Result(
+        t, {n: np.interp(t, r.time, r[n]) for n in MEASURED}, {n: r.unit(n) for n in MEASURED}
+    )
 
 
 def test_a_measurement_is_drawn_solid_under_the_dashed_simulation(results, tmp_path):
@@ -224,8 +303,7 @@ def test_a_measurement_is_drawn_solid_under_the_dashed_simulation(results, tmp_p
             plt.close(fig)
 
 
-def test_a_measurement_sampled_too_slowly_for_the_filter_is_drawn_unfiltered(results,
-                                                                              tmp_path):
+def test_a_measurement_sampled_too_slowly_for_the_filter_is_drawn_unfiltered(results, tmp_path):
     r = results["double_lane_change_60kmh"]
     csv = r.write_csv(tmp_path / "measured.csv", ["tractor.chassis.cg.ay"])  # 50 Hz
     figs = build_figures(r, csv, manoeuvre="double_lane_change_60kmh")
@@ -250,7 +328,8 @@ def test_a_measurement_column_the_result_lacks_is_an_error(results, tmp_path):
 def test_truckdyn_run_plots_with_a_measurement(results, tmp_path):
     text = find_manoeuvre("double_lane_change_60kmh").read_text(encoding="utf-8")
     text = text.replace("duration: 10.0", "duration: 3.0").replace(
-        "output_rate_hz: 1000.0", "output_rate_hz: 50.0")
+        "output_rate_hz: 1000.0", "output_rate_hz: 50.0"
+    )
     man = tmp_path / "double_lane_change_60kmh.yaml"
     man.write_text(text)
     csv = _resampled(results["double_lane_change_60kmh"], 200.0).write_csv(tmp_path / "m.csv")
@@ -258,8 +337,7 @@ def test_truckdyn_run_plots_with_a_measurement(results, tmp_path):
     args = ["run", "tractor_semitrailer_4x2", str(man), "-o", str(out), "--chassis", "rigid"]
     res = CliRunner().invoke(app, [*args, "--measured", str(csv)])
     assert res.exit_code == 2 and "--plot" in res.output
-    res = CliRunner().invoke(app, [*args, "--plot", str(tmp_path / "figs"), "--measured",
-                                   str(csv)])
+    res = CliRunner().invoke(app, [*args, "--plot", str(tmp_path / "figs"), "--measured", str(csv)])
     assert res.exit_code == 0, res.output
     written = {p.name for p in (tmp_path / "figs").iterdir()}
     assert written == {"lateral.png", "suspension.png", "articulation.png", "trajectory.png"}

@@ -27,7 +27,8 @@ def test_the_adaptive_run_lands_on_the_converged_answer(rigid):
     0.05 ms run than the default 4 ms step is (sample by sample, relative to each channel's
     peak: measured 0.14 % against 2.9 % for the tractor's a_y), and it refined its steps."""
     man = load_manoeuvre(find_manoeuvre("double_lane_change_60kmh")).model_copy(
-        update={"duration": 2.5})
+        update={"duration": 2.5}
+    )
     fine = simulate(rigid, man, dt=5e-5)
     adaptive = adaptive_run(rigid, man, rtol=1e-6, atol=1e-6)
     default = simulate(rigid, man)
@@ -39,7 +40,8 @@ def test_the_adaptive_run_lands_on_the_converged_answer(rigid):
 
 def test_the_adaptive_run_refuses_a_manoeuvre_that_brakes(rigid):
     man = load_manoeuvre(find_manoeuvre("emergency_braking_60kmh")).model_copy(
-        update={"duration": 1.5})
+        update={"duration": 1.5}
+    )
     with pytest.raises(ValueError, match="brakes at"):
         adaptive_run(rigid, man, rtol=1e-4, atol=1e-4)
 

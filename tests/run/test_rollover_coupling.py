@@ -32,20 +32,32 @@ CHUNK = 5  # steps between checks (20 ms)
 
 def _table(name: str, speed: float, angle_deg: list, friction: float = 1.0) -> Manoeuvre:
     duration = angle_deg[-1][0]
-    return Manoeuvre.model_validate({
-        "schema_version": 1, "name": name, "duration": duration, "initial_speed": speed,
-        "road": {"friction": friction},
-        "driver": {"steering": {"kind": "table", "angle_deg": angle_deg},
-                   "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]}}})
+    return Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": name,
+            "duration": duration,
+            "initial_speed": speed,
+            "road": {"friction": friction},
+            "driver": {
+                "steering": {"kind": "table", "angle_deg": angle_deg},
+                "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]},
+            },
+        }
+    )
 
 
 MANOEUVRES = {  # (manoeuvre, its road's friction scale)
     # the shipped ramp's (2 deg/s) at 10 deg/s on its friction 2, to roll over in 10 s, not 40
-    "ramp": lambda: (_table("ramp_10deg_s", 16.6667, [[0.0, 0.0], [0.5, 0.0], [20.0, 195.0]],
-                            2.0), 2.0),
+    "ramp": lambda: (
+        _table("ramp_10deg_s", 16.6667, [[0.0, 0.0], [0.5, 0.0], [20.0, 195.0]], 2.0),
+        2.0,
+    ),
     "iso3888_2": lambda: (load_manoeuvre(find_manoeuvre("iso3888_2")), 1.0),
-    "step": lambda: (_table("step_200deg_90kmh", 25.0, [[0.0, 0.0], [0.5, 0.0], [0.8, 200.0],
-                                                        [4.0, 200.0]]), 1.0),
+    "step": lambda: (
+        _table("step_200deg_90kmh", 25.0, [[0.0, 0.0], [0.5, 0.0], [0.8, 200.0], [4.0, 200.0]]),
+        1.0,
+    ),
 }
 
 
@@ -86,12 +98,15 @@ def test_the_fifth_wheel_holds_the_units_together_as_they_roll_over(manoeuvre, c
         worst = np.maximum(worst, np.abs([spring, run.q[pitch], twist]))
     assert status in (loop.RUNNING, loop.LIFTED)
     assert step * run.dt < man.duration  # it rolled over (or tipped past 30°) in the run
-    assert worst[0] <= roll_bound, f"fifth wheel roll {math.degrees(worst[0]):.2f}° > " \
-        f"{math.degrees(roll_bound):.2f}°"
-    assert worst[1] <= pitch_bound, f"plate pitch {math.degrees(worst[1]):.2f}° > " \
-        f"{math.degrees(pitch_bound):.2f}°"
-    assert worst[2] <= twist_bound, f"tractor twist {math.degrees(worst[2]):.2f}° > " \
-        f"{math.degrees(twist_bound):.2f}°"
+    assert worst[0] <= roll_bound, (
+        f"fifth wheel roll {math.degrees(worst[0]):.2f}° > {math.degrees(roll_bound):.2f}°"
+    )
+    assert worst[1] <= pitch_bound, (
+        f"plate pitch {math.degrees(worst[1]):.2f}° > {math.degrees(pitch_bound):.2f}°"
+    )
+    assert worst[2] <= twist_bound, (
+        f"tractor twist {math.degrees(worst[2]):.2f}° > {math.degrees(twist_bound):.2f}°"
+    )
 
 
 def _front_span_moment(vm, mu: float) -> float:

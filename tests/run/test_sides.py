@@ -20,18 +20,29 @@ V80 = 80 / 3.6  # m/s
 
 def _manoeuvre(duration: float, speed: float, wheel_deg: float) -> Manoeuvre:
     """Constant speed (speed controller), the steering wheel ramped to ``wheel_deg`` in 2 s."""
-    return Manoeuvre.model_validate({
-        "schema_version": 1, "name": "sides", "duration": duration, "initial_speed": speed,
-        "driver": {"steering": {"kind": "table",
-                                "angle_deg": [[0.0, 0.0], [1.0, 0.0], [3.0, wheel_deg]]},
-                   "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]}},
-        "output_rate_hz": 20.0})
+    return Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "sides",
+            "duration": duration,
+            "initial_speed": speed,
+            "driver": {
+                "steering": {
+                    "kind": "table",
+                    "angle_deg": [[0.0, 0.0], [1.0, 0.0], [3.0, wheel_deg]],
+                },
+                "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]},
+            },
+            "output_rate_hz": 20.0,
+        }
+    )
 
 
 def _radius(x: np.ndarray, y: np.ndarray) -> float:
     """Least-squares circle through the points (Kåsa fit), m."""
-    cx, cy, c = np.linalg.lstsq(np.column_stack([x, y, np.ones_like(x)]), x * x + y * y,
-                                rcond=None)[0]
+    cx, cy, c = np.linalg.lstsq(
+        np.column_stack([x, y, np.ones_like(x)]), x * x + y * y, rcond=None
+    )[0]
     return float(np.sqrt(c + (cx / 2) ** 2 + (cy / 2) ** 2))
 
 
@@ -55,29 +66,37 @@ def test_no_steering_runs_straight(straight):
     ply-steer and conicity of the two sides uneven, ~10 N per axle — not the tyre sides.)"""
     assert np.abs(np.degrees(straight["trailer.articulation"])).max() < 0.01
     offset = straight["trailer.axle3.y"] - np.interp(
-        straight["trailer.axle3.x"], straight["tractor.steer.x"], straight["tractor.steer.y"])
+        straight["trailer.axle3.x"], straight["tractor.steer.x"], straight["tractor.steer.y"]
+    )
     assert np.abs(offset).max() < 0.05
 
 
 @pytest.fixture(scope="module")
 def coasting(vm):
     """From 80 km/h in neutral, no pedals, no steering, 500 m: no drive-line torque."""
-    man = Manoeuvre.model_validate({
-        "schema_version": 1, "name": "coast", "duration": 40.0, "initial_speed": V80,
-        "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]},
-        "stop": {"x_above": 500.0}, "output_rate_hz": 20.0})
+    man = Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "coast",
+            "duration": 40.0,
+            "initial_speed": V80,
+            "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]},
+            "stop": {"x_above": 500.0},
+            "output_rate_hz": 20.0,
+        }
+    )
     r = simulate(vm, man)
     assert r["tractor.chassis.cg.x"][-1] - r["tractor.chassis.cg.x"][0] > 490.0
     return r
 
 
-def test_coasting_without_steering_does_not_drift(coasting):
-    """With nothing but the tyres and the road to steer it, the mirrored tyres cancel: every
-    axle stays within 0.05 m of its starting line over 500 m (measured 0.015 m; before the
-    mirroring the trailer tyres' −894 N each crabbed the trailer off its line). The
-    articulation here peaks at 0.017°, not below the 0.01° of the driven run above: the
-    trailer settles at ±0.54 mrad of roll (the sign varies with the gear), for a cause not
-    yet found."""
+def test_coasting_without_steering_runs_straight(coasting):
+    """With nothing but the tyres and the road to steer it, the mirrored tyres cancel: the
+    articulation stays below 0.01° and every axle within 0.05 m of its starting line over
+    500 m (before the mirroring the trailer tyres' −894 N each crabbed the trailer at 0.21°;
+    with the trailer split at 4.143 and 6.687 m its front span leaned onto the fifth wheel's
+    lash, 0.014°)."""
+    assert np.abs(np.degrees(coasting["trailer.articulation"])).max() < 0.01
     for axle in ("tractor.steer", "trailer.axle3"):
         y = coasting[f"{axle}.y"]
         assert np.abs(y - y[0]).max() < 0.05, axle
@@ -99,10 +118,13 @@ def test_trailer_axles_carry_their_rolling_resistance(vm, straight):
             assert fx == pytest.approx(-c_rr * fz * rl[0] / rl[1], rel=5e-3), (a.name, side)
 
 
-@pytest.mark.parametrize(("speed", "wheel_deg", "duration"), [
-    (V80, 15.0, 40.0),    # R ≈ 380 m, 0.13 g
-    (1.3889, 200.0, 90.0),  # 5 km/h, R ≈ 25 m: low-speed offtracking
-])
+@pytest.mark.parametrize(
+    ("speed", "wheel_deg", "duration"),
+    [
+        (V80, 15.0, 40.0),  # R ≈ 380 m, 0.13 g
+        (1.3889, 200.0, 90.0),  # 5 km/h, R ≈ 25 m: low-speed offtracking
+    ],
+)
 def test_a_right_turn_mirrors_a_left_turn(vm, speed, wheel_deg, duration):
     """The same steering-wheel angle left and right: radius of the steer axle's path,
     articulation and offtracking (that radius less the last axle's) agree within 0.5 %
@@ -121,5 +143,6 @@ def test_a_right_turn_mirrors_a_left_turn(vm, speed, wheel_deg, duration):
     # at speed the offtracking is −0.18 m, a difference of two 380 m radii: within 5 mm
     # (the drive-line's torque reaction is not mirrored: it rolls the tractor the same way
     # in both turns); at 5 km/h, 1.46 m, within 0.5 %
-    np.testing.assert_allclose(out[-1.0][2], out[1.0][2],
-                               rtol=5e-3, atol=5e-3 if speed > 10.0 else 0.0)
+    np.testing.assert_allclose(
+        out[-1.0][2], out[1.0][2], rtol=5e-3, atol=5e-3 if speed > 10.0 else 0.0
+    )

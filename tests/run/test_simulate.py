@@ -20,11 +20,19 @@ def rigid():
 
 
 def _coast(duration: float, speed: float) -> Manoeuvre:
-    return Manoeuvre.model_validate({
-        "schema_version": 1, "name": "coast", "duration": duration, "initial_speed": speed,
-        "driver": {"pedals": {"kind": "tables", "throttle": [[0.0, 0.0]],
-                              "brake": [[0.0, 0.0]]}, "gear": [[0.0, 0]]},
-        "output_rate_hz": 100.0})
+    return Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "coast",
+            "duration": duration,
+            "initial_speed": speed,
+            "driver": {
+                "pedals": {"kind": "tables", "throttle": [[0.0, 0.0]], "brake": [[0.0, 0.0]]},
+                "gear": [[0.0, 0]],
+            },
+            "output_rate_hz": 100.0,
+        }
+    )
 
 
 def test_coasting_straight_stays_straight_and_slows_down(rigid):
@@ -53,8 +61,10 @@ def test_a_rollover_stops_the_run_and_keeps_its_samples(rigid):
     assert r.info.status == "rollover"
     assert "left the ground" in r.info.message
     t = r["time"]
-    assert np.all(np.diff(t) > 0) and t[-1] < load_manoeuvre(
-        find_manoeuvre("ramp_steer_rollover")).duration
+    assert (
+        np.all(np.diff(t) > 0)
+        and t[-1] < load_manoeuvre(find_manoeuvre("ramp_steer_rollover")).duration
+    )
     assert np.all(np.isfinite(r["tractor.chassis.cg.roll"]))
 
 
@@ -82,7 +92,8 @@ def test_emergency_braking_comes_to_a_stop(rigid):
     fine_vx, fine_x = fine["tractor.chassis.cg.vx"], fine["tractor.chassis.cg.x"]
     fine_stop = np.argmax(fine_vx < 0.0)
     assert (fine_x[fine_stop] - fine_x[fine_stop:].min()) == pytest.approx(
-        x[stop] - x[stop:].min(), abs=0.01)  # m of roll-back
+        x[stop] - x[stop:].min(), abs=0.01
+    )  # m of roll-back
 
 
 def test_a_stop_condition_ends_the_run_with_increasing_time(rigid):
@@ -100,16 +111,22 @@ def test_a_controller_sets_active_suspension_forces(rigid):
         calls.append(view.t)
         roll, rate = view.roll("trailer")
         push = -4e4 * roll - 4e3 * rate
-        return {"strut_forces": {f"trailer.axle{k}.{side}.spring": sign * push
-                                 for k in (1, 2, 3)
-                                 for side, sign in (("left", 1.0), ("right", -1.0))}}
+        return {
+            "strut_forces": {
+                f"trailer.axle{k}.{side}.spring": sign * push
+                for k in (1, 2, 3)
+                for side, sign in (("left", 1.0), ("right", -1.0))
+            }
+        }
 
     man = find_manoeuvre("double_lane_change_60kmh")
     passive = simulate(rigid, man)
     active = simulate(rigid, man, controller=controller, controller_rate_hz=50.0)
     assert len(calls) == pytest.approx(50 * 10, abs=2)
-    assert np.abs(active["trailer.chassis.cg.roll"]).max() < \
-        np.abs(passive["trailer.chassis.cg.roll"]).max()
+    assert (
+        np.abs(active["trailer.chassis.cg.roll"]).max()
+        < np.abs(passive["trailer.chassis.cg.roll"]).max()
+    )
 
 
 def test_results_files_round_trip(rigid, tmp_path):
@@ -119,21 +136,38 @@ def test_results_files_round_trip(rigid, tmp_path):
     assert back.channels == r.channels
     assert np.array_equal(back["tractor.chassis.cg.vx"], r["tractor.chassis.cg.vx"])
     # the largest step not above DEFAULT_DT that divides the 100 Hz output period
-    assert back.info.solver["dt"] == r.info.solver["dt"] == pytest.approx(0.01 / 3) \
+    assert (
+        back.info.solver["dt"] == r.info.solver["dt"] == pytest.approx(0.01 / 3)
         and 0.01 / 3 <= DEFAULT_DT < 0.01 / 2
+    )
     assert math.isclose(back["time"][-1], 0.5)
 
 
 @pytest.fixture(scope="module")
 def slow_circle(rigid):
     """1.5 m/s on a 25 m circle (the front axle's path), closed loop, 70 s."""
-    man = Manoeuvre.model_validate({
-        "schema_version": 1, "name": "slow_circle", "duration": 70.0, "initial_speed": 1.5,
-        "driver": {"steering": {"kind": "path_follower",
-                                "path": {"kind": "circle", "radius": 25.0, "direction": "left",
-                                         "entry_length": 5.0, "laps": 1.0}},
-                   "pedals": {"kind": "speed_controller", "speed": [[0.0, 1.5]]}},
-        "output_rate_hz": 20.0})
+    man = Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "slow_circle",
+            "duration": 70.0,
+            "initial_speed": 1.5,
+            "driver": {
+                "steering": {
+                    "kind": "path_follower",
+                    "path": {
+                        "kind": "circle",
+                        "radius": 25.0,
+                        "direction": "left",
+                        "entry_length": 5.0,
+                        "laps": 1.0,
+                    },
+                },
+                "pedals": {"kind": "speed_controller", "speed": [[0.0, 1.5]]},
+            },
+            "output_rate_hz": 20.0,
+        }
+    )
     r = simulate(rigid, man)
     assert r.info.status == "success"
     return r, r["time"] > 50.0
@@ -176,12 +210,20 @@ def test_low_speed_offtracking_of_the_tractor_semitrailer(slow_circle, rigid):
 
 
 def test_parked_on_a_ten_percent_grade_with_the_brakes_it_does_not_creep(rigid):
-    man = Manoeuvre.model_validate({
-        "schema_version": 1, "name": "parked", "duration": 60.0, "initial_speed": 0.0,
-        "road": {"grade": 0.10},
-        "driver": {"pedals": {"kind": "tables", "throttle": [[0.0, 0.0]],
-                              "brake": [[0.0, 1.0]]}, "gear": [[0.0, 0]]},
-        "output_rate_hz": 10.0})
+    man = Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "parked",
+            "duration": 60.0,
+            "initial_speed": 0.0,
+            "road": {"grade": 0.10},
+            "driver": {
+                "pedals": {"kind": "tables", "throttle": [[0.0, 0.0]], "brake": [[0.0, 1.0]]},
+                "gear": [[0.0, 0]],
+            },
+            "output_rate_hz": 10.0,
+        }
+    )
     r = simulate(rigid, man)
     assert r.info.status == "success"
     for axle in ("tractor.steer", "tractor.drive", "trailer.axle3"):  # the wheels stay put

@@ -79,13 +79,22 @@ def turns(vm):
     """Left and right at a constant steering-wheel angle, the speed controller at 20 m/s."""
     out = {}
     for sign in (1.0, -1.0):
-        man = Manoeuvre.model_validate({
-            "schema_version": 1, "name": "steady_turn", "duration": 20.0,
-            "initial_speed": SPEED,
-            "driver": {"steering": {"kind": "table", "angle_deg": [
-                [0.0, 0.0], [1.0, 0.0], [3.0, sign * WHEEL_DEG]]},
-                "pedals": {"kind": "speed_controller", "speed": [[0.0, SPEED]]}},
-            "output_rate_hz": 20.0})
+        man = Manoeuvre.model_validate(
+            {
+                "schema_version": 1,
+                "name": "steady_turn",
+                "duration": 20.0,
+                "initial_speed": SPEED,
+                "driver": {
+                    "steering": {
+                        "kind": "table",
+                        "angle_deg": [[0.0, 0.0], [1.0, 0.0], [3.0, sign * WHEEL_DEG]],
+                    },
+                    "pedals": {"kind": "speed_controller", "speed": [[0.0, SPEED]]},
+                },
+                "output_rate_hz": 20.0,
+            }
+        )
         r = simulate(vm, man)
         assert r.info.status == "success"
         out[sign] = r
@@ -122,17 +131,29 @@ class SingleTrack:
         ay = 0.5
         lt = steady_turn(with_chassis(c, {u.name: "rigid" for u in c.units}), ay)
         self.axles = []
-        for k, (at, (unit, spec)) in enumerate(zip(vm.axles, [(0, a) for a in tractor.axles]
-                                                   + [(1, a) for a in trailer.axles],
-                                                   strict=True)):
+        for k, (at, (unit, spec)) in enumerate(
+            zip(
+                vm.axles,
+                [(0, a) for a in tractor.axles] + [(1, a) for a in trailer.axles],
+                strict=True,
+            )
+        ):
             assert at.axle == spec.name
-            self.axles.append(dict(
-                unit=unit, name=f"{at.unit}.{at.axle}", tyre=_tyre(spec.tyre),
-                n=len(at.left), fz=float(fz[at.left[0]]), track=spec.track,
-                s=spec.x - (x0 if unit == 0 else fw.x_towed),
-                steered=spec.steering is not None, driven=spec.kind == "drive",
-                twin=spec.twin_spacing or 0.0,
-                dfz=(lt.axles[k].fz_right - lt.axles[k].fz_left) / ay))
+            self.axles.append(
+                dict(
+                    unit=unit,
+                    name=f"{at.unit}.{at.axle}",
+                    tyre=_tyre(spec.tyre),
+                    n=len(at.left),
+                    fz=float(fz[at.left[0]]),
+                    track=spec.track,
+                    s=spec.x - (x0 if unit == 0 else fw.x_towed),
+                    steered=spec.steering is not None,
+                    driven=spec.kind == "drive",
+                    twin=spec.twin_spacing or 0.0,
+                    dfz=(lt.axles[k].fz_right - lt.axles[k].fz_left) / ay,
+                )
+            )
         # masses and CG stations from the static loads (the kingpin load closes the trailer)
         W = [2 * a["n"] * a["fz"] for a in self.axles]
         self.m2 = vm.units[1].mass
@@ -141,7 +162,8 @@ class SingleTrack:
         self.m1 = (sum(w for w, _ in tw) - wk) / G
         self.s1 = (sum(w * s for w, s in tw) - wk * self.sk) / (self.m1 * G)
         self.d2 = sum(w * a["s"] for w, a in zip(W, self.axles, strict=True) if a["unit"] == 1) / (
-            self.m2 * G)
+            self.m2 * G
+        )
         # rolling state: steer tyres free rolling (Fx = My / r_l), the drive tyres carry it
         for a in self.axles:
             p = steady_state(a["tyre"], a["fz"], 0.0, 0.0, 0.0, vx=SPEED)
@@ -162,9 +184,21 @@ class SingleTrack:
         my_trailer = sum(2 * a["n"] * a["fx"] * a["rl"] for a in trailer)
         d = sum(a["s"] for a in trailer) / len(trailer)
         dwk = (fw.height * self.pull + my_trailer) / d
-        my = sum(2 * a["n"] * float(steady_state(
-            a["tyre"], a["fz"], _kappa(a["tyre"], a["fz"], "left", a["fx"]), 0.0, 0.0,
-            vx=SPEED)["my"][0]) for a in (front, rear))
+        my = sum(
+            2
+            * a["n"]
+            * float(
+                steady_state(
+                    a["tyre"],
+                    a["fz"],
+                    _kappa(a["tyre"], a["fz"], "left", a["fx"]),
+                    0.0,
+                    0.0,
+                    vx=SPEED,
+                )["my"][0]
+            )
+            for a in (front, rear)
+        )
         shift = (self.sk * dwk + fw.height * self.pull - my) / rear["s"]
         front["fz"] += (dwk - shift) / (2 * front["n"])
         rear["fz"] += shift / (2 * rear["n"])
@@ -181,26 +215,24 @@ class SingleTrack:
         step = 0.05 * fz / abs(q)  # m/s², a finite step for the load-transfer terms
         for side, sign in (("left", -1.0), ("right", 1.0)):
             kap = _kappa(tyre, fz, side, a["fx"])
-            p = steady_state(tyre, fz, kap, np.array([-H, H, 0, 0]), np.array([0, 0, -H, H]),
-                             vx=SPEED, side=side)
+            p = steady_state(
+                tyre, fz, kap, np.array([-H, H, 0, 0]), np.array([0, 0, -H, H]), vx=SPEED, side=side
+            )
             C += -(p["fy"][1] - p["fy"][0]) / (2 * H)  # Fy = C α, α = −v_y / v
             Cm += (p["mz"][1] - p["mz"][0]) / (2 * H)  # Mz = −C_m α
             Cg += (p["fy"][3] - p["fy"][2]) / (2 * H)  # per rad of camber (ISO)
             Cgm += (p["mz"][3] - p["mz"][2]) / (2 * H)
             base = steady_state(tyre, fz, kap, 0.0, 0.0, vx=SPEED, side=side)
-            moved = steady_state(tyre, fz + sign * q * step, kap, 0.0, 0.0, vx=SPEED,
-                                 side=side)
+            moved = steady_state(tyre, fz + sign * q * step, kap, 0.0, 0.0, vx=SPEED, side=side)
             fy_off += (moved["fy"][0] - base["fy"][0]) / step
             mz_off += (moved["mz"][0] - base["mz"][0]) / step
             my_lr += -sign * (moved["my"][0] - base["my"][0]) / step  # My_left − My_right
             rl_lr += -sign * float(radii(tyre, fz + sign * q * step)["rl"][0] - a["rl"]) / step
-            pk = steady_state(tyre, fz, kap + np.array([-H, H]), 0.0, 0.0, vx=SPEED,
-                              side=side)
+            pk = steady_state(tyre, fz, kap + np.array([-H, H]), 0.0, 0.0, vx=SPEED, side=side)
             ck += (pk["fx"][1] - pk["fx"][0]) / (2 * H)  # per tyre
         rho = radii(tyre, fz + np.array([-q, q]) * step)["rho"]
         a["gamma"] = (rho[1] - rho[0]) / a["track"] / step  # axle roll, rad per m/s²
-        a.update(C=n * C, Cm=n * Cm, Cg=n * Cg, Cgm=n * Cgm, fy_off=n * fy_off,
-                 mz_off=n * mz_off)
+        a.update(C=n * C, Cm=n * Cm, Cg=n * Cg, Cgm=n * Cgm, fy_off=n * fy_off, mz_off=n * mz_off)
         # per m/s²: Fx = (T + My)/r_l, T the same both sides (free rolling 0, open differential)
         a["m_rr"] = -(a["track"] / 2) * n * (my_lr - a["fx"] * rl_lr) / a["rl"]
         a["m_tw"] = a["m_re"] = 0.0
@@ -231,8 +263,9 @@ class SingleTrack:
             else:
                 g, g0, rows = np.array([-1.0, 0.0, -1.0, 0.0]), (self.sk + a["s"]) * rho, (2, 3)
             fy = (a["fy_off"] + a["Cg"] * a["gamma"]) * ay
-            mz = (a["mz_off"] + a["Cgm"] * a["gamma"] + a["m_rr"] + a["m_re"]) * ay + \
-                a["m_tw"] * rho
+            mz = (a["mz_off"] + a["Cgm"] * a["gamma"] + a["m_rr"] + a["m_re"]) * ay + a[
+                "m_tw"
+            ] * rho
             A[rows[0]] += C * g
             b[rows[0]] -= C * g0 + fy
             A[rows[1]] += (-a["s"] * C - cm) * g
@@ -246,6 +279,7 @@ class SingleTrack:
 def _measured(turns, ratio):
     """(v, ρ, δ, Γ), left and right halved: v the tractor's forward speed, ρ = r / v from the
     heading's slope, δ the steering-wheel angle over the ratio."""
+
     def mean(sign, name):
         r = turns[sign]
         late = r["time"] >= STEADY_FROM
@@ -257,8 +291,12 @@ def _measured(turns, ratio):
         return (mean(1.0, name) - mean(-1.0, name)) / 2.0
 
     v = (mean(1.0, "tractor.chassis.cg.vx") + mean(-1.0, "tractor.chassis.cg.vx")) / 2.0
-    return v, half("r") / v, half("driver.steering_wheel_angle") / ratio, \
-        -half("trailer.articulation")
+    return (
+        v,
+        half("r") / v,
+        half("driver.steering_wheel_angle") / ratio,
+        -half("trailer.articulation"),
+    )
 
 
 def test_steady_steer_and_articulation_follow_the_linear_single_track_model(vm, turns):
@@ -269,9 +307,11 @@ def test_steady_steer_and_articulation_follow_the_linear_single_track_model(vm, 
     v, rho, delta, gamma = _measured(turns, ratio)
     assert v * v * rho < 0.05 * G and 1.0 / rho > 1000.0  # the linear range
     d_model, g_model = model.solve(v, rho)
-    print(f"R {1 / rho:.1f} m, a_y {v * v * rho:.4f} m/s²: δ {delta:.7f} vs {d_model:.7f} "
-          f"({delta / d_model - 1:+.2%}), Γ {gamma:.7f} vs {g_model:.7f} "
-          f"({gamma / g_model - 1:+.2%}); kinematic L1/R {model.axles[1]['s'] * rho:.7f}")
+    print(
+        f"R {1 / rho:.1f} m, a_y {v * v * rho:.4f} m/s²: δ {delta:.7f} vs {d_model:.7f} "
+        f"({delta / d_model - 1:+.2%}), Γ {gamma:.7f} vs {g_model:.7f} "
+        f"({gamma / g_model - 1:+.2%}); kinematic L1/R {model.axles[1]['s'] * rho:.7f}"
+    )
     assert delta == pytest.approx(d_model, rel=0.01)
     assert gamma == pytest.approx(g_model, rel=0.01)
     for k, tag in ((0, "steer"), (1, "drive"), (2, "tridem")):
@@ -279,5 +319,7 @@ def test_steady_steer_and_articulation_follow_the_linear_single_track_model(vm, 
             scale = np.ones(len(model.axles))
             scale[k if k < 2 else slice(2, None)] = f
             d_off, g_off = model.solve(v, rho, scale)
-            assert not (math.isclose(delta, d_off, rel_tol=0.01)
-                        and math.isclose(gamma, g_off, rel_tol=0.01)), (tag, f)
+            assert not (
+                math.isclose(delta, d_off, rel_tol=0.01)
+                and math.isclose(gamma, g_off, rel_tol=0.01)
+            ), (tag, f)

@@ -11,8 +11,10 @@ from truckdyn.describe.vehicle import load_vehicle
 @pytest.fixture
 def truck(tmp_path):
     """``truck(**options)`` → the loaded test truck (see :func:`truck_file`)."""
+
     def make(**options):
         return load_vehicle(truck_file(tmp_path, **options))
+
     return make
 
 

@@ -16,8 +16,13 @@ app.command("srt")(srt)
 app.command("steady-compare")(steady_compare)
 runner = CliRunner()
 
-SHIPPED = ["tractor_semitrailer_4x2", "flatbed", "tractor_semitrailer_6x4",
-           "truck_full_trailer", "b_double"]
+SHIPPED = [
+    "tractor_semitrailer_4x2",
+    "flatbed",
+    "tractor_semitrailer_6x4",
+    "truck_full_trailer",
+    "b_double",
+]
 
 
 @pytest.mark.parametrize("name", SHIPPED)
@@ -48,8 +53,21 @@ def test_both_commands_run_on_every_shipped_vehicle(name, tmp_path):
 
 def test_steady_plot_and_chassis_switch(tmp_path):
     png = tmp_path / "f.png"
-    result = runner.invoke(app, ["steady", "flatbed", "--ay", "0.2", "--plot", str(png),
-                                 "--chassis", "trailer=rigid", "--chassis", "tractor=beam"])
+    result = runner.invoke(
+        app,
+        [
+            "steady",
+            "flatbed",
+            "--ay",
+            "0.2",
+            "--plot",
+            str(png),
+            "--chassis",
+            "trailer=rigid",
+            "--chassis",
+            "tractor=beam",
+        ],
+    )
     assert result.exit_code == 0, result.output
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "trailer        rigid" in result.output and "tractor        beam" in result.output
@@ -57,10 +75,18 @@ def test_steady_plot_and_chassis_switch(tmp_path):
 
 def test_radius_and_speed_instead_of_the_lateral_acceleration(tmp_path):
     a, b = tmp_path / "a.json", tmp_path / "b.json"
-    assert runner.invoke(app, ["steady", "flatbed", "--radius", "100", "--speed", "14.007",
-                               "--json", str(a)]).exit_code == 0
-    assert runner.invoke(app, ["steady", "flatbed", "--ay", str(14.007**2 / 100 / 9.81),
-                               "--json", str(b)]).exit_code == 0
+    assert (
+        runner.invoke(
+            app, ["steady", "flatbed", "--radius", "100", "--speed", "14.007", "--json", str(a)]
+        ).exit_code
+        == 0
+    )
+    assert (
+        runner.invoke(
+            app, ["steady", "flatbed", "--ay", str(14.007**2 / 100 / 9.81), "--json", str(b)]
+        ).exit_code
+        == 0
+    )
     assert json.loads(a.read_text()) == json.loads(b.read_text())
 
 
@@ -83,10 +109,16 @@ def test_comparison_report_of_the_flatbed(tmp_path):
         (["steady", "no_such.yaml", "--ay", "0.2"], 2, "no_such.yaml: cannot read"),
         (["steady", "flatbed", "--ay", "nan"], 2, "--ay: expected a lateral acceleration"),
         (["steady", "flatbed", "--ay", "0.2", "--chassis", "trailer"], 2, "expected UNIT=KIND"),
-        (["steady", "flatbed", "--ay", "0.2", "--chassis", "trailer=soft"], 2,
-         "unknown chassis kind 'soft'"),
-        (["steady", "flatbed", "--ay", "0.2", "--chassis", "dolly=rigid"], 2,
-         "unknown unit 'dolly'"),
+        (
+            ["steady", "flatbed", "--ay", "0.2", "--chassis", "trailer=soft"],
+            2,
+            "unknown chassis kind 'soft'",
+        ),
+        (
+            ["steady", "flatbed", "--ay", "0.2", "--chassis", "dolly=rigid"],
+            2,
+            "unknown unit 'dolly'",
+        ),
         (["srt", "b_double", "--chassis", "link=beam"], 2, "chassis kind beam needs"),
         (["steady", "tractor_semitrailer_4x2", "--ay", "0.6"], 1, "no stable equilibrium"),
         (["steady-compare", "flatbed", "--unit", "dolly"], 2, "unknown unit 'dolly'"),
@@ -103,8 +135,9 @@ def test_bad_input_gives_one_clear_message(args, code, words):
 
 def test_a_damaged_vehicle_file_names_the_file_and_key(shipped_copy):
     part = shipped_copy / "modules" / "trailer_axle.yaml"
-    part.write_text(part.read_text().replace("roll_centre_height: 0.70",
-                                             "roll_centre_height: -0.70"))
+    part.write_text(
+        part.read_text().replace("roll_centre_height: 0.70", "roll_centre_height: -0.70")
+    )
     result = runner.invoke(app, ["srt", str(shipped_copy / "flatbed.yaml")])
     assert result.exit_code == 2
     assert "trailer_axle.yaml: suspension.roll_centre_height" in result.output

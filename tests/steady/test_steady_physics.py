@@ -104,8 +104,7 @@ def test_radius_and_speed_give_the_same_turn():
 def test_a_very_stiff_beam_is_the_rigid_chassis():
     c = load_vehicle(shipped_vehicle("flatbed"))
     trailer = c.unit("trailer")
-    stiff = trailer.chassis.model_copy(update={"GJ": 1e12, "EI_vertical": 1e14,
-                                               "EI_lateral": 1e14})
+    stiff = trailer.chassis.model_copy(update={"GJ": 1e12, "EI_vertical": 1e14, "EI_lateral": 1e14})
     units = [c.units[0], trailer.model_copy(update={"chassis": stiff})]
     beam = c.model_copy(update={"units": units})
     rigid = with_chassis(beam, {"trailer": "rigid"})
@@ -139,9 +138,14 @@ def test_lumped_joints_follow_gj_over_the_frame_between_the_spans_midpoints():
 
 def test_a_lumped_chassis_with_stiff_joints_is_the_rigid_chassis():
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
-    stiff = c.model_copy(update={"units": [
-        u.model_copy(update={"chassis": u.chassis.model_copy(update={"GJ": 1e13})})
-        for u in c.units]})
+    stiff = c.model_copy(
+        update={
+            "units": [
+                u.model_copy(update={"chassis": u.chassis.model_copy(update={"GJ": 1e13})})
+                for u in c.units
+            ]
+        }
+    )
     assert [u.chassis.kind for u in stiff.units] == ["lumped", "lumped"]
     rigid = with_chassis(stiff, {"tractor": "rigid", "trailer": "rigid"})
     lumped_model, rigid_model = SteadyModel(stiff), SteadyModel(rigid)
@@ -150,10 +154,13 @@ def test_a_lumped_chassis_with_stiff_joints_is_the_rigid_chassis():
         rr = steady_state(rigid, ay * G, model=rigid_model)
         for u in ("tractor", "trailer"):
             assert rl.roll(u, [0.5, 5.0, 6.0]) == pytest.approx(
-                rr.roll(u, [0.5, 5.0, 6.0]), rel=1e-5)
+                rr.roll(u, [0.5, 5.0, 6.0]), rel=1e-5
+            )
         assert rl.axle_loads() == pytest.approx(rr.axle_loads(), rel=1e-6)
-    srt = [rollover_threshold(x, tilt_table=False, model=m).srt_g
-           for x, m in ((stiff, lumped_model), (rigid, rigid_model))]
+    srt = [
+        rollover_threshold(x, tilt_table=False, model=m).srt_g
+        for x, m in ((stiff, lumped_model), (rigid, rigid_model))
+    ]
     assert srt[0] == pytest.approx(srt[1], abs=2e-4)
 
 
@@ -164,20 +171,21 @@ def test_the_beam_solved_on_its_mounts_reproduces_the_condensed_solution():
     model = SteadyModel(c)
     r = steady_state(c, 0.3 * G, model=model)
     beam = model.chassis[1]
-    u = r.q[beam.start:beam.start + beam.n]
+    u = r.q[beam.start : beam.start + beam.n]
     assert r.roll("trailer", beam.mounts) == pytest.approx(u[1::2], abs=1e-12)
     reactions = beam._reactions(u, gravity=1.0, lateral=0.3 * G)
     f, _ = model.forces(r.q)
-    from_elements = model.A[:, beam.start:beam.start + beam.n].T @ -f
-    k_arb = model.K_el[beam.start:beam.start + beam.n, :] @ r.q - beam.K_el @ u
+    from_elements = model.A[:, beam.start : beam.start + beam.n].T @ -f
+    k_arb = model.K_el[beam.start : beam.start + beam.n, :] @ r.q - beam.K_el @ u
     roll = reactions[1::2]
     assert roll == pytest.approx((from_elements - k_arb)[1::2], rel=1e-6, abs=1.0)
 
 
 def test_a_spring_table_of_the_same_rate_gives_the_same_turn(truck):
     linear = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e7), 2.0)
-    table = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e7,
-                               table=True), 2.0)
+    table = steady_state(
+        truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e7, table=True), 2.0
+    )
     assert table.units[0].roll == pytest.approx(linear.units[0].roll, rel=1e-12)
     assert table.axle_loads() == pytest.approx(linear.axle_loads(), rel=1e-12)
 
@@ -195,10 +203,12 @@ def test_bump_stops_engage_where_the_outer_spring_reaches_its_clearance(truck):
 
 
 def test_softer_tyres_roll_the_axles_and_lower_the_threshold(truck):
-    stiff = rollover_threshold(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11),
-                               tilt_table=False)
-    soft = rollover_threshold(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=5e5),
-                              tilt_table=False)
+    stiff = rollover_threshold(
+        truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11), tilt_table=False
+    )
+    soft = rollover_threshold(
+        truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=5e5), tilt_table=False
+    )
     assert soft.srt_g < stiff.srt_g
     r = steady_state(truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=5e5), 0.2 * G)
     # the axle rolls on its tyres by the roll moment they carry over their roll stiffness
@@ -212,13 +222,18 @@ def test_a_cabin_rolls_on_its_mounts_as_its_closed_form(truck):
     θ = m (a_y + g φ) h / (4 k y² + k_r − m g h) on its mounts, and its CG's shift −θ h
     rolls the chassis further by m g h θ over the chassis' roll stiffness less its feedback."""
     m, h, k, y, k_r = 1000.0, 1.0, 2.5e4, 0.5, 5.0e4
-    c = truck(spring=SPRING, anti_roll=ANTI_ROLL, tyre_stiffness=1e11,
-              cabin=cabin(mass=m, height=h, corner_rate=k, half_spacing=y, roll_stiffness=k_r))
+    c = truck(
+        spring=SPRING,
+        anti_roll=ANTI_ROLL,
+        tyre_stiffness=1e11,
+        cabin=cabin(mass=m, height=h, corner_rate=k, half_spacing=y, roll_stiffness=k_r),
+    )
     ay = 0.1 * G
     u = steady_state(c, ay).units[0]
     phi, theta = u.roll[0], u.modules["cabin"][3]
-    assert theta == pytest.approx(m * (ay + G * phi) * h / (4 * k * y**2 + k_r - m * G * h),
-                                  rel=1e-3)
+    assert theta == pytest.approx(
+        m * (ay + G * phi) * h / (4 * k * y**2 + k_r - m * G * h), rel=1e-3
+    )
     rigid = steady_state(c, ay, model=SteadyModel(c, suspended_modules=False)).units[0]
     sprung = mass_properties(c.units[0], sprung_only=True)
     k_net = ROLL_STIFFNESS - sprung.mass * G * (sprung.cg[2] - ROLL_CENTRE)
@@ -228,34 +243,47 @@ def test_a_cabin_rolls_on_its_mounts_as_its_closed_form(truck):
 def test_modules_on_very_stiff_mounts_are_the_rigid_ones():
     """The reference tractor's cabin and drive-line on mounts 10⁴ times stiffer: the
     model with them rigid on the chassis (SRT to 5e-4 g)."""
-    c = with_chassis(load_vehicle(shipped_vehicle("tractor_semitrailer_4x2")),
-                     {"tractor": "rigid", "trailer": "rigid"})
+    c = with_chassis(
+        load_vehicle(shipped_vehicle("tractor_semitrailer_4x2")),
+        {"tractor": "rigid", "trailer": "rigid"},
+    )
     f = 1.0e4
     tractor = c.unit("tractor")
     cab, dl = tractor.cabin, tractor.driveline
 
     def stiff(corner):
-        return corner.model_copy(update={"spring": corner.spring.model_copy(
-            update={"rate": corner.spring.rate * f})})
+        return corner.model_copy(
+            update={"spring": corner.spring.model_copy(update={"rate": corner.spring.rate * f})}
+        )
 
     def bushes(pair):
-        return pair.model_copy(update={k: getattr(pair, k) * f
-                                       for k in ("vertical", "lateral", "longitudinal")})
+        return pair.model_copy(
+            update={k: getattr(pair, k) * f for k in ("vertical", "lateral", "longitudinal")}
+        )
 
-    cab = cab.model_copy(update={
-        "front": stiff(cab.front), "rear": stiff(cab.rear),
-        "front_pivots": cab.front_pivots.model_copy(
-            update={k: getattr(cab.front_pivots, k) * f for k in ("lateral", "longitudinal")}),
-        "rear_lateral": cab.rear_lateral.model_copy(update={"rate": cab.rear_lateral.rate * f}),
-        "roll_stiffness": cab.roll_stiffness * f})
-    dl = dl.model_copy(update={"front_mounts": bushes(dl.front_mounts),
-                               "rear_mounts": bushes(dl.rear_mounts)})
-    units = [u.model_copy(update={"cabin": cab, "driveline": dl}) if u.name == "tractor" else u
-             for u in c.units]
+    cab = cab.model_copy(
+        update={
+            "front": stiff(cab.front),
+            "rear": stiff(cab.rear),
+            "front_pivots": cab.front_pivots.model_copy(
+                update={k: getattr(cab.front_pivots, k) * f for k in ("lateral", "longitudinal")}
+            ),
+            "rear_lateral": cab.rear_lateral.model_copy(update={"rate": cab.rear_lateral.rate * f}),
+            "roll_stiffness": cab.roll_stiffness * f,
+        }
+    )
+    dl = dl.model_copy(
+        update={"front_mounts": bushes(dl.front_mounts), "rear_mounts": bushes(dl.rear_mounts)}
+    )
+    units = [
+        u.model_copy(update={"cabin": cab, "driveline": dl}) if u.name == "tractor" else u
+        for u in c.units
+    ]
     stiff_c = c.model_copy(update={"units": units})
     suspended = rollover_threshold(stiff_c, tilt_table=False).srt_g
-    rigid = rollover_threshold(c, tilt_table=False,
-                               model=SteadyModel(c, suspended_modules=False)).srt_g
+    rigid = rollover_threshold(
+        c, tilt_table=False, model=SteadyModel(c, suspended_modules=False)
+    ).srt_g
     assert suspended == pytest.approx(rigid, abs=5e-4)
     # and on the shipped mounts the cabin's compliance lowers the threshold: on its
     # anti-roll tube it rolls about 0.2° per 0.1 g, its CG (1.3 t) shifting 3.3 mm per 0.1 g
@@ -269,14 +297,18 @@ def test_load_sharing_air_springs_carry_equal_loads_on_a_twisting_chassis(truck)
     load transfer (0.33 and 0.19 at 0.1 g); on air springs, interconnected side by side as
     the time simulation builds them, the springs of a side carry equal forces, so the
     axles' LTRs are equal however the chassis twists (3.2° here)."""
-    own = truck(spring=SPRING, anti_roll=0.0, tyre_stiffness=1e11, chassis="lumped",
-                gj=2.0e5, shared=True)
+    own = truck(
+        spring=SPRING, anti_roll=0.0, tyre_stiffness=1e11, chassis="lumped", gj=2.0e5, shared=True
+    )
     unit = own.units[0]  # the same group without levelling: steel springs, each its own
-    axles = [a.model_copy(update={"suspension": a.suspension.model_copy(
-        update={"levelling": None})}) for a in unit.axles]
+    axles = [
+        a.model_copy(update={"suspension": a.suspension.model_copy(update={"levelling": None})})
+        for a in unit.axles
+    ]
     own = own.model_copy(update={"units": [unit.model_copy(update={"axles": axles})]})
-    shared = truck(spring=SPRING, anti_roll=0.0, tyre_stiffness=1e11, chassis="lumped",
-                   gj=2.0e5, shared=True)
+    shared = truck(
+        spring=SPRING, anti_roll=0.0, tyre_stiffness=1e11, chassis="lumped", gj=2.0e5, shared=True
+    )
     a, b = steady_state(own, 0.1 * G), steady_state(shared, 0.1 * G)
     assert abs(a.ltr()[1] - a.ltr()[2]) > 0.01
     assert abs(b.units[0].twist) > math.radians(0.01)

@@ -73,8 +73,10 @@ def test_the_ramp_steer_rolls_the_trailer_over_without_sliding(ramp):
     up to the moment all its inner wheels have lifted."""
     _, _, r = ramp
     assert r.info.status == "rollover"
-    ltr = load_transfer_ratio([r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
-                              [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
+    ltr = load_transfer_ratio(
+        [r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
+        [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
+    )
     i = int(np.argmax(ltr >= 1.0))
     beta = np.arctan2(r["trailer.chassis.cg.vy"], r["trailer.chassis.cg.vx"])
     assert i > 0 and np.abs(beta[:i]).max() < np.radians(8.0)
@@ -85,8 +87,10 @@ def test_srt_of_the_ramp_steer_matches_the_steady_model(ramp):
     inner wheels lift, within 0.005 g (measured: steady SRT 0.3594 g, its last lift-off
     0.3580 g; ramp 0.3592 g)."""
     c, model, r = ramp
-    ltr = load_transfer_ratio([r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
-                              [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
+    ltr = load_transfer_ratio(
+        [r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
+        [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
+    )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(r), ltr)
     steady = rollover_threshold(c, tilt_table=False, model=model)
     last_lift = max(g for unit, _, g in steady.lift_off if unit == "trailer")
@@ -103,8 +107,13 @@ def test_srt_of_the_ramp_steer_matches_the_steady_model(ramp):
 # axle): on a lumped tractor it twists the frame (0.47, 0.86, 1.77 kN m at 0.1, 0.2,
 # 0.3 g; on the steady model it brings the front body to +5.7, +3.5, +2.4 %).
 
-LUMPED_BODIES = ("tractor.frame_1", "tractor.frame_2", "trailer.frame_1", "trailer.frame_2",
-                 "trailer.frame_3")
+LUMPED_BODIES = (
+    "tractor.frame_1",
+    "tractor.frame_2",
+    "trailer.frame_1",
+    "trailer.frame_2",
+    "trailer.frame_3",
+)
 
 
 def _ramp(vm, index, sign: float):
@@ -114,8 +123,9 @@ def _ramp(vm, index, sign: float):
     from truckdyn.multibody import forward_kinematics
 
     man = load_manoeuvre(find_manoeuvre("ramp_steer_rollover"))
-    steering = man.driver.steering.model_copy(update={"angle_deg": [
-        [t, sign * a] for t, a in man.driver.steering.angle_deg]})
+    steering = man.driver.steering.model_copy(
+        update={"angle_deg": [[t, sign * a] for t, a in man.driver.steering.angle_deg]}
+    )
     man = man.model_copy(update={"driver": man.driver.model_copy(update={"steering": steering})})
     rolls = []
 
@@ -124,7 +134,7 @@ def _ramp(vm, index, sign: float):
         rolls.append([np.arctan2(k.R[i][2, 1], k.R[i][2, 2]) for i in index])
 
     r = simulate(vm, man, output_rate_hz=20.0, controller=record, controller_rate_hz=20.0)
-    return r, np.array(rolls)[:len(r["trailer.chassis.cg.ay"])]
+    return r, np.array(rolls)[: len(r["trailer.chassis.cg.ay"])]
 
 
 @pytest.fixture(scope="module")
@@ -170,8 +180,9 @@ def test_lumped_chassis_rolls_of_the_ramp_steer_match_the_steady_model(lumped_ra
     assert r["trailer.chassis.cg.roll"][i] == pytest.approx(rolls[i, 3], abs=1e-12)
     for j, body in enumerate(LUMPED_BODIES):
         expected = steady.roll(body.split(".")[0], [_station(c, body)])[0]
-        tol = {"tractor.frame_1": 0.06, "tractor.frame_2": 0.05,
-               "trailer.frame_2": 0.06}.get(body, 0.04)
+        tol = {"tractor.frame_1": 0.06, "tractor.frame_2": 0.05, "trailer.frame_2": 0.06}.get(
+            body, 0.04
+        )
         assert halved[j] == pytest.approx(expected, rel=tol), body
 
 
@@ -183,8 +194,10 @@ def test_lumped_chassis_srt_of_the_ramp_steer_matches_the_steady_model(lumped_ra
     gearbox shifted up three gears within 0.1 s there, dropping the drive torque for a
     second, and the ramp read 0.388 g, until a shift had to wait for the last one."""
     c, model, r, *_ = lumped_ramp
-    ltr = load_transfer_ratio([r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
-                              [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
+    ltr = load_transfer_ratio(
+        [r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
+        [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
+    )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(r), ltr)
     steady = rollover_threshold(c, tilt_table=False, model=model)
     assert dynamic == pytest.approx(steady.srt_g, abs=0.01)

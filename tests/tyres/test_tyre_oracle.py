@@ -30,8 +30,18 @@ from truckdyn.tyres.params import P
 
 pytestmark = pytest.mark.oracle
 
-CHANNELS = {"Fx": "fx", "Fy": "fy", "Mz": "mz", "Mx": "mx", "My": "my", "Kxk": "kxk",
-            "Kya": "kya", "mux": "mux", "muy": "muy", "Mzr": "mzr"}
+CHANNELS = {
+    "Fx": "fx",
+    "Fy": "fy",
+    "Mz": "mz",
+    "Mx": "mx",
+    "My": "my",
+    "Kxk": "kxk",
+    "Kya": "kya",
+    "mux": "mux",
+    "muy": "muy",
+    "Mzr": "mzr",
+}
 RTOL = 1e-9
 FLOOR = 1e-12
 
@@ -53,9 +63,16 @@ def test_every_oracle_file_is_covered(oracle_tyres):
     assert len(csvs) == 8
 
 
-@pytest.mark.parametrize("name", ["335_65R22_5_G275MSA_40psi", "335_65R22_5_G275MSA_60psi",
-                                  "335_65R22_5_G275MSA_70psi", "335_65R22_5_G275MSA_95psi",
-                                  "CityBus_Pac02Tire"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "335_65R22_5_G275MSA_40psi",
+        "335_65R22_5_G275MSA_60psi",
+        "335_65R22_5_G275MSA_70psi",
+        "335_65R22_5_G275MSA_95psi",
+        "CityBus_Pac02Tire",
+    ],
+)
 def test_shipped_tyres_are_byte_identical(oracle_tyres, name):
     shipped = shipped_tyre_path(name).read_bytes()
     assert shipped == (oracle_tyres / "chrono" / f"{name}.tir").read_bytes()
@@ -68,14 +85,23 @@ def test_against_mfeval(oracle_tyres):
     failures = []
     checked = 0
     for csv, info in sorted(_files(oracle_tyres).items()):
-        d = np.genfromtxt(oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
-                          encoding="utf-8")
+        d = np.genfromtxt(
+            oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None, encoding="utf-8"
+        )
         assert len(d) == info["rows"] == 484
         tyre = _tyre(oracle_tyres, info["tir"])
         if "QSY3" not in tyre.given:
             tyre.params[P.QSY3], tyre.params[P.QSY4] = 4e-4, 4e-5  # MFeval's substitutes
-        got = steady_state(tyre, d["in_Fz"], d["in_kappa"], d["in_alpha"], d["in_gamma"],
-                           d["in_Vx"], d["P"], combined="pacejka")
+        got = steady_state(
+            tyre,
+            d["in_Fz"],
+            d["in_kappa"],
+            d["in_alpha"],
+            d["in_gamma"],
+            d["in_Vx"],
+            d["P"],
+            combined="pacejka",
+        )
         for ref_name, name in CHANNELS.items():
             ref = d[ref_name].astype(float)
             val = np.abs(got[name]) if name == "muy" else got[name]
@@ -85,8 +111,10 @@ def test_against_mfeval(oracle_tyres):
             checked += len(ref)
             if bad.size:
                 i = bad[np.argmax(err[bad])]
-                failures.append(f"{csv} {ref_name}: {bad.size} rows fail, worst row {i} "
-                                f"({d['case'][i]}): {val[i]!r} vs {ref[i]!r}")
+                failures.append(
+                    f"{csv} {ref_name}: {bad.size} rows fail, worst row {i} "
+                    f"({d['case'][i]}): {val[i]!r} vs {ref[i]!r}"
+                )
     assert not failures, "\n".join(failures)
     assert checked == 8 * 484 * len(CHANNELS)
 
@@ -121,13 +149,13 @@ def _compare_reference(tyre, rng, n, mf_reference):
     alpha = rng.uniform(-0.6, 0.6, n)
     gamma = rng.uniform(-0.15, 0.15, n)
     vx = rng.uniform(-5.0, 40.0, n)
-    pressure = (rng.uniform(0.7, 1.4, n) * tyre["NOMPRES"] if tyre.version != 52
-                else np.zeros(n))
+    pressure = rng.uniform(0.7, 1.4, n) * tyre["NOMPRES"] if tyre.version != 52 else np.zeros(n)
     got = steady_state(tyre, fz, kappa, alpha, gamma, vx, pressure, combined="pacejka")
     ref = mf_reference(tyre.params, tyre.version, fz, kappa, alpha, gamma, vx, pressure)
     for key, r in ref.items():
-        np.testing.assert_allclose(got[key], r, rtol=1e-9, atol=1e-9 * np.abs(r).max(),
-                                   err_msg=f"{tyre.name} {key}")
+        np.testing.assert_allclose(
+            got[key], r, rtol=1e-9, atol=1e-9 * np.abs(r).max(), err_msg=f"{tyre.name} {key}"
+        )
 
 
 def test_numpy_reference_matches_kernel_mf6(oracle_tyres):
@@ -135,8 +163,9 @@ def test_numpy_reference_matches_kernel_mf6(oracle_tyres):
 
     rng = np.random.default_rng(8)
     for name in ("MagicFormula61_Parameters", "MagicFormula62_Parameters"):
-        _compare_reference(load_tir(oracle_tyres / "mfeval" / f"{name}.tir"), rng, 3000,
-                           mf_reference)
+        _compare_reference(
+            load_tir(oracle_tyres / "mfeval" / f"{name}.tir"), rng, 3000, mf_reference
+        )
 
 
 def test_radii_and_relaxation_against_mfeval(oracle_tyres):
@@ -150,8 +179,9 @@ def test_radii_and_relaxation_against_mfeval(oracle_tyres):
 
     failures = []
     for csv, info in sorted(_files(oracle_tyres).items()):
-        d = np.genfromtxt(oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None,
-                          encoding="utf-8")
+        d = np.genfromtxt(
+            oracle_tyres / "oracle" / csv, delimiter=",", names=True, dtype=None, encoding="utf-8"
+        )
         tyre = _tyre(oracle_tyres, info["tir"])
         fz = np.minimum(d["in_Fz"], tyre["FZMAX"])
         gamma = np.clip(d["in_gamma"], tyre["CAMMIN"], tyre["CAMMAX"])
@@ -178,18 +208,27 @@ def test_friction_ellipse_method():
     combined slip stays inside the ellipse of the peak factors Dx = μx·Fz, Dy = μy·Fz."""
     tyre = load_tir(shipped_tyre_path("335_65R22_5_G275MSA_70psi"))
     assert tyre.fe_method
-    for name in ("PHX1", "PHX2", "PVX1", "PVX2", "PHY1", "PHY2", "PHY3", "PVY1", "PVY2",
-                 "PVY3", "PVY4"):
+    for name in (
+        "PHX1",
+        "PHX2",
+        "PVX1",
+        "PVX2",
+        "PHY1",
+        "PHY2",
+        "PHY3",
+        "PVY1",
+        "PVY2",
+        "PVY3",
+        "PVY4",
+    ):
         tyre.params[P[name]] = 0.0  # the ellipse works on the shifted slips
     fz = tyre["FNOMIN"]
     kappa = np.linspace(-0.8, 0.0, 41)
     alpha = np.linspace(-0.19, 0.19, 39)
     pure_x = steady_state(tyre, fz, kappa, 0.0, combined="pacejka")
     pure_y = steady_state(tyre, fz, 0.0, alpha, combined="pacejka")
-    np.testing.assert_allclose(steady_state(tyre, fz, kappa, 0.0)["fx"], pure_x["fx"],
-                               rtol=1e-12)
-    np.testing.assert_allclose(steady_state(tyre, fz, 0.0, alpha)["fy"], pure_y["fy"],
-                               rtol=1e-12)
+    np.testing.assert_allclose(steady_state(tyre, fz, kappa, 0.0)["fx"], pure_x["fx"], rtol=1e-12)
+    np.testing.assert_allclose(steady_state(tyre, fz, 0.0, alpha)["fy"], pure_y["fy"], rtol=1e-12)
     k, a = np.meshgrid(kappa, alpha)
     r = steady_state(tyre, fz, k.ravel(), a.ravel())
     ellipse = (r["fx"] / (r["mux"] * fz)) ** 2 + (r["fy"] / (r["muy"] * fz)) ** 2
@@ -200,20 +239,22 @@ def test_friction_ellipse_method():
     both = steady_state(tyre, fz, -0.3, 0.1)
     assert abs(both["fy"][0]) < 0.7 * abs(steady_state(tyre, fz, 0.0, 0.1)["fy"][0])
     assert steady_state(tyre, fz, -0.3, 0.1, combined="pacejka")["fy"][0] == pytest.approx(
-        steady_state(tyre, fz, 0.0, 0.1, combined="pacejka")["fy"][0], rel=1e-12)
+        steady_state(tyre, fz, 0.0, 0.1, combined="pacejka")["fy"][0], rel=1e-12
+    )
 
 
 def test_road_friction_scales_the_peaks_not_the_stiffness(oracle_tyres):
-    for tyre in (load_tir(shipped_tyre_path("CityBus_Pac02Tire")),
-                 load_tir(oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir")):
+    for tyre in (
+        load_tir(shipped_tyre_path("CityBus_Pac02Tire")),
+        load_tir(oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir"),
+    ):
         fz = tyre["FNOMIN"]
         kappa = np.linspace(-0.6, 0.6, 24001)
         alpha = np.linspace(-0.6, 0.6, 24001)
         for mu in (0.3, 0.6):
             dry = steady_state(tyre, fz, kappa, 0.0, limits=False)
             wet = steady_state(tyre, fz, kappa, 0.0, mu=mu, limits=False)
-            assert np.abs(wet["fx"]).max() == pytest.approx(mu * np.abs(dry["fx"]).max(),
-                                                            rel=1e-3)
+            assert np.abs(wet["fx"]).max() == pytest.approx(mu * np.abs(dry["fx"]).max(), rel=1e-3)
             dry = steady_state(tyre, fz, 0.0, alpha, limits=False)
             wet = steady_state(tyre, fz, 0.0, alpha, mu=mu, limits=False)
             # SVy is constant over α, so half the peak-to-peak is the peak factor Dy

@@ -13,7 +13,8 @@ from truckdyn.tyres.params import P
 from truckdyn.tyres.reference import mf_reference
 
 SIDES = {"CityBus_Pac02Tire": "left"} | {
-    name: "left" for name in shipped_tyres() if name.startswith("335_65R22_5")}  # 'UNKNOWN'
+    name: "left" for name in shipped_tyres() if name.startswith("335_65R22_5")
+}  # 'UNKNOWN'
 
 
 def _grid(tyre):
@@ -22,8 +23,9 @@ def _grid(tyre):
     a = 0.8 * min(-q[P.ALPMIN], q[P.ALPMAX])
     g = 0.8 * min(-q[P.CAMMIN], q[P.CAMMAX])
     k = 0.8 * q[P.KPUMIN]  # braking: the G275 files are fitted for κ ≤ 0 only
-    alpha, gamma, kappa, load = np.meshgrid(np.linspace(-a, a, 7), np.linspace(-g, g, 3),
-                                            np.linspace(k, 0.0, 4), [0.6, 1.0, 1.4])
+    alpha, gamma, kappa, load = np.meshgrid(
+        np.linspace(-a, a, 7), np.linspace(-g, g, 3), np.linspace(k, 0.0, 4), [0.6, 1.0, 1.4]
+    )
     return (kappa.ravel(), alpha.ravel(), gamma.ravel(), load.ravel() * q[P.FNOMIN])
 
 
@@ -40,23 +42,26 @@ def test_the_other_side_is_the_mirror_image_by_the_mf_formulas(name):
     kappa, alpha, gamma, fz = _grid(tyre)
     vx = tyre.params[P.LONGVL]
     other = "right" if SIDES[name] == "left" else "left"
-    mirrored = steady_state(tyre, fz, kappa, alpha, gamma, vx=vx, side=other,
-                            combined="pacejka")
-    as_measured = steady_state(tyre, fz, kappa, alpha, gamma, vx=vx, side=SIDES[name],
-                               combined="pacejka")
+    mirrored = steady_state(tyre, fz, kappa, alpha, gamma, vx=vx, side=other, combined="pacejka")
+    as_measured = steady_state(
+        tyre, fz, kappa, alpha, gamma, vx=vx, side=SIDES[name], combined="pacejka"
+    )
     pressure = tyre.params[P.INFLPRES]
     ref = mf_reference(tyre.params, tyre.version, fz, kappa, -alpha, -gamma, vx, pressure)
-    ref_measured = mf_reference(tyre.params, tyre.version, fz, kappa, alpha, gamma, vx,
-                                pressure)
+    ref_measured = mf_reference(tyre.params, tyre.version, fz, kappa, alpha, gamma, vx, pressure)
     for key, sign in (("fx", 1), ("fy", -1), ("mz", -1), ("mx", -1), ("my", 1)):
         scale = np.abs(ref[key]).max() + 1.0
-        np.testing.assert_allclose(mirrored[key], sign * ref[key], rtol=0, atol=1e-9 * scale,
-                                   err_msg=f"{name} {key}")
-        np.testing.assert_allclose(as_measured[key], ref_measured[key], rtol=0,
-                                   atol=1e-9 * scale, err_msg=f"{name} {key}")
+        np.testing.assert_allclose(
+            mirrored[key], sign * ref[key], rtol=0, atol=1e-9 * scale, err_msg=f"{name} {key}"
+        )
+        np.testing.assert_allclose(
+            as_measured[key], ref_measured[key], rtol=0, atol=1e-9 * scale, err_msg=f"{name} {key}"
+        )
     # and the file's asymmetry is real: the two sides differ at zero slip
-    zero = [steady_state(tyre, tyre.params[P.FNOMIN], 0.0, 0.0, 0.0, vx=vx, side=s)["fy"][0]
-            for s in ("left", "right")]
+    zero = [
+        steady_state(tyre, tyre.params[P.FNOMIN], 0.0, 0.0, 0.0, vx=vx, side=s)["fy"][0]
+        for s in ("left", "right")
+    ]
     assert zero[0] == -zero[1] and abs(zero[0]) > 1.0
 
 

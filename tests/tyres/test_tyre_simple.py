@@ -106,8 +106,23 @@ def test_one_call_for_mixed_models():
 
 def test_invalid_parameters_are_refused():
     with pytest.raises(ValueError, match="mu_x must be positive"):
-        LinearTyre.of(fnomin=1e4, kx=1e5, ky=-1e5, mu_x=0.0, mu_y=0.8, unloaded_radius=0.5,
-                      vertical_stiffness=1e6)
+        LinearTyre.of(
+            fnomin=1e4,
+            kx=1e5,
+            ky=-1e5,
+            mu_x=0.0,
+            mu_y=0.8,
+            unloaded_radius=0.5,
+            vertical_stiffness=1e6,
+        )
     with pytest.raises(ValueError, match="slide"):
-        FialaTyre.of(fnomin=1e4, kx=1e5, ky=-1e5, mu_x=0.8, mu_y=0.8, unloaded_radius=0.5,
-                     vertical_stiffness=1e6, slide=1.5)
+        FialaTyre.of(
+            fnomin=1e4,
+            kx=1e5,
+            ky=-1e5,
+            mu_x=0.8,
+            mu_y=0.8,
+            unloaded_radius=0.5,
+            vertical_stiffness=1e6,
+            slide=1.5,
+        )

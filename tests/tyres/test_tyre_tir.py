@@ -38,27 +38,48 @@ def test_unit_conversion_mm_kn_deg_kpa(oracle_tyres):
     src = (oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir").read_text()
     si = load_tir("si.tir", src)
     scale = {  # key: factor from SI to the new units
-        "UNLOADED_RADIUS": 1e3, "WIDTH": 1e3, "RIM_RADIUS": 1e3,
-        "FNOMIN": 1e-3, "FZMIN": 1e-3, "FZMAX": 1e-3, "VERTICAL_STIFFNESS": 1e-6,
-        "VERTICAL_DAMPING": 1e-3, "LONGITUDINAL_STIFFNESS": 1e-6, "LATERAL_STIFFNESS": 1e-6,
-        "LONGVL": 1.0, "VXLOW": 1.0,  # mm / ms = m/s
-        "INFLPRES": 1e-3, "NOMPRES": 1e-3, "PRESMIN": 1e-3, "PRESMAX": 1e-3,
-        "ALPMIN": 180 / math.pi, "ALPMAX": 180 / math.pi, "CAMMIN": 180 / math.pi,
-        "CAMMAX": 180 / math.pi, "BOTTOM_OFFST": 1e3, "BOTTOM_STIFF": 1e-6,
+        "UNLOADED_RADIUS": 1e3,
+        "WIDTH": 1e3,
+        "RIM_RADIUS": 1e3,
+        "FNOMIN": 1e-3,
+        "FZMIN": 1e-3,
+        "FZMAX": 1e-3,
+        "VERTICAL_STIFFNESS": 1e-6,
+        "VERTICAL_DAMPING": 1e-3,
+        "LONGITUDINAL_STIFFNESS": 1e-6,
+        "LATERAL_STIFFNESS": 1e-6,
+        "LONGVL": 1.0,
+        "VXLOW": 1.0,  # mm / ms = m/s
+        "INFLPRES": 1e-3,
+        "NOMPRES": 1e-3,
+        "PRESMIN": 1e-3,
+        "PRESMAX": 1e-3,
+        "ALPMIN": 180 / math.pi,
+        "ALPMAX": 180 / math.pi,
+        "CAMMIN": 180 / math.pi,
+        "CAMMAX": 180 / math.pi,
+        "BOTTOM_OFFST": 1e3,
+        "BOTTOM_STIFF": 1e-6,
     }
     text = src
     for key, f in scale.items():
         text = _set(text, key, repr(si[key] * f))
-    for key, unit in (("LENGTH", "'mm'"), ("FORCE", "'kN'"), ("ANGLE", "'deg'"),
-                      ("MASS", "'gram'"), ("TIME", "'millisecond'")):
+    for key, unit in (
+        ("LENGTH", "'mm'"),
+        ("FORCE", "'kN'"),
+        ("ANGLE", "'deg'"),
+        ("MASS", "'gram'"),
+        ("TIME", "'millisecond'"),
+    ):
         text = _set(text, key, unit)
     text = text.replace("[UNITS]", "[UNITS]\nPRESSURE = 'kPa'")
     conv = load_tir("conv.tir", text)
     np.testing.assert_allclose(conv.params, si.params, rtol=1e-12, atol=0)
     args = (5000.0, [0.1, -0.05], [0.05, 0.2], 0.02, 12.0, 2.5e5)
     for key in ("fx", "fy", "mz", "mx", "my"):
-        np.testing.assert_allclose(steady_state(conv, *args)[key], steady_state(si, *args)[key],
-                                   rtol=1e-12)
+        np.testing.assert_allclose(
+            steady_state(conv, *args)[key], steady_state(si, *args)[key], rtol=1e-12
+        )
 
 
 def test_file_variants():
@@ -68,33 +89,44 @@ def test_file_variants():
         assert _load(text).version == version
     crlf = _load(CITYBUS.replace("\n", "\r\n"))
     np.testing.assert_array_equal(crlf.params, _load(CITYBUS).params)
-    t = _load(CITYBUS.replace("FNOMIN                     = 35000",
-                              "FNOMIN = 3.5D+04 $ Fortran exponent"))
+    t = _load(
+        CITYBUS.replace("FNOMIN                     = 35000", "FNOMIN = 3.5D+04 $ Fortran exponent")
+    )
     assert t["FNOMIN"] == 35000.0
     assert _load(CITYBUS)["INFLPRES"] == 800000.0  # Chrono's [TIRE_CONDITIONS] IP
 
 
 BAD = [
-    (lambda t: t.replace("PROPERTY_FILE_FORMAT       = 'PAC2002'", "USE_MODE_X = 1"),
-     r":\d+: \[MODEL\] FITTYP: missing"),
+    (
+        lambda t: t.replace("PROPERTY_FILE_FORMAT       = 'PAC2002'", "USE_MODE_X = 1"),
+        r":\d+: \[MODEL\] FITTYP: missing",
+    ),
     (lambda t: t.replace("[MODEL]", "[MODEL]\nFITTYP = 7"), r":\d+: \[MODEL\] FITTYP: unsupp"),
     (lambda t: _set(t, "FNOMIN", "'heavy'"), r":\d+: \[VERTICAL\] FNOMIN: expected a number"),
     (lambda t: _set(t, "FNOMIN", "'heavy"), r":\d+: \[VERTICAL\] FNOMIN: unterminated"),
     (lambda t: _set(t, "FNOMIN", "-5"), r":\d+: \[VERTICAL\] FNOMIN: must be positive"),
-    (lambda t: t.replace("[VERTICAL]", "[VERTICAL]\nFNOMIN = 1"),
-     r":\d+: \[VERTICAL\] FNOMIN: key given twice \(first on line \d+\)"),
+    (
+        lambda t: t.replace("[VERTICAL]", "[VERTICAL]\nFNOMIN = 1"),
+        r":\d+: \[VERTICAL\] FNOMIN: key given twice \(first on line \d+\)",
+    ),
     (lambda t: "PCX1 = 1\n" + t, r":1: 'PCX1' before any \[SECTION\]"),
     (lambda t: t.replace("[VERTICAL]", "[VERTICAL"), r":\d+: malformed section header"),
     (lambda t: _set(t, "LENGTH", "'furlong'"), r":\d+: \[UNITS\] LENGTH: unknown unit"),
-    (lambda t: re.sub(r"(?m)^PCY1.*$", "", t),
-     r":\d+: \[LATERAL_COEFFICIENTS\] PCY1: required parameter is missing"),
+    (
+        lambda t: re.sub(r"(?m)^PCY1.*$", "", t),
+        r":\d+: \[LATERAL_COEFFICIENTS\] PCY1: required parameter is missing",
+    ),
     (lambda t: _set(t, "FZMIN", "1e6"), r":\d+: FZMIN: must not exceed FZMAX"),
-    (lambda t: t + "[DEFLECTION_LOAD_CURVE]\n{pen fz}\n0 0\n0.1 abc\n",
-     r":\d+: \[DEFLECTION_LOAD_CURVE\]: table row"),
+    (
+        lambda t: t + "[DEFLECTION_LOAD_CURVE]\n{pen fz}\n0 0\n0.1 abc\n",
+        r":\d+: \[DEFLECTION_LOAD_CURVE\]: table row",
+    ),
     (lambda t: t + "[BOTTOMING_CURVE]\n0 0\n0.1 2 3\n", r":\d+: \[BOTTOMING_CURVE\]: expected 2"),
     (lambda t: t + "[BOTTOMING_CURVE]\n0.1 0\n0.0 2\n", r":\d+: \[BOTTOMING_CURVE\]: penetra"),
-    (lambda t: t.replace("[VERTICAL]", "[VERTICAL]\nthis is not a key"),
-     r":\d+: \[VERTICAL\]: expected KEY = value"),
+    (
+        lambda t: t.replace("[VERTICAL]", "[VERTICAL]\nthis is not a key"),
+        r":\d+: \[VERTICAL\]: expected KEY = value",
+    ),
     (lambda t: _set(t, "PCX1", "inf"), r":\d+: \[LONGITUDINAL_COEFFICIENTS\] PCX1"),
 ]
 
@@ -145,7 +177,8 @@ def test_malformed_files_raise_only_tyre_file_errors_with_location(text):
         msg = str(err)
         # a line number, or (a section missing altogether) the section and key
         assert re.match(rf"^{re.escape(PATH)}:\d+: ", msg) or re.match(
-            rf"^{re.escape(PATH)}: \[[A-Z_]+\] [A-Z_0-9]+: ", msg), msg
+            rf"^{re.escape(PATH)}: \[[A-Z_]+\] [A-Z_0-9]+: ", msg
+        ), msg
     else:
         assert tyre.params.shape == (len(P),)
         assert np.all(~np.isnan(tyre.params))

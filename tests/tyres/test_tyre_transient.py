@@ -31,14 +31,34 @@ def test_relaxation_is_first_order_with_length_sigma():
     v, kappa, dt = 12.0, -0.02, 0.003
     vsx = -kappa * v  # κ = −Vsx/|Vx|
     for step in range(1, 101):
-        ts.transient_step(state, _arr(FZ), _arr(v), _arr(vsx), _arr(0.0), _arr(0.0),
-                          _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(FZ),
+            _arr(v),
+            _arr(vsx),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
         expected = kappa * (1 - math.exp(-v * step * dt / sx))
         assert state[0, 0] / sx == pytest.approx(expected, rel=1e-12)
     # and the force approaches the steady-state force at κ
     for _ in range(3000):
-        ts.transient_step(state, _arr(FZ), _arr(v), _arr(vsx), _arr(0.0), _arr(0.0),
-                          _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(FZ),
+            _arr(v),
+            _arr(vsx),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
     steady = steady_state(MF, FZ, kappa, 0.0, 0.0, v, combined="pacejka")
     assert out[0, 0] == pytest.approx(steady["fx"][0], rel=1e-9)
 
@@ -47,8 +67,18 @@ def test_lateral_relaxation_reaches_the_slip_angle():
     ts, state, out = _one()
     v, alpha = 15.0, 0.04
     for _ in range(5000):
-        ts.transient_step(state, _arr(FZ), _arr(v), _arr(0.0), _arr(v * math.tan(alpha)),
-                          _arr(0.0), _arr(np.nan), _arr(1.0), 0.002, out)
+        ts.transient_step(
+            state,
+            _arr(FZ),
+            _arr(v),
+            _arr(0.0),
+            _arr(v * math.tan(alpha)),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            0.002,
+            out,
+        )
     steady = steady_state(MF, FZ, 0.0, alpha, 0.0, v, combined="pacejka")
     assert out[0, 1] == pytest.approx(steady["fy"][0], rel=1e-9)
     assert out[0, 2] == pytest.approx(steady["mz"][0], rel=1e-9)
@@ -63,8 +93,18 @@ def test_standstill_disturbance_gives_bounded_forces(tyre):
         ts, state, out = _one(tyre)
         for _ in range(2000):
             vsx, vsy = rng.normal(0.0, 1e-3, 2)
-            ts.transient_step(state, _arr(FZ), _arr(0.0), _arr(vsx), _arr(vsy), _arr(0.0),
-                              _arr(np.nan), _arr(1.0), dt, out)
+            ts.transient_step(
+                state,
+                _arr(FZ),
+                _arr(0.0),
+                _arr(vsx),
+                _arr(vsy),
+                _arr(0.0),
+                _arr(np.nan),
+                _arr(1.0),
+                dt,
+                out,
+            )
             assert np.all(np.isfinite(out[0]))
             assert abs(out[0, 0]) <= 1.2 * FZ and abs(out[0, 1]) <= 1.2 * FZ
 
@@ -81,8 +121,18 @@ def _braked_on_slope(tyre, grade, mass, t_end=8.0, dt=1e-3):
     xs, vs, fxs = np.empty(n), np.empty(n), np.empty(n)
     for i in range(n):
         # Ω = 0: the contact point slides at the vehicle speed, Vsx = Vx
-        ts.transient_step(state, _arr(fz), _arr(v), _arr(v), _arr(0.0), _arr(0.0),
-                          _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(fz),
+            _arr(v),
+            _arr(v),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
         v += dt * (-g * math.sin(theta) + out[0, 0] / mass)
         x += dt * v
         xs[i], vs[i], fxs[i] = x, v, out[0, 0]
@@ -112,16 +162,36 @@ def test_a_locked_wheel_brought_to_rest_keeps_only_the_carcass_deflection():
     sx = radii(MF, fz)["sigma_x"][0]
     for i in range(4000):  # 2 s sliding at 10 m/s, then 2 s braked to rest
         v = 10.0 if i < 2000 else 10.0 * (4000 - i) / 2000
-        ts.transient_step(state, _arr(fz), _arr(v), _arr(v), _arr(0.0), _arr(0.0),
-                          _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(fz),
+            _arr(v),
+            _arr(v),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
     assert out[0, 0] < 0.0
     rest = steady_state(MF, fz, 0.0, 0.0, 0.0, 0.0)
     limit = sx * rest["mux"][0] * fz / rest["kxk"][0]
     assert abs(state[0, 0]) <= limit * 1.001  # (the last step's w is just below 1)
     pushed = 0.0
     while out[0, 0] < 0.0:  # backwards at 1 cm/s, the wheel still locked
-        ts.transient_step(state, _arr(fz), _arr(-0.01), _arr(-0.01), _arr(0.0), _arr(0.0),
-                          _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(fz),
+            _arr(-0.01),
+            _arr(-0.01),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
         pushed += 0.01 * dt
     assert pushed <= 1.05 * limit
     assert limit < 0.25 * sx
@@ -135,8 +205,19 @@ def test_no_low_speed_damping_rings():
     v = 0.0
     vs = []
     for _ in range(8000):
-        ts.transient_step(state, _arr(mass * g * math.cos(theta)), _arr(v), _arr(v), _arr(0.0),
-                          _arr(0.0), _arr(np.nan), _arr(1.0), 1e-3, out, tau_low=0.0)
+        ts.transient_step(
+            state,
+            _arr(mass * g * math.cos(theta)),
+            _arr(v),
+            _arr(v),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            1e-3,
+            out,
+            tau_low=0.0,
+        )
         v += 1e-3 * (-g * math.sin(theta) + out[0, 0] / mass)
         vs.append(v)
     vs = np.array(vs)
@@ -154,8 +235,18 @@ def test_starts_from_rest_without_a_singularity():
     omega = 0.0
     for i in range(6000):
         omega = min(2.0 * i * dt, 4.0) / re  # wheel speed ramps to 4 m/s
-        ts.transient_step(state, _arr(fz), _arr(v), _arr(v - omega * re), _arr(0.0),
-                          _arr(0.0), _arr(np.nan), _arr(1.0), dt, out)
+        ts.transient_step(
+            state,
+            _arr(fz),
+            _arr(v),
+            _arr(v - omega * re),
+            _arr(0.0),
+            _arr(0.0),
+            _arr(np.nan),
+            _arr(1.0),
+            dt,
+            out,
+        )
         assert np.all(np.isfinite(out[0]))
         v += dt * out[0, 0] / mass
     assert v == pytest.approx(4.0, rel=1e-2)
@@ -183,7 +274,8 @@ def test_vertical_tables_and_radii():
     bottom = feda.tables["BOTTOMING_CURVE"]
     rho = 0.2
     beyond = table[-1, 1] + (rho - table[-1, 0]) * (table[-1, 1] - table[-2, 1]) / (
-        table[-1, 0] - table[-2, 0])
+        table[-1, 0] - table[-2, 0]
+    )
     extra = np.interp(rho, bottom[:, 0], bottom[:, 1])
     assert vertical_force(feda, rho)[0] == pytest.approx(beyond + extra, rel=1e-12)
     # the inverse: deflection at a load, and loaded radius R0 − ρ for a linear tyre

@@ -52,40 +52,66 @@ def channels(
     except ResultError as err:
         _fail(str(err))
     info = r.info
-    typer.echo(f"{file}: {r.time.size} samples, {r.time[0]:g}..{r.time[-1]:g} s, "
-               f"{len(r.channels)} channels; truckdyn {info.truckdyn_version}; status "
-               f"{info.status}{': ' + info.message if info.message else ''}")
+    typer.echo(
+        f"{file}: {r.time.size} samples, {r.time[0]:g}..{r.time[-1]:g} s, "
+        f"{len(r.channels)} channels; truckdyn {info.truckdyn_version}; status "
+        f"{info.status}{': ' + info.message if info.message else ''}"
+    )
     width = max([len("time"), *(len(n) for n in r.channels)])
     typer.echo(f"{'time':<{width}}  s")
     for name in r.channels:
         meaning = channel_meaning(name)
-        typer.echo(f"{name:<{width}}  {r.unit(name):<7}{'  ' + meaning if meaning else ''}"
-                   .rstrip())
+        typer.echo(
+            f"{name:<{width}}  {r.unit(name):<7}{'  ' + meaning if meaning else ''}".rstrip()
+        )
 
 
 def compare(
     results: Annotated[Path, typer.Argument(help="results file (Parquet) written by truckdyn")],
-    measured: Annotated[Path, typer.Argument(
-        help="measurement CSV: first column time (s), the others named like result channels, "
-             "optionally followed by the unit in brackets")],
-    cutoff_hz: Annotated[float, typer.Option(
-        help="zero-phase 2nd-order Butterworth low-pass on both signals (Hz); 0 = no filter"
-    )] = DEFAULT_CUTOFF_HZ,
-    only: Annotated[str | None, typer.Option(
-        "--channels", help="comma-separated channels to compare (default: every column)")] = None,
-    normalise: Annotated[list[str] | None, typer.Option(
-        help="channel name or pattern (e.g. '*.suspension.*') of displacements to normalise: "
-             "minus the mean over the reference window, over the peak-to-peak; repeatable")
+    measured: Annotated[
+        Path,
+        typer.Argument(
+            help="measurement CSV: first column time (s), the others named like result channels, "
+            "optionally followed by the unit in brackets"
+        ),
+    ],
+    cutoff_hz: Annotated[
+        float,
+        typer.Option(
+            help="zero-phase 2nd-order Butterworth low-pass on both signals (Hz); 0 = no filter"
+        ),
+    ] = DEFAULT_CUTOFF_HZ,
+    only: Annotated[
+        str | None,
+        typer.Option(
+            "--channels", help="comma-separated channels to compare (default: every column)"
+        ),
     ] = None,
-    reference_window: Annotated[str | None, typer.Option(
-        help="T_START,T_END (s) of the normalisation's reference (default: whole record)")
+    normalise: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="channel name or pattern (e.g. '*.suspension.*') of displacements to normalise: "
+            "minus the mean over the reference window, over the peak-to-peak; repeatable"
+        ),
     ] = None,
-    json_out: Annotated[Path | None, typer.Option(
-        "--json", help="write the metrics as JSON here")] = None,
-    plot: Annotated[Path | None, typer.Option(
-        help="write a figure (measured solid, simulated dashed) here (PNG/SVG)")] = None,
-    corners: Annotated[str | None, typer.Option(
-        help="four channels FL,FR,RL,RR to plot in a 2x2 grid instead of stacked panels")
+    reference_window: Annotated[
+        str | None,
+        typer.Option(
+            help="T_START,T_END (s) of the normalisation's reference (default: whole record)"
+        ),
+    ] = None,
+    json_out: Annotated[
+        Path | None, typer.Option("--json", help="write the metrics as JSON here")
+    ] = None,
+    plot: Annotated[
+        Path | None,
+        typer.Option(help="write a figure (measured solid, simulated dashed) here (PNG/SVG)"),
+    ] = None,
+    corners: Annotated[
+        str | None,
+        typer.Option(
+            help="four channels FL,FR,RL,RR to plot in a 2x2 grid instead of stacked panels"
+        ),
     ] = None,
 ) -> None:
     """Compare simulated with measured signals, both filtered alike: errors per channel."""
@@ -97,9 +123,14 @@ def compare(
     if cutoff_hz < 0:
         _fail(f"--cutoff-hz: expected a frequency in Hz (0 for no filter), got {cutoff_hz:g}")
     try:
-        c = compare_files(results, measured, channels=_names(only, "--channels"),
-                          cutoff_hz=cutoff_hz or None, normalise=normalise or (),
-                          reference_window=_window(reference_window))
+        c = compare_files(
+            results,
+            measured,
+            channels=_names(only, "--channels"),
+            cutoff_hz=cutoff_hz or None,
+            normalise=normalise or (),
+            reference_window=_window(reference_window),
+        )
         if plot is not None:
             import matplotlib
 
@@ -109,9 +140,11 @@ def compare(
             plt.close(plot_comparison(c, corners=corner_names, title=measured.stem, path=plot))
     except (ResultError, ComparisonError) as err:
         _fail(str(err))
-    typer.echo(f"{measured} vs {results}: {c.time.size} samples, {c.time[0]:g}..{c.time[-1]:g}"
-               f" s, " + (f"both filtered at {c.cutoff_hz:g} Hz (zero phase)" if c.cutoff_hz
-                          else "unfiltered"))
+    typer.echo(
+        f"{measured} vs {results}: {c.time.size} samples, {c.time[0]:g}..{c.time[-1]:g}"
+        f" s, "
+        + (f"both filtered at {c.cutoff_hz:g} Hz (zero phase)" if c.cutoff_hz else "unfiltered")
+    )
     typer.echo(c.table())
     if json_out is not None:
         typer.echo(f"wrote {write_json(json_out, c.to_dict())}")
@@ -121,7 +154,8 @@ def compare(
 
 def validate(
     out: Annotated[Path, typer.Option(help="folder for validation.md and its figures")] = Path(
-        "docs"),
+        "docs"
+    ),
 ) -> None:
     """The validation report: closed forms with their errors, the reference validation's
     manoeuvres on the 4x2 with each chassis kind, the flatbed's steady turn and SRT. Writes
@@ -130,8 +164,10 @@ def validate(
 
     page, checks = report(out)
     for c in checks:
-        typer.echo(f"{'pass' if c.passed else 'FAIL'}  {c.name}: {100 * c.error:+.3f} % "
-                   f"(tolerance {100 * c.tolerance:g} %)")
+        typer.echo(
+            f"{'pass' if c.passed else 'FAIL'}  {c.name}: {100 * c.error:+.3f} % "
+            f"(tolerance {100 * c.tolerance:g} %)"
+        )
     typer.echo(f"wrote {page}")
     if not all(c.passed for c in checks):
         raise typer.Exit(1)

@@ -75,8 +75,9 @@ def _header(path: Path, row: list[str]) -> tuple[list[str], dict[str, str | None
         name, unit = (m.group(1), m.group(2)) if m else (cell, None)
         if k == 1:
             if name != "time" or unit not in (None, "s"):
-                raise ComparisonError(f"{path}:1: the first column must be 'time' (in s), "
-                                      f"got {cell!r}")
+                raise ComparisonError(
+                    f"{path}:1: the first column must be 'time' (in s), got {cell!r}"
+                )
             continue
         try:
             check_channel_name(name)
@@ -111,10 +112,14 @@ def read_measurement(path: str | Path, known: Iterable[str] | None = None) -> Me
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as err:
-        raise ComparisonError(f"{path}: cannot read: {getattr(err, 'strerror', None) or err}"
-                              ) from None
-    lines = [(n, row) for n, row in enumerate(csv.reader(io.StringIO(text)), start=1)
-             if row and any(c.strip() for c in row)]
+        raise ComparisonError(
+            f"{path}: cannot read: {getattr(err, 'strerror', None) or err}"
+        ) from None
+    lines = [
+        (n, row)
+        for n, row in enumerate(csv.reader(io.StringIO(text)), start=1)
+        if row and any(c.strip() for c in row)
+    ]
     if not lines:
         raise ComparisonError(f"{path}: empty file (expected a header line starting with time)")
     names, units = _header(path, lines[0][1])
@@ -122,8 +127,9 @@ def read_measurement(path: str | Path, known: Iterable[str] | None = None) -> Me
         known = list(known)
         unknown = [n for n in names if n not in known]
         if unknown:
-            raise ComparisonError(f"{path}:1: column(s) not among the result's channels: "
-                                  f"{_hinted(unknown, known)}")
+            raise ComparisonError(
+                f"{path}:1: column(s) not among the result's channels: {_hinted(unknown, known)}"
+            )
     rows = lines[1:]
     if len(rows) < 2:
         raise ComparisonError(f"{path}: expected two or more rows of samples, got {len(rows)}")
@@ -140,20 +146,24 @@ def read_measurement(path: str | Path, known: Iterable[str] | None = None) -> Me
                 try:
                     float(cell)
                 except ValueError:
-                    raise ComparisonError(f"{path}:{n}: column {columns[k]}: not a number: "
-                                          f"{cell!r}") from None
+                    raise ComparisonError(
+                        f"{path}:{n}: column {columns[k]}: not a number: {cell!r}"
+                    ) from None
         raise
     bad = np.argwhere(~np.isfinite(data))
     if bad.size:
         r, k = bad[0]
-        raise ComparisonError(f"{path}:{rows[r][0]}: column {columns[k]}: not finite: "
-                              f"{rows[r][1][k]!r}")
+        raise ComparisonError(
+            f"{path}:{rows[r][0]}: column {columns[k]}: not finite: {rows[r][1][k]!r}"
+        )
     time = data[:, 0]
     steps = np.diff(time)
     if np.any(steps <= 0.0):
         i = int(np.argmax(steps <= 0.0)) + 1
-        raise ComparisonError(f"{path}:{rows[i][0]}: time must increase strictly: "
-                              f"{float(time[i])!r} s follows {float(time[i - 1])!r} s")
+        raise ComparisonError(
+            f"{path}:{rows[i][0]}: time must increase strictly: "
+            f"{float(time[i])!r} s follows {float(time[i - 1])!r} s"
+        )
     return Measurement(path, time, {n: data[:, k + 1] for k, n in enumerate(names)}, units)
 
 
@@ -187,32 +197,41 @@ class Comparison:
 
     def to_dict(self) -> dict:
         """JSON types (NaN as null): settings, time window and metrics per channel."""
+
         def clean(v):
             return None if isinstance(v, float) and not math.isfinite(v) else v
 
         return {
-            "measurement": self.source, "cutoff_hz": self.cutoff_hz,
+            "measurement": self.source,
+            "cutoff_hz": self.cutoff_hz,
             "time_window": [float(self.time[0]), float(self.time[-1])],
-            "samples": int(self.time.size), "normalised": list(self.normalised),
-            "channels": {n: {k: clean(v) for k, v in asdict(c).items()}
-                         for n, c in self.metrics.items()},
+            "samples": int(self.time.size),
+            "normalised": list(self.normalised),
+            "channels": {
+                n: {k: clean(v) for k, v in asdict(c).items()} for n, c in self.metrics.items()
+            },
         }
 
     def table(self) -> str:
         """The metrics as a fixed-width text table, one channel a line."""
         w = max([len("channel"), *map(len, self.metrics)])
-        head = (f"{'channel':<{w}} {'unit':>7} {'rms err':>10} {'peak meas':>10} "
-                f"{'peak sim':>10} {'rel peak':>9} {'r':>6} {'shift s':>8}")
+        head = (
+            f"{'channel':<{w}} {'unit':>7} {'rms err':>10} {'peak meas':>10} "
+            f"{'peak sim':>10} {'rel peak':>9} {'r':>6} {'shift s':>8}"
+        )
         lines = [head]
         for n, c in self.metrics.items():
-            lines.append(f"{n:<{w}} {c.unit:>7} {c.rms_error:10.4g} {c.peak_measured:10.4g} "
-                         f"{c.peak_simulated:10.4g} {c.relative_peak_error:9.1%} "
-                         f"{c.correlation:6.3f} {c.time_shift:8.3f}")
+            lines.append(
+                f"{n:<{w}} {c.unit:>7} {c.rms_error:10.4g} {c.peak_measured:10.4g} "
+                f"{c.peak_simulated:10.4g} {c.relative_peak_error:9.1%} "
+                f"{c.correlation:6.3f} {c.time_shift:8.3f}"
+            )
         return "\n".join(lines)
 
 
-def time_shift(time: np.ndarray, simulated: np.ndarray, measured: np.ndarray,
-               max_shift_s: float | None = None) -> float:
+def time_shift(
+    time: np.ndarray, simulated: np.ndarray, measured: np.ndarray, max_shift_s: float | None = None
+) -> float:
     """Delay (s) of ``simulated`` behind ``measured`` (uniform ``time``) at the peak of their
     cross-correlation (mean removed), refined by a parabola through the peak's neighbours.
 
@@ -241,15 +260,29 @@ def _metrics(time, s, m, unit, max_shift_s) -> ChannelComparison:
     with np.errstate(invalid="ignore", divide="ignore"):
         r = float(np.corrcoef(s, m)[0, 1]) if np.std(s) > 0 and np.std(m) > 0 else math.nan
         rel = (peak_s - peak_m) / peak_m if peak_m > 0 else math.nan
-    return ChannelComparison(unit, float(np.sqrt(np.mean(err**2))), float(np.max(np.abs(err))),
-                             peak_m, peak_s, peak_s - peak_m, rel, r,
-                             time_shift(time, s, m, max_shift_s))
+    return ChannelComparison(
+        unit,
+        float(np.sqrt(np.mean(err**2))),
+        float(np.max(np.abs(err))),
+        peak_m,
+        peak_s,
+        peak_s - peak_m,
+        rel,
+        r,
+        time_shift(time, s, m, max_shift_s),
+    )
 
 
-def compare(result: Result, measurement: Measurement, *, channels: Sequence[str] | None = None,
-            cutoff_hz: float | None = DEFAULT_CUTOFF_HZ, normalise: Iterable[str] = (),
-            reference_window: tuple[float, float] | None = None,
-            max_shift_s: float | None = 1.0) -> Comparison:
+def compare(
+    result: Result,
+    measurement: Measurement,
+    *,
+    channels: Sequence[str] | None = None,
+    cutoff_hz: float | None = DEFAULT_CUTOFF_HZ,
+    normalise: Iterable[str] = (),
+    reference_window: tuple[float, float] | None = None,
+    max_shift_s: float | None = 1.0,
+) -> Comparison:
     """Compare a result with a measurement, channel by channel (module docstring).
 
     ``channels``: the measured columns to compare (default all); ``cutoff_hz=None`` skips the
@@ -260,17 +293,18 @@ def compare(result: Result, measurement: Measurement, *, channels: Sequence[str]
     names = list(measurement.signals) if channels is None else list(channels)
     missing = [n for n in names if n not in measurement.signals]
     if missing:
-        raise ComparisonError(f"{src}: column(s) missing: "
-                              f"{_hinted(missing, measurement.signals)}")
+        raise ComparisonError(f"{src}: column(s) missing: {_hinted(missing, measurement.signals)}")
     absent = [n for n in names if n not in result]
     if absent:
-        raise ComparisonError(f"{src}: column(s) not among the result's channels: "
-                              f"{_hinted(absent, result.channels)}")
+        raise ComparisonError(
+            f"{src}: column(s) not among the result's channels: {_hinted(absent, result.channels)}"
+        )
     for n in names:
         given = measurement.units[n]
         if given is not None and given != result.unit(n):
-            raise ComparisonError(f"{src}: column {n} is in [{given}] but the result channel "
-                                  f"is in [{result.unit(n)}]")
+            raise ComparisonError(
+                f"{src}: column {n} is in [{given}] but the result channel is in [{result.unit(n)}]"
+            )
     patterns = list(normalise)
     to_normalise = [n for n in names if any(fnmatch.fnmatchcase(n, p) for p in patterns)]
     t_sim = result.time
@@ -280,14 +314,17 @@ def compare(result: Result, measurement: Measurement, *, channels: Sequence[str]
         raise ComparisonError(
             f"{src}: only {time.size} measured samples lie within the simulated span "
             f"{t_sim[0]:g}..{t_sim[-1]:g} s (measured {measurement.time[0]:g}.."
-            f"{measurement.time[-1]:g} s); need {MIN_SAMPLES} or more")
+            f"{measurement.time[-1]:g} s); need {MIN_SAMPLES} or more"
+        )
     measured, simulated, metrics = {}, {}, {}
     for n in names:
         sim = result[n]
         if not np.isfinite(sim[(t_sim >= time[0]) & (t_sim <= time[-1])]).all():
-            raise ComparisonError(f"{src}: channel {n}: the simulated values are not finite "
-                                  f"within {time[0]:g}..{time[-1]:g} s (run status "
-                                  f"{result.info.status!r}: {result.info.message})")
+            raise ComparisonError(
+                f"{src}: channel {n}: the simulated values are not finite "
+                f"within {time[0]:g}..{time[-1]:g} s (run status "
+                f"{result.info.status!r}: {result.info.message})"
+            )
         pair = [measurement.signals[n][inside], np.interp(time, t_sim, sim)]
         unit = result.unit(n)
         if n in to_normalise:
@@ -300,13 +337,17 @@ def compare(result: Result, measurement: Measurement, *, channels: Sequence[str]
                 raise ComparisonError(f"{src}: {err}") from None
         measured[n], simulated[n] = pair
         metrics[n] = _metrics(time, pair[1], pair[0], unit, max_shift_s)
-    return Comparison(str(src), time, measured, simulated, metrics, cutoff_hz,
-                      tuple(to_normalise))
+    return Comparison(str(src), time, measured, simulated, metrics, cutoff_hz, tuple(to_normalise))
 
 
-def plot_comparison(comparison: Comparison, channels: Sequence[str] | None = None, *,
-                    corners: Sequence[str] | None = None, title: str = "",
-                    path: str | Path | None = None):
+def plot_comparison(
+    comparison: Comparison,
+    channels: Sequence[str] | None = None,
+    *,
+    corners: Sequence[str] | None = None,
+    title: str = "",
+    path: str | Path | None = None,
+):
     """Paper-style figure: measured solid, simulated dashed, one panel per channel (stacked),
     or with ``corners`` four channels in a 2×2 grid (front left, front right, rear left,
     rear right). Returns the figure; writes it too when ``path`` is given."""
@@ -315,23 +356,25 @@ def plot_comparison(comparison: Comparison, channels: Sequence[str] | None = Non
     if corners is not None:
         names, shape = list(corners), (2, 2)
         if len(names) != 4:
-            raise ComparisonError(f"corners: expected four channels (FL, FR, RL, RR), got "
-                                  f"{len(names)}")
+            raise ComparisonError(
+                f"corners: expected four channels (FL, FR, RL, RR), got {len(names)}"
+            )
     else:
         names = list(comparison.metrics if channels is None else channels)
         shape = (len(names), 1)
     for n in names:
         if n not in comparison.metrics:
-            raise ComparisonError(f"plot: channel {n!r} was not compared (compared: "
-                                  f"{', '.join(comparison.metrics)})")
+            raise ComparisonError(
+                f"plot: channel {n!r} was not compared (compared: {', '.join(comparison.metrics)})"
+            )
     size = (10.0, 6.5) if corners is not None else (9.0, 1.2 + 2.0 * len(names))
-    fig, axes = plt.subplots(*shape, sharex=True, squeeze=False, figsize=size,
-                             constrained_layout=True)
+    fig, axes = plt.subplots(
+        *shape, sharex=True, squeeze=False, figsize=size, constrained_layout=True
+    )
     t = comparison.time
     for ax, n in zip(axes.flat, names, strict=True):
         ax.plot(t, comparison.measured[n], color="black", lw=1.2, ls="-", label="measured")
-        ax.plot(t, comparison.simulated[n], color="tab:red", lw=1.4, ls="--",
-                label="simulated")
+        ax.plot(t, comparison.simulated[n], color="tab:red", lw=1.4, ls="--", label="simulated")
         ax.set_title(n, loc="left", fontsize=9)
         norm = "normalised " if n in comparison.normalised else ""
         ax.set_ylabel(f"{norm}[{comparison.metrics[n].unit}]")
@@ -340,8 +383,11 @@ def plot_comparison(comparison: Comparison, channels: Sequence[str] | None = Non
         ax.set_xlabel("time [s]")
         ax.set_xlim(t[0], t[-1])
     axes.flat[0].legend(loc="best", fontsize=8, frameon=False)
-    filt = f"zero-phase Butterworth low-pass {comparison.cutoff_hz:g} Hz" \
-        if comparison.cutoff_hz is not None else "unfiltered"
+    filt = (
+        f"zero-phase Butterworth low-pass {comparison.cutoff_hz:g} Hz"
+        if comparison.cutoff_hz is not None
+        else "unfiltered"
+    )
     fig.suptitle(f"{title + ': ' if title else ''}measured vs simulated ({filt})", fontsize=10)
     if path is not None:
         save_figure(fig, path)

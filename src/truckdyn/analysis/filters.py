@@ -33,8 +33,7 @@ def sampling_rate(time: np.ndarray, rtol: float = 1e-3) -> float:
     """
     t = np.asarray(time, dtype=float)
     if t.ndim != 1 or t.size < 2:
-        raise FilterError(f"time: expected a 1-D array of two or more samples, got shape "
-                          f"{t.shape}")
+        raise FilterError(f"time: expected a 1-D array of two or more samples, got shape {t.shape}")
     steps = np.diff(t)
     mean = (t[-1] - t[0]) / (t.size - 1)
     if not np.isfinite(mean) or mean <= 0.0 or np.any(steps <= 0.0):
@@ -52,8 +51,10 @@ def sampling_rate(time: np.ndarray, rtol: float = 1e-3) -> float:
 def butterworth_lowpass(cutoff_hz: float, fs: float, order: int = 2) -> np.ndarray:
     """Second-order sections of a digital Butterworth low-pass (``scipy.signal.butter``)."""
     if not 0.0 < cutoff_hz < 0.5 * fs:
-        raise FilterError(f"cutoff {cutoff_hz:g} Hz must be positive and below the Nyquist "
-                          f"frequency {0.5 * fs:g} Hz (sampling at {fs:g} Hz)")
+        raise FilterError(
+            f"cutoff {cutoff_hz:g} Hz must be positive and below the Nyquist "
+            f"frequency {0.5 * fs:g} Hz (sampling at {fs:g} Hz)"
+        )
     if order < 1:
         raise FilterError(f"filter order must be 1 or more, got {order}")
     from scipy import signal  # here, not at import: scipy.signal takes a second to load
@@ -61,8 +62,9 @@ def butterworth_lowpass(cutoff_hz: float, fs: float, order: int = 2) -> np.ndarr
     return signal.butter(order, cutoff_hz, btype="low", output="sos", fs=fs)
 
 
-def zero_phase_lowpass(time: np.ndarray, x: np.ndarray, cutoff_hz: float = DEFAULT_CUTOFF_HZ,
-                       *, order: int = 2) -> np.ndarray:
+def zero_phase_lowpass(
+    time: np.ndarray, x: np.ndarray, cutoff_hz: float = DEFAULT_CUTOFF_HZ, *, order: int = 2
+) -> np.ndarray:
     """``x`` filtered forward and backward by an order-``order`` Butterworth low-pass.
 
     ``time`` (s) must be uniformly sampled; ``x`` has the time samples on its last axis
@@ -75,11 +77,14 @@ def zero_phase_lowpass(time: np.ndarray, x: np.ndarray, cutoff_hz: float = DEFAU
     x = np.asarray(x, dtype=float)
     n = np.asarray(time).size
     if x.shape[-1:] != (n,):
-        raise FilterError(f"signal: expected {n} samples on the last axis (as time), got "
-                          f"shape {x.shape}")
+        raise FilterError(
+            f"signal: expected {n} samples on the last axis (as time), got shape {x.shape}"
+        )
     if not np.all(np.isfinite(x)):
-        raise FilterError("signal contains non-finite values (NaN or inf): cut the record "
-                          "to its finite part before filtering")
+        raise FilterError(
+            "signal contains non-finite values (NaN or inf): cut the record "
+            "to its finite part before filtering"
+        )
     padlen = 3 * (2 * len(sos) + 1)
     if n <= padlen:
         raise FilterError(f"signal too short to filter: {n} samples, need more than {padlen}")
@@ -95,13 +100,13 @@ def filtfilt_gain(f_hz: np.ndarray, cutoff_hz: float, fs: float, order: int = 2)
     return 1.0 / (1.0 + ratio ** (2 * order))
 
 
-def lowpass_result(result, cutoff_hz: float = DEFAULT_CUTOFF_HZ, channels=None, *,
-                   order: int = 2):
+def lowpass_result(result, cutoff_hz: float = DEFAULT_CUTOFF_HZ, channels=None, *, order: int = 2):
     """A copy of a :class:`~truckdyn.io.result.Result` with the channels (all, or those
     named) filtered by :func:`zero_phase_lowpass`."""
     names = list(result.channels if channels is None else channels)
     if not names:
         return result
-    filtered = zero_phase_lowpass(result.time, np.stack([result[n] for n in names]),
-                                  cutoff_hz, order=order)
+    filtered = zero_phase_lowpass(
+        result.time, np.stack([result[n] for n in names]), cutoff_hz, order=order
+    )
     return result.with_channels(dict(zip(names, filtered, strict=True)))

@@ -20,8 +20,11 @@ from truckdyn.constants import G
 #: standard gravity (m/s²), for accelerations in g
 
 #: PBS pass levels (NTC 2008 rules, docs/standards.md): the largest value allowed (m) at levels 1..4
-PBS_MAX_BY_LEVEL = {"hsto": (0.6, 0.8, 1.0, 1.2), "lssp": (7.4, 8.7, 10.6, 13.7),
-                    "tasp": (2.9, 3.0, 3.1, 3.3)}
+PBS_MAX_BY_LEVEL = {
+    "hsto": (0.6, 0.8, 1.0, 1.2),
+    "lssp": (7.4, 8.7, 10.6, 13.7),
+    "tasp": (2.9, 3.0, 3.1, 3.3),
+}
 
 
 class MetricError(ValueError):
@@ -60,8 +63,7 @@ def _series(time: np.ndarray, x: np.ndarray, what: str = "signal") -> tuple[np.n
     t = np.asarray(time, dtype=float)
     x = np.asarray(x, dtype=float)
     if t.ndim != 1 or x.shape != t.shape:
-        raise MetricError(f"{what}: expected a 1-D array shaped like time {t.shape}, got "
-                          f"{x.shape}")
+        raise MetricError(f"{what}: expected a 1-D array shaped like time {t.shape}, got {x.shape}")
     if not np.isfinite(x).any():
         raise MetricError(f"{what}: no finite sample")
     return t, x
@@ -76,8 +78,9 @@ def peaks(time: np.ndarray, x: np.ndarray) -> Peaks:
 
 
 # -- load transfer and lift-off -------------------------------------------------------------
-def load_transfer_ratio(fz_left: np.ndarray | Sequence[np.ndarray],
-                        fz_right: np.ndarray | Sequence[np.ndarray]) -> np.ndarray:
+def load_transfer_ratio(
+    fz_left: np.ndarray | Sequence[np.ndarray], fz_right: np.ndarray | Sequence[np.ndarray]
+) -> np.ndarray:
     """Load transfer ratio LTR = (ΣFz_right − ΣFz_left) / (ΣFz_right + ΣFz_left).
 
     docs/standards.md (closed forms; PBS SRT is read where the rearmost roll-coupled unit's LTR
@@ -89,8 +92,7 @@ def load_transfer_ratio(fz_left: np.ndarray | Sequence[np.ndarray],
     right = np.sum(np.atleast_2d(np.asarray(fz_right, dtype=float)), axis=0)
     total = right + left
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(total != 0.0, (right - left) / np.where(total != 0.0, total, 1.0),
-                        np.nan)
+        return np.where(total != 0.0, (right - left) / np.where(total != 0.0, total, 1.0), np.nan)
 
 
 @dataclass(frozen=True)
@@ -102,8 +104,9 @@ class LiftOff:
     times: dict[str, float]
 
 
-def wheel_lift_off(time: np.ndarray, fz: Mapping[str, np.ndarray],
-                   threshold: float = 0.0) -> LiftOff | None:
+def wheel_lift_off(
+    time: np.ndarray, fz: Mapping[str, np.ndarray], threshold: float = 0.0
+) -> LiftOff | None:
     """First time a wheel's vertical force falls to ``threshold`` (N, default 0), or None.
 
     ``fz`` maps a wheel's name to its tyre vertical force history. The time is interpolated
@@ -145,15 +148,18 @@ def static_rollover_threshold_from_ramp(ay: np.ndarray, ltr: np.ndarray, g: floa
 
 
 # -- lane change: rearward amplification, transient offtracking -----------------------------
-def roll_coupled_group_acceleration(ay_units: Sequence[np.ndarray], masses: Sequence[float],
-                                    cg_heights: Sequence[float]) -> np.ndarray:
+def roll_coupled_group_acceleration(
+    ay_units: Sequence[np.ndarray], masses: Sequence[float], cg_heights: Sequence[float]
+) -> np.ndarray:
     """Lateral acceleration of a roll-coupled group of units: Σ m_i h_i a_y,i / Σ m_i h_i
     (PBS, docs/standards.md), m_i the units' masses (kg), h_i their CG heights above ground (m)."""
     a = np.asarray(ay_units, dtype=float)
     if a.ndim != 2 or not len(masses) == len(cg_heights) == a.shape[0]:
-        raise MetricError(f"expected one acceleration history per unit and one mass and CG "
-                          f"height each: {a.shape[0] if a.ndim == 2 else a.shape} histories, "
-                          f"{len(masses)} masses, {len(cg_heights)} heights")
+        raise MetricError(
+            f"expected one acceleration history per unit and one mass and CG "
+            f"height each: {a.shape[0] if a.ndim == 2 else a.shape} histories, "
+            f"{len(masses)} masses, {len(cg_heights)} heights"
+        )
     w = np.asarray(masses, dtype=float) * np.asarray(cg_heights, dtype=float)
     if np.any(w <= 0.0):
         raise MetricError("masses and CG heights must be positive")
@@ -174,9 +180,15 @@ class RearwardAmplification:
     reason: str
 
 
-def rearward_amplification(time: np.ndarray, ay_rear: np.ndarray, ay_steer: np.ndarray, *,
-                           min_peak_g: float = 0.15, checked: str = "steer",
-                           g: float = G) -> RearwardAmplification:
+def rearward_amplification(
+    time: np.ndarray,
+    ay_rear: np.ndarray,
+    ay_steer: np.ndarray,
+    *,
+    min_peak_g: float = 0.15,
+    checked: str = "steer",
+    g: float = G,
+) -> RearwardAmplification:
     """Rearward amplification in the single lane change (PBS RA; SAE J2179, ISO 14791).
 
     ``ay_rear`` is the rearmost roll-coupled unit's lateral acceleration (for a group of
@@ -193,10 +205,19 @@ def rearward_amplification(time: np.ndarray, ay_rear: np.ndarray, ay_steer: np.n
         raise MetricError(f"checked must be 'steer' or 'rear', got {checked!r}")
     peak = steer.abs_max if checked == "steer" else rear.abs_max
     valid = peak >= min_peak_g * g
-    reason = (f"peak {checked} lateral acceleration {peak / g:.3f} g "
-              f"{'reaches' if valid else 'is below'} {min_peak_g:g} g")
-    return RearwardAmplification(rear.abs_max / steer.abs_max, rear.abs_max, steer.abs_max,
-                                 rear.t_abs_max, steer.t_abs_max, bool(valid), reason)
+    reason = (
+        f"peak {checked} lateral acceleration {peak / g:.3f} g "
+        f"{'reaches' if valid else 'is below'} {min_peak_g:g} g"
+    )
+    return RearwardAmplification(
+        rear.abs_max / steer.abs_max,
+        rear.abs_max,
+        steer.abs_max,
+        rear.t_abs_max,
+        steer.t_abs_max,
+        bool(valid),
+        reason,
+    )
 
 
 def high_speed_transient_offtracking(y_steer: np.ndarray, y_last: np.ndarray) -> float:
@@ -241,9 +262,13 @@ def _by_arc_length(path: np.ndarray, ds: float) -> np.ndarray:
     return np.column_stack([np.interp(at, s, path[:, 0]), np.interp(at, s, path[:, 1])])
 
 
-def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
-                     max_width: float = 30.0, ds: float = 0.05,
-                     block: int = 256) -> SweptPath:
+def swept_path_width(
+    paths: Sequence[np.ndarray],
+    reference: int = 0,
+    max_width: float = 30.0,
+    ds: float = 0.05,
+    block: int = 256,
+) -> SweptPath:
     """Low-speed swept path width (PBS LSSP, docs/standards.md) from point paths in world x, y.
 
     ``paths`` are the trajectories (arrays of shape (n, 2), m) of the points that bound the
@@ -280,7 +305,7 @@ def swept_path_width(paths: Sequence[np.ndarray], reference: int = 0,
             along = np.einsum("jmk,jk->jm", rel, tangent[sl])
             side = np.einsum("jmk,jk->jm", rel, normal[sl])
             a0, a1 = along[:, :-1], along[:, 1:]
-            hit = (a0 <= 0.0) & (a1 >= 0.0) & (a1 > a0)    # crossing forwards
+            hit = (a0 <= 0.0) & (a1 >= 0.0) & (a1 > a0)  # crossing forwards
             with np.errstate(divide="ignore", invalid="ignore"):
                 f = np.where(hit, a0 / (a0 - a1), 0.0)
             c = side[:, :-1] + f * (side[:, 1:] - side[:, :-1])
@@ -329,8 +354,9 @@ class YawDamping:
     reason: str
 
 
-def oscillation_peaks(time: np.ndarray, x: np.ndarray, t_start: float | None = None,
-                      min_fraction: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+def oscillation_peaks(
+    time: np.ndarray, x: np.ndarray, t_start: float | None = None, min_fraction: float = 0.05
+) -> tuple[np.ndarray, np.ndarray]:
     """Successive extrema (alternating in sign) of a decaying oscillation about zero.
 
     From ``t_start`` (default: where |x| is largest, that peak first) on, the largest |x| of
@@ -358,8 +384,9 @@ def oscillation_peaks(time: np.ndarray, x: np.ndarray, t_start: float | None = N
     half = float(np.median(np.diff(t[idx]))) / 6.0 if len(idx) > 1 else 0.0
     times, values = [], []
     for i in idx:
-        near = slice(int(np.searchsorted(t, t[i] - half)),
-                     int(np.searchsorted(t, t[i] + half, "right")))
+        near = slice(
+            int(np.searchsorted(t, t[i] - half)), int(np.searchsorted(t, t[i] + half, "right"))
+        )
         if near.stop - near.start < 3:
             near = slice(i - 1, i + 2)
         c2, c1, c0 = np.polyfit(t[near] - t[i], x[near], 2)
@@ -369,9 +396,16 @@ def oscillation_peaks(time: np.ndarray, x: np.ndarray, t_start: float | None = N
     return np.array(times), np.array(values)
 
 
-def yaw_damping(time: np.ndarray, x: np.ndarray, *, t_start: float | None = None,
-                min_fraction: float = 0.05, max_peaks: int | None = None,
-                ay: np.ndarray | None = None, max_ay: float = 2.0) -> YawDamping:
+def yaw_damping(
+    time: np.ndarray,
+    x: np.ndarray,
+    *,
+    t_start: float | None = None,
+    min_fraction: float = 0.05,
+    max_peaks: int | None = None,
+    ay: np.ndarray | None = None,
+    max_ay: float = 2.0,
+) -> YawDamping:
     """Yaw damping coefficient (PBS YDC, docs/standards.md) of the rearmost unit's yaw rate or
     articulation angle ``x`` after a pulse steer, by both formulas.
 
@@ -384,8 +418,10 @@ def yaw_damping(time: np.ndarray, x: np.ndarray, *, t_start: float | None = None
     if max_peaks is not None:
         times, values = times[:max_peaks], values[:max_peaks]
     if len(values) < 3:
-        raise MetricError(f"yaw damping needs 3 or more successive peaks above "
-                          f"{min_fraction:g} of the largest, found {len(values)}")
+        raise MetricError(
+            f"yaw damping needs 3 or more successive peaks above "
+            f"{min_fraction:g} of the largest, found {len(values)}"
+        )
     amps = np.abs(values)
     ratio_half = float(np.mean(amps[:-1] / amps[1:]))
     ratio_full = float(np.mean(amps[:-2] / amps[2:]))
@@ -393,8 +429,17 @@ def yaw_damping(time: np.ndarray, x: np.ndarray, *, t_start: float | None = None
     if ay is not None:
         peak_ay = float(np.nanmax(np.abs(ay)))
         valid = peak_ay < max_ay
-        reason = (f"peak lateral acceleration {peak_ay:.3g} m/s^2 "
-                  f"{'stays below' if valid else 'reaches'} {max_ay:g} m/s^2")
-    return YawDamping(zeta_from_half_cycle_ratio(ratio_half),
-                      zeta_from_full_cycle_ratio(ratio_full), ratio_half, ratio_full,
-                      times, values, valid, reason)
+        reason = (
+            f"peak lateral acceleration {peak_ay:.3g} m/s^2 "
+            f"{'stays below' if valid else 'reaches'} {max_ay:g} m/s^2"
+        )
+    return YawDamping(
+        zeta_from_half_cycle_ratio(ratio_half),
+        zeta_from_full_cycle_ratio(ratio_full),
+        ratio_half,
+        ratio_full,
+        times,
+        values,
+        valid,
+        reason,
+    )

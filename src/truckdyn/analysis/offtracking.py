@@ -24,8 +24,12 @@ def _axle_force(vm, fz, axle, alpha, v):
     """An axle's steady lateral force and aligning moment [N, N m] (its tyres' .tir files at
     their static loads, κ = γ = 0) at slip angle ``alpha`` (α = −v_y / v: positive pushes
     left)."""
-    spec = next(a for u in vm.combination.units for a in u.axles
-                if u.name == axle.unit and a.name == axle.axle)
+    spec = next(
+        a
+        for u in vm.combination.units
+        for a in u.axles
+        if u.name == axle.unit and a.name == axle.axle
+    )
     tyre = load_tyre(spec.tyre.path)
     fy = mz = 0.0
     for side, tyres in (("left", axle.left), ("right", axle.right)):
@@ -62,8 +66,10 @@ def offtracking_radius(vm: VehicleModel, r1: float, v: float) -> float:
     fw = c.couplings[0]
     fz = vm.equilibrium().tyre_loads()
     axles = {(a.unit, a.axle): a for a in vm.axles}
-    steer, drive = axles[(tractor.name, tractor.axles[0].name)], \
-        axles[(tractor.name, tractor.axles[1].name)]
+    steer, drive = (
+        axles[(tractor.name, tractor.axles[0].name)],
+        axles[(tractor.name, tractor.axles[1].name)],
+    )
     group = [axles[(trailer.name, a.name)] for a in trailer.axles]
     x0 = tractor.axles[0].x
     l1, sk = tractor.axles[1].x - x0, fw.x_towing - x0
@@ -72,22 +78,31 @@ def offtracking_radius(vm: VehicleModel, r1: float, v: float) -> float:
     w = {k: fz[list(a.left + a.right)].sum() for k, a in axles.items()}
     kingpin = m2 * G - sum(w[(trailer.name, a.name)] for a in trailer.axles)
     s1 = (w[(tractor.name, tractor.axles[1].name)] * l1 - kingpin * sk) / (m1 * G)
-    d2 = sum(w[(trailer.name, a.name)] * di for a, di in zip(trailer.axles, d, strict=True)) \
-        / (m2 * G)
+    d2 = sum(w[(trailer.name, a.name)] * di for a, di in zip(trailer.axles, d, strict=True)) / (
+        m2 * G
+    )
     tyre = load_tyre(tractor.axles[1].tyre.path)
-    k_tw = sum((p["fx"][1] - p["fx"][0]) / 2e-3 for p in (
-        steady_state(tyre, fz[k], np.array([-1e-3, 1e-3]), 0.0, 0.0, vx=v)
-        for k in drive.left + drive.right)) * tractor.axles[1].twin_spacing ** 2 / 2
+    k_tw = (
+        sum(
+            (p["fx"][1] - p["fx"][0]) / 2e-3
+            for p in (
+                steady_state(tyre, fz[k], np.array([-1e-3, 1e-3]), 0.0, 0.0, vx=v)
+                for k in drive.left + drive.right
+            )
+        )
+        * tractor.axles[1].twin_spacing ** 2
+        / 2
+    )
     ay = v * v / r1
 
     def on_trailer(d0):
-        forces = [_axle_force(vm, fz, a, (di - d0) / r1, v) for a, di in zip(group, d,
-                                                                             strict=True)]
+        forces = [_axle_force(vm, fz, a, (di - d0) / r1, v) for a, di in zip(group, d, strict=True)]
         return forces
 
     def trailer_moment(d0):
-        return d2 * m2 * ay + sum(-di * fy + mz for (fy, mz), di in zip(on_trailer(d0), d,
-                                                                        strict=True))
+        return d2 * m2 * ay + sum(
+            -di * fy + mz for (fy, mz), di in zip(on_trailer(d0), d, strict=True)
+        )
 
     d0 = brentq(trailer_moment, d[0], d[-1], xtol=1e-7)
     f = m2 * ay - sum(fy for fy, _ in on_trailer(d0))
@@ -95,8 +110,7 @@ def offtracking_radius(vm: VehicleModel, r1: float, v: float) -> float:
     def tractor_moment(s0):
         fy_r, mz_r = _axle_force(vm, fz, drive, (l1 - s0) / r1, v)
         fy_f = m1 * ay + f - fy_r
-        a_f = brentq(lambda a: _axle_force(vm, fz, steer, a, v)[0] - fy_f, -0.3, 0.3,
-                     xtol=1e-9)
+        a_f = brentq(lambda a: _axle_force(vm, fz, steer, a, v)[0] - fy_f, -0.3, 0.3, xtol=1e-9)
         mz_f = _axle_force(vm, fz, steer, a_f, v)[1]
         return -l1 * fy_r + sk * f + mz_r + mz_f - k_tw / r1 + s1 * m1 * ay
 

@@ -34,8 +34,9 @@ def _stream(seed: int, name: str) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(key,)))
 
 
-def add_noise(signals: Mapping[str, np.ndarray], rms: float | Mapping[str, float],
-              seed: int) -> dict[str, np.ndarray]:
+def add_noise(
+    signals: Mapping[str, np.ndarray], rms: float | Mapping[str, float], seed: int
+) -> dict[str, np.ndarray]:
     """The signals with white Gaussian noise of the given rms added (same seed, same noise).
 
     ``rms`` is one value for every signal, or a mapping name → rms for the signals to make
@@ -55,8 +56,9 @@ def add_noise(signals: Mapping[str, np.ndarray], rms: float | Mapping[str, float
     return out
 
 
-def rms_by_unit(units: Mapping[str, str], table: Mapping[str, float] = REFERENCE_NOISE_RMS
-                ) -> dict[str, float]:
+def rms_by_unit(
+    units: Mapping[str, str], table: Mapping[str, float] = REFERENCE_NOISE_RMS
+) -> dict[str, float]:
     """Noise rms for each channel whose unit is in ``table`` (default: the reference
     measurement's levels, :data:`REFERENCE_NOISE_RMS`)."""
     return {name: table[unit] for name, unit in units.items() if unit in table}
@@ -70,9 +72,12 @@ def noisy_result(result, rms: float | Mapping[str, float] | None = None, seed: i
     return result.with_channels(add_noise({n: result[n] for n in names}, levels, seed))
 
 
-def normalise_displacement(time: np.ndarray, x: np.ndarray,
-                           window: tuple[float, float] | None = None,
-                           scale: str | None = "peak_to_peak") -> np.ndarray:
+def normalise_displacement(
+    time: np.ndarray,
+    x: np.ndarray,
+    window: tuple[float, float] | None = None,
+    scale: str | None = "peak_to_peak",
+) -> np.ndarray:
     """``(x − mean of x over window) / (max x − min x)``, see the module docstring.
 
     ``window`` is (t_start, t_end) in s, inclusive (default the whole record);
@@ -84,8 +89,9 @@ def normalise_displacement(time: np.ndarray, x: np.ndarray,
         raise ValueError(f"signal: expected shape {t.shape} (as time), got {x.shape}")
     inside = np.ones(t.shape, bool) if window is None else (t >= window[0]) & (t <= window[1])
     if not inside.any():
-        raise ValueError(f"reference window {window} s holds no sample (record "
-                         f"{t[0]:g}..{t[-1]:g} s)")
+        raise ValueError(
+            f"reference window {window} s holds no sample (record {t[0]:g}..{t[-1]:g} s)"
+        )
     centred = x - x[inside].mean()
     if scale is None:
         return centred

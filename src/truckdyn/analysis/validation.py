@@ -86,25 +86,54 @@ def rigid_srt_checks() -> list[Check]:
     track = unit.axles[0].track
     h = float(mass_properties(unit).cg[2])
     r = rollover_threshold(c)
-    why = ("springs 1e10 N/m, anti-roll 1e12 N m/rad, tyres 1e11 N/m: their deflection moves "
-           "the CG by < 1e-4 of h; the threshold is resolved to 2e-4 g")
-    return [Check("static rollover threshold of a rigid vehicle", "a_y/g = T/(2h)",
-                  track / (2 * h), r.srt_g, 5e-3, why),
-            Check("tilt-table angle of a rigid vehicle", "tan θ = T/(2h)", track / (2 * h),
-                  math.tan(math.radians(r.tilt_table_deg)), 5e-3, why)]
+    why = (
+        "springs 1e10 N/m, anti-roll 1e12 N m/rad, tyres 1e11 N/m: their deflection moves "
+        "the CG by < 1e-4 of h; the threshold is resolved to 2e-4 g"
+    )
+    return [
+        Check(
+            "static rollover threshold of a rigid vehicle",
+            "a_y/g = T/(2h)",
+            track / (2 * h),
+            r.srt_g,
+            5e-3,
+            why,
+        ),
+        Check(
+            "tilt-table angle of a rigid vehicle",
+            "tan θ = T/(2h)",
+            track / (2 * h),
+            math.tan(math.radians(r.tilt_table_deg)),
+            5e-3,
+            why,
+        ),
+    ]
 
 
 def slow_circle(radius: float = 25.0, speed: float = 1.5, duration: float = 70.0) -> Manoeuvre:
     """A closed-loop steady circle at walking pace (the front axle on ``radius``, m)."""
-    return Manoeuvre.model_validate({
-        "schema_version": 1, "name": "slow_circle", "duration": duration,
-        "initial_speed": speed,
-        "driver": {"steering": {"kind": "path_follower",
-                                "path": {"kind": "circle", "radius": radius,
-                                         "direction": "left", "entry_length": 5.0,
-                                         "laps": 1.0}},
-                   "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]}},
-        "output_rate_hz": 20.0})
+    return Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "slow_circle",
+            "duration": duration,
+            "initial_speed": speed,
+            "driver": {
+                "steering": {
+                    "kind": "path_follower",
+                    "path": {
+                        "kind": "circle",
+                        "radius": radius,
+                        "direction": "left",
+                        "entry_length": 5.0,
+                        "laps": 1.0,
+                    },
+                },
+                "pedals": {"kind": "speed_controller", "speed": [[0.0, speed]]},
+            },
+            "output_rate_hz": 20.0,
+        }
+    )
 
 
 def circle_checks(chassis: str = "rigid") -> list[Check]:
@@ -122,15 +151,31 @@ def circle_checks(chassis: str = "rigid") -> list[Check]:
     closed = offtracking_radius(vm, r1, v)
     steady = "steady state after 50 s; its residual drift and the 20 Hz sampling: < 0.1 %"
     return [
-        Check(f"steady circle, yaw rate ({chassis})", "ψ̇ = v/R", v / radius,
-              float(r["tractor.chassis.cg.yaw_rate"][late].mean()), 0.01, steady),
-        Check(f"steady circle, lateral acceleration ({chassis})", "a_y = v²/R cos φ + g sin φ",
-              v**2 / radius * math.cos(roll) + G * math.sin(roll),
-              float(r["tractor.chassis.cg.ay"][late].mean()), 0.01, steady),
-        Check(f"low-speed offtracking, 25 m circle ({chassis})",
-              "R1 − R2, equivalent wheelbases (Fancher & Winkler)", r1 - closed, r1 - r2, 0.01,
-              "the closed form's tyre forces are the .tir curves at the static loads; the "
-              "loads' shift in the turn changes them by < 1 %"),
+        Check(
+            f"steady circle, yaw rate ({chassis})",
+            "ψ̇ = v/R",
+            v / radius,
+            float(r["tractor.chassis.cg.yaw_rate"][late].mean()),
+            0.01,
+            steady,
+        ),
+        Check(
+            f"steady circle, lateral acceleration ({chassis})",
+            "a_y = v²/R cos φ + g sin φ",
+            v**2 / radius * math.cos(roll) + G * math.sin(roll),
+            float(r["tractor.chassis.cg.ay"][late].mean()),
+            0.01,
+            steady,
+        ),
+        Check(
+            f"low-speed offtracking, 25 m circle ({chassis})",
+            "R1 − R2, equivalent wheelbases (Fancher & Winkler)",
+            r1 - closed,
+            r1 - r2,
+            0.01,
+            "the closed form's tyre forces are the .tir curves at the static loads; the "
+            "loads' shift in the turn changes them by < 1 %",
+        ),
     ]
 
 
@@ -179,8 +224,10 @@ TITLES = {
     "emergency_braking_60kmh": "Emergency braking from 60 km/h to standstill",
 }
 
-SOURCE_6 = ("the reference validation of an air-sprung 4x2 tractor with a 3-axle semi-trailer "
-            "(measured signals listed; the published comparison gives no figures here)")
+SOURCE_6 = (
+    "the reference validation of an air-sprung 4x2 tractor with a 3-axle semi-trailer "
+    "(measured signals listed; the published comparison gives no figures here)"
+)
 
 
 def _peak(x: np.ndarray) -> float:
@@ -201,11 +248,16 @@ def manoeuvre_case(name: str, kinds: tuple[str, ...], figures: Path | None) -> C
     case = Case(TITLES[name], SOURCE_6)
     for channel, label, unit, scale in SIGNALS[name]:
         az = channel.endswith(".az")
-        peaks = [scale * (_gravity_free_peak(r, channel) if az else _peak(r[channel]))
-                 for r in runs.values()]
+        peaks = [
+            scale * (_gravity_free_peak(r, channel) if az else _peak(r[channel]))
+            for r in runs.values()
+        ]
         text = ", ".join(f"{k} {p:+.2f}" for k, p in zip(kinds, peaks, strict=True))
-        case.statements.append(Statement(f"peak {label} [{unit}]" + (" (less g)" if az else ""),
-                                         "measured (no figure)", text))
+        case.statements.append(
+            Statement(
+                f"peak {label} [{unit}]" + (" (less g)" if az else ""), "measured (no figure)", text
+            )
+        )
     for k, r in runs.items():
         case.statements.append(Statement(f"how the run ended ({k})", "—", r.info.message))
     case.statements += STATED.get(name, lambda runs: [])(runs)
@@ -219,10 +271,15 @@ def _cab_follows_frame(runs: dict[str, Result]) -> list[Statement]:
     for k, r in runs.items():
         frame, cab = r["tractor.chassis.cg.yaw_rate"], r["tractor.cabin.yaw_rate"]
         ratio = np.abs(cab).max() / np.abs(frame).max()
-        out.append(Statement(f"cab yaw rate peak ÷ frame's ({k})",
-                             "a fraction of a degree of cab yaw relative to the frame: ≈ 1 "
-                             "(cabs sit on pivots stiff in yaw)", f"{ratio:.2f}",
-                             abs(ratio - 1.0) < 0.05))
+        out.append(
+            Statement(
+                f"cab yaw rate peak ÷ frame's ({k})",
+                "a fraction of a degree of cab yaw relative to the frame: ≈ 1 "
+                "(cabs sit on pivots stiff in yaw)",
+                f"{ratio:.2f}",
+                abs(ratio - 1.0) < 0.05,
+            )
+        )
     return out
 
 
@@ -232,9 +289,14 @@ def _stops_in_4_to_5_s(runs: dict[str, Result]) -> list[Statement]:
         v = np.hypot(r["tractor.chassis.cg.vx"], r["tractor.chassis.cg.vy"])
         braking = r["time"][np.argmax(r["tractor.chassis.cg.ax"] < -1.0)]
         stopped = r["time"][np.argmax(v < 0.1)] if np.any(v < 0.1) else math.nan
-        out.append(Statement(f"time from 60 km/h to rest ({k})", "about 4–5 s (the test's "
-                             "constant pedal)", f"{stopped - braking:.2f} s",
-                             4.0 <= stopped - braking <= 5.0))
+        out.append(
+            Statement(
+                f"time from 60 km/h to rest ({k})",
+                "about 4–5 s (the test's constant pedal)",
+                f"{stopped - braking:.2f} s",
+                4.0 <= stopped - braking <= 5.0,
+            )
+        )
     return out
 
 
@@ -249,9 +311,14 @@ def _drive_torque_rolls(runs: dict[str, Result]) -> list[Statement]:
         if k == "rigid":
             continue
         cab = np.degrees(np.abs(r["tractor.cabin.roll_rate"]).max())
-        out.append(Statement(f"cab roll rate from the drive torque ({k} against rigid)",
-                             "a roll velocity caused by the drive torque twisting the chassis",
-                             f"{cab:.2f} °/s against {rigid:.2f} °/s", cab > rigid))
+        out.append(
+            Statement(
+                f"cab roll rate from the drive torque ({k} against rigid)",
+                "a roll velocity caused by the drive torque twisting the chassis",
+                f"{cab:.2f} °/s against {rigid:.2f} °/s",
+                cab > rigid,
+            )
+        )
     return out
 
 
@@ -294,18 +361,27 @@ def flatbed_case() -> Case:
     twist = beam["twist_deg"]
     worst = max(abs(e["roll_error_deg"]) for e in d["errors"]["rigid"])
     srt = rollover_threshold(c, tilt_table=False).srt_g
-    case = Case("Flatbed semi-trailer: steady 0.2 g turn and rollover threshold",
-                "the steady-state turning study of a flatbed with a very high payload (roll "
-                "sensors 10 m and 2.5 m from the rear)")
+    case = Case(
+        "Flatbed semi-trailer: steady 0.2 g turn and rollover threshold",
+        "the steady-state turning study of a flatbed with a very high payload (roll "
+        "sensors 10 m and 2.5 m from the rear)",
+    )
     case.statements += [
-        Statement("roll at the front sensor vs the rear sensor (beam)", "the front rolled "
-                  "further than the rear", f"{front:.3f}° vs {rear:.3f}°",
-                  abs(front) > abs(rear)),
-        Statement("rigid chassis' largest roll error at a suspension", "about half the "
-                  "chassis twist", f"{worst:.3f}° against half the twist {abs(twist) / 2:.3f}°",
-                  0.25 * abs(twist) <= worst <= 0.75 * abs(twist)),
-        Statement("static rollover threshold (beam)", "0.31 g", f"{srt:.3f} g",
-                  abs(srt - 0.31) <= 0.005),
+        Statement(
+            "roll at the front sensor vs the rear sensor (beam)",
+            "the front rolled further than the rear",
+            f"{front:.3f}° vs {rear:.3f}°",
+            abs(front) > abs(rear),
+        ),
+        Statement(
+            "rigid chassis' largest roll error at a suspension",
+            "about half the chassis twist",
+            f"{worst:.3f}° against half the twist {abs(twist) / 2:.3f}°",
+            0.25 * abs(twist) <= worst <= 0.75 * abs(twist),
+        ),
+        Statement(
+            "static rollover threshold (beam)", "0.31 g", f"{srt:.3f} g", abs(srt - 0.31) <= 0.005
+        ),
     ]
     return case
 
@@ -313,47 +389,74 @@ def flatbed_case() -> Case:
 def straight_case(kinds: tuple[str, ...]) -> Case:
     """The reference 4x2 coasting straight from 80 km/h in neutral, no steering, 500 m: a
     symmetric vehicle (its right tyres the mirror images of its left) runs straight."""
-    man = Manoeuvre.model_validate({
-        "schema_version": 1, "name": "coast_straight", "duration": 40.0,
-        "initial_speed": 80 / 3.6, "stop": {"x_above": 500.0},
-        "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]}, "output_rate_hz": 20.0})
-    case = Case("Standing and coasting straight from 80 km/h, no steering, 500 m",
-                "a parked vehicle stands; a symmetric vehicle runs straight: articulation below "
-                "0.01°, every axle within 0.05 m of its line")
+    man = Manoeuvre.model_validate(
+        {
+            "schema_version": 1,
+            "name": "coast_straight",
+            "duration": 40.0,
+            "initial_speed": 80 / 3.6,
+            "stop": {"x_above": 500.0},
+            "driver": {"pedals": {"kind": "tables"}, "gear": [[0.0, 0.0]]},
+            "output_rate_hz": 20.0,
+        }
+    )
+    case = Case(
+        "Standing and coasting straight from 80 km/h, no steering, 500 m",
+        "a parked vehicle stands; a symmetric vehicle runs straight: articulation below "
+        "0.01°, every axle within 0.05 m of its line",
+    )
     for k in kinds:
         vm = prepare(REFERENCE, k)
         eq = vm.equilibrium()
         lam = np.linalg.eigvals(linearise(vm.model, eq.q, None, system=vm.system(eq.work)))
         diverging = lam.real[lam.real > 1e-6]
-        case.statements.append(Statement(
-            f"the parked vehicle's fastest divergence, linearised at rest ({k})",
-            "none (a parked vehicle stands)",
-            f"{diverging.max():.3f} 1/s" if diverging.size else "none", not diverging.size))
+        case.statements.append(
+            Statement(
+                f"the parked vehicle's fastest divergence, linearised at rest ({k})",
+                "none (a parked vehicle stands)",
+                f"{diverging.max():.3f} 1/s" if diverging.size else "none",
+                not diverging.size,
+            )
+        )
         r = simulate(vm, man)
         art = np.degrees(np.abs(r["trailer.articulation"]).max())
-        drift = max(np.abs(r[f"{a}.y"] - r[f"{a}.y"][0]).max()
-                    for a in ("tractor.steer", "trailer.axle3"))
-        case.statements.append(Statement(
-            f"peak articulation, largest lateral drift ({k})", "< 0.01°, < 0.05 m",
-            f"{art:.4f}°, {drift:.3f} m", art < 0.01 and drift < 0.05))
+        drift = max(
+            np.abs(r[f"{a}.y"] - r[f"{a}.y"][0]).max() for a in ("tractor.steer", "trailer.axle3")
+        )
+        case.statements.append(
+            Statement(
+                f"peak articulation, largest lateral drift ({k})",
+                "< 0.01°, < 0.05 m",
+                f"{art:.4f}°, {drift:.3f} m",
+                art < 0.01 and drift < 0.05,
+            )
+        )
     return case
 
 
 def rollover_case(kinds: tuple[str, ...]) -> Case:
     """The shipped ramp steer to rollover on the reference 4x2 with each chassis kind: which
     axle lifts first and at what trailer a_y, beside the steady model's lift-off order."""
-    case = Case("Ramp steer to rollover: which unit goes first",
-                "real tractor semi-trailers: the trailer rolls over first and takes the tractor "
-                "with it; the static rollover threshold of the steady model")
+    case = Case(
+        "Ramp steer to rollover: which unit goes first",
+        "real tractor semi-trailers: the trailer rolls over first and takes the tractor "
+        "with it; the static rollover threshold of the steady model",
+    )
     for k in kinds:
-        c = with_chassis(load_vehicle(REFERENCE), {u.name: k for u in
-                                                   load_vehicle(REFERENCE).units})
+        c = with_chassis(
+            load_vehicle(REFERENCE), {u.name: k for u in load_vehicle(REFERENCE).units}
+        )
         r = simulate(prepare(c), "ramp_steer_rollover", output_rate_hz=20.0)
-        ay = (r["trailer.chassis.cg.ay"] - G * np.sin(r["trailer.chassis.cg.roll"])) \
-            / np.cos(r["trailer.chassis.cg.roll"]) / G
+        ay = (
+            (r["trailer.chassis.cg.ay"] - G * np.sin(r["trailer.chassis.cg.roll"]))
+            / np.cos(r["trailer.chassis.cg.roll"])
+            / G
+        )
         lifts = []
-        for a in (*(f"tractor.{x.name}" for x in c.units[0].axles),
-                  *(f"trailer.{x.name}" for x in c.units[1].axles)):
+        for a in (
+            *(f"tractor.{x.name}" for x in c.units[0].axles),
+            *(f"trailer.{x.name}" for x in c.units[1].axles),
+        ):
             ltr = np.abs(r[f"{a}.ltr"])
             if np.any(ltr >= 0.999):
                 i = int(np.argmax(ltr >= 0.999))
@@ -364,18 +467,27 @@ def rollover_case(kinds: tuple[str, ...]) -> Case:
         order = ", ".join(f"{a} {g:.3f} g" for _, a, g in lifts[:3])
         t_steer = min((t for t, a, _ in lifts if a.startswith("tractor.steer")), default=math.inf)
         t_trailer = min((t for t, a, _ in lifts if a.startswith("trailer.")), default=math.inf)
-        case.statements.append(Statement(
-            f"axles lifting, in order ({k})", "the trailer's before the tractor's steer axle",
-            f"ramp: {order}; steady: first {first[1]} at {first[0]:.3f} g, SRT "
-            f"{steady.srt_g:.3f} g", t_trailer < t_steer))
+        case.statements.append(
+            Statement(
+                f"axles lifting, in order ({k})",
+                "the trailer's before the tractor's steer axle",
+                f"ramp: {order}; steady: first {first[1]} at {first[0]:.3f} g, SRT "
+                f"{steady.srt_g:.3f} g",
+                t_trailer < t_steer,
+            )
+        )
     return case
 
 
 # ------------------------------------------------------------------------------ page
 
 
-def report(out: Path, *, kinds: tuple[str, ...] = CHASSIS_KINDS,
-           manoeuvres: tuple[str, ...] = tuple(SIGNALS)) -> tuple[Path, list[Check]]:
+def report(
+    out: Path,
+    *,
+    kinds: tuple[str, ...] = CHASSIS_KINDS,
+    manoeuvres: tuple[str, ...] = tuple(SIGNALS),
+) -> tuple[Path, list[Check]]:
     """Run every check and case and write ``out/validation.md`` with its figures in
     ``out/validation/``; returns the page and the closed-form checks."""
     checks = closed_form_checks()
@@ -383,8 +495,10 @@ def report(out: Path, *, kinds: tuple[str, ...] = CHASSIS_KINDS,
     cases.append(straight_case(kinds))
     cases.append(rollover_case(kinds))
     cases.append(flatbed_case())
-    page = write_atomic(out / "validation.md",
-                        lambda tmp: tmp.write_text(_page(checks, cases, out), encoding="utf-8"))
+    page = write_atomic(
+        out / "validation.md",
+        lambda tmp: tmp.write_text(_page(checks, cases, out), encoding="utf-8"),
+    )
     return page, checks
 
 
@@ -407,14 +521,25 @@ def _page(checks: list[Check], cases: list[Case], out: Path) -> str:
         "|---|---|---|---|---|---|---|---|",
     ]
     for c in checks:
-        lines.append(f"| {c.name} | {c.formula} | {c.expected:.5g} | {c.obtained:.5g} | "
-                     f"{100 * c.error:+.3f} % | {100 * c.tolerance:g} % | "
-                     f"{'pass' if c.passed else '**FAIL**'} | {c.why} |")
+        lines.append(
+            f"| {c.name} | {c.formula} | {c.expected:.5g} | {c.obtained:.5g} | "
+            f"{100 * c.error:+.3f} % | {100 * c.tolerance:g} % | "
+            f"{'pass' if c.passed else '**FAIL**'} | {c.why} |"
+        )
     for case in cases:
-        lines += ["", f"## {case.title}", "", f"Source: {case.source}.", "",
-                  "| quantity | stated | truckdyn | |", "|---|---|---|---|"]
-        lines += [f"| {s.quantity} | {s.stated} | {s.truckdyn} | {_mark(s.agrees)} |"
-                  for s in case.statements]
+        lines += [
+            "",
+            f"## {case.title}",
+            "",
+            f"Source: {case.source}.",
+            "",
+            "| quantity | stated | truckdyn | |",
+            "|---|---|---|---|",
+        ]
+        lines += [
+            f"| {s.quantity} | {s.stated} | {s.truckdyn} | {_mark(s.agrees)} |"
+            for s in case.statements
+        ]
         if case.figure is not None:
             lines += ["", f"![{case.title}]({case.figure.relative_to(out).as_posix()})"]
     return "\n".join(lines) + "\n"

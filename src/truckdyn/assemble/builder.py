@@ -95,8 +95,16 @@ class VehicleBuilder:
                  cg: np.ndarray, inertia, unit: str, **joint_options) -> str:  # fmt: skip
         """A body whose frame origin is the world point ``at`` and whose CG is the world
         point ``cg`` (design pose), on a ``joint`` placed at ``at``."""
-        self.tree.add_body(name, parent, joint, mass=mass, inertia=inertia,
-                           com=cg - at, translation=self.local(parent, at), **joint_options)
+        self.tree.add_body(
+            name,
+            parent,
+            joint,
+            mass=mass,
+            inertia=inertia,
+            com=cg - at,
+            translation=self.local(parent, at),
+            **joint_options,
+        )
         self.origin[name] = np.asarray(at, dtype=float)
         self.body_unit[name] = unit
         self.bodies.append(name)
@@ -135,8 +143,16 @@ class VehicleBuilder:
     def add_tyre(self, name: str, wheel: str, axle: str, centre: np.ndarray, model,
                  side: str) -> None:  # fmt: skip
         """A tyre on ``wheel`` (its centre in the wheel's frame) steering about ``axle``'s z."""
-        self.tyres.append(_Tyre(name, self.index(wheel), self.index(axle),
-                                np.asarray(centre, dtype=float), model, side))
+        self.tyres.append(
+            _Tyre(
+                name,
+                self.index(wheel),
+                self.index(axle),
+                np.asarray(centre, dtype=float),
+                model,
+                side,
+            )
+        )
 
     def build(self):
         """The tree and the element arrays."""
@@ -184,8 +200,9 @@ class VehicleBuilder:
             ty_body=arr([t.body for t in self.tyres], (nt,), np.int64),
             ty_axle=arr([t.axle for t in self.tyres], (nt,), np.int64),
             ty_centre=arr([t.centre for t in self.tyres], (nt, 3)),
-            ty_params=np.ascontiguousarray(np.stack([two_sided_slip_range(t.model.params)
-                                                  for t in self.tyres])),
+            ty_params=np.ascontiguousarray(
+                np.stack([two_sided_slip_range(t.model.params) for t in self.tyres])
+            ),
             ty_kind=arr([t.model.kind for t in self.tyres], (nt,), np.int64),
             ty_version=arr([t.model.version for t in self.tyres], (nt,), np.int64),
             ty_flags=arr([flags_for(t.model, side=t.side) for t in self.tyres], (nt,), np.int64),

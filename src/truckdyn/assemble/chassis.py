@@ -61,8 +61,11 @@ def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.
     ends = [*cuts, c.length]
     parts = [piece for item in frame_bodies(unit, tuple(cuts)) for piece in split_item(item, cuts)]
     parts += [Body(-b.mass, b.at, b.inertia) for b in removed]
-    names = [f"{unit.name}.frame"] if not cuts else [
-        f"{unit.name}.frame_{k + 1}" for k in range(len(ends))]
+    names = (
+        [f"{unit.name}.frame"]
+        if not cuts
+        else [f"{unit.name}.frame_{k + 1}" for k in range(len(ends))]
+    )
     stiffness = lumped_joint_stiffness(unit) if cuts else ()
     starts = [0.0, *cuts]
     for k, (name, s0, s1) in enumerate(zip(names, starts, ends, strict=True)):
@@ -76,8 +79,17 @@ def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.
             )
         cg = vb.world(unit.name, *mp.cg)
         if k == 0:
-            vb.add_body(name, parent, joint, at, mass=mp.mass, cg=cg, inertia=mp.inertia,
-                        unit=unit.name, **joint_options)
+            vb.add_body(
+                name,
+                parent,
+                joint,
+                at,
+                mass=mp.mass,
+                cg=cg,
+                inertia=mp.inertia,
+                unit=unit.name,
+                **joint_options,
+            )
         else:
             vb.add_body(name, names[k - 1], "revolute",
                         vb.world(unit.name, s0, 0.0, c.neutral_axis_height), mass=mp.mass,

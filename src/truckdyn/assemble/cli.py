@@ -29,6 +29,7 @@ vehicle_app = typer.Typer(
     no_args_is_help=True,
 )
 
+
 def _fail(message: str) -> None:
     for line in message.splitlines():
         typer.echo(f"error: {line}", err=True)
@@ -40,23 +41,32 @@ def describe(c: Combination, loads: StaticLoads) -> str:
     from truckdyn.assemble.statics import mass_properties
     from truckdyn.constants import G
 
-    lines = [f"vehicle: {c.name or c.source} ({c.source})",
-             "units (CG: station from the chassis front, height above ground):"]
+    lines = [
+        f"vehicle: {c.name or c.source} ({c.source})",
+        "units (CG: station from the chassis front, height above ground):",
+    ]
     for u in c.units:
         p = mass_properties(u)
-        lines.append(f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}{p.mass:10.1f} kg"
-                     f"  CG x {p.cg[0]:6.3f} z {p.cg[2]:5.3f} m  axles: {len(u.axles)}")
-    lines.append(f"total mass {loads.weight / G:.1f} kg; axles: {len(loads.axles)}; "
-                 f"couplings: {len(c.couplings)}")
+        lines.append(
+            f"  {u.name:<14} {u.kind:<13} chassis {u.chassis.kind:<7}{p.mass:10.1f} kg"
+            f"  CG x {p.cg[0]:6.3f} z {p.cg[2]:5.3f} m  axles: {len(u.axles)}"
+        )
+    lines.append(
+        f"total mass {loads.weight / G:.1f} kg; axles: {len(loads.axles)}; "
+        f"couplings: {len(c.couplings)}"
+    )
     lines.append("static axle loads (flat road, rigid bodies, equal shares within groups):")
     head = f"  {'unit':<14} {'axle':<10} {'left [N]':>11} {'right [N]':>11} {'axle [kg]':>10}"
     lines.append(head)
     for a in loads.axles:
-        lines.append(f"  {a.unit:<14} {a.axle:<10} {a.fz_left:11.1f} {a.fz_right:11.1f} "
-                     f"{a.kg:10.1f}")
+        lines.append(
+            f"  {a.unit:<14} {a.axle:<10} {a.fz_left:11.1f} {a.fz_right:11.1f} {a.kg:10.1f}"
+        )
     for cp, fz in zip(c.couplings, loads.couplings, strict=True):
-        lines.append(f"coupling {cp.kind} {cp.towing} -> {cp.towed}: vertical load "
-                     f"{fz:.1f} N ({fz / G:.1f} kg)")
+        lines.append(
+            f"coupling {cp.kind} {cp.towing} -> {cp.towed}: vertical load "
+            f"{fz:.1f} N ({fz / G:.1f} kg)"
+        )
     total = sum(a.fz_left + a.fz_right for a in loads.axles)
     lines.append(f"tyre loads sum to {total:.1f} N = weight {loads.weight:.1f} N")
     return "\n".join(lines)
@@ -85,17 +95,25 @@ def info_text(info: dict) -> str:
     """What ``vehicle info`` prints of :func:`truckdyn.assemble.vehicle_info`'s result."""
     from truckdyn.constants import G
 
-    lines = [f"degrees of freedom: {info['dof']}", f"total mass: {info['total_mass']:.1f} kg",
-             "units:"]
-    lines += [f"  {u['name']:<14} {u['mass']:9.1f} kg  chassis {u['chassis']}"
-              for u in info["units"]]
+    lines = [
+        f"degrees of freedom: {info['dof']}",
+        f"total mass: {info['total_mass']:.1f} kg",
+        "units:",
+    ]
+    lines += [
+        f"  {u['name']:<14} {u['mass']:9.1f} kg  chassis {u['chassis']}" for u in info["units"]
+    ]
     lines.append("static axle loads at the equilibrium (kN left / right, kg):")
-    lines += [f"  {a['unit']:<14} {a['axle']:<8} {a['fz_left'] / 1e3:8.2f} "
-              f"{a['fz_right'] / 1e3:8.2f}  {(a['fz_left'] + a['fz_right']) / G:9.1f}"
-              for a in info["static_axle_loads"]]
+    lines += [
+        f"  {a['unit']:<14} {a['axle']:<8} {a['fz_left'] / 1e3:8.2f} "
+        f"{a['fz_right'] / 1e3:8.2f}  {(a['fz_left'] + a['fz_right']) / G:9.1f}"
+        for a in info["static_axle_loads"]
+    ]
     lines.append("natural frequencies at rest (Hz, damping ratio, dominant bodies):")
-    lines += [f"  {m['frequency_hz']:8.3f}  {m['damping_ratio']:6.3f}  {m['label']}"
-              for m in info["modes"]]
+    lines += [
+        f"  {m['frequency_hz']:8.3f}  {m['damping_ratio']:6.3f}  {m['label']}"
+        for m in info["modes"]
+    ]
     return "\n".join(lines)
 
 
@@ -139,7 +157,8 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
         if node.get("type") != "object" or "properties" not in node:
             continue
         node["properties"]["include"] = {
-            "type": "string", "description": "path of a YAML file whose keys this mapping takes"
+            "type": "string",
+            "description": "path of a YAML file whose keys this mapping takes",
         }
         if "required" in node:
             node["anyOf"] = [{"required": ["include"]}, {"required": node.pop("required")}]

@@ -68,26 +68,68 @@ def add_towed(vb: VehicleBuilder, cp: Coupling, towing: ChassisBodies, unit: Uni
         return add_chassis(vb, unit, parent, "revolute", at, removed, axis=(0.0, 0.0, 1.0))
     if cp.kind == "fifth_wheel":
         plate = f"{unit.name}.kingpin"
-        vb.add_body(plate, parent, "pitch_yaw", at, mass=PLATE_MASS, cg=at,
-                    inertia=_box(PLATE_MASS, 1.2, 1.2, 0.2), unit=towing.unit)
+        vb.add_body(
+            plate,
+            parent,
+            "pitch_yaw",
+            at,
+            mass=PLATE_MASS,
+            cg=at,
+            inertia=_box(PLATE_MASS, 1.2, 1.2, 0.2),
+            unit=towing.unit,
+        )
         if cp.pitch_limit_deg is not None:  # the pitch, the joint's first coordinate
             vb.add_lash(plate, cp.roll_stiffness, 0.0, math.radians(cp.pitch_limit_deg))
         joint = f"{unit.name}.fifth_wheel_roll"
-        body = add_chassis(vb, unit, plate, "revolute", at, removed, axis=roll,
-                           joint_name=joint)
+        body = add_chassis(vb, unit, plate, "revolute", at, removed, axis=roll, joint_name=joint)
         vb.add_lash(joint, cp.roll_stiffness, 0.0, math.radians(cp.lash_deg))
         return body
     eye = f"{unit.name}.drawbar_eye"
-    vb.add_body(eye, parent, "pitch_yaw", at, mass=EYE_MASS, cg=at,
-                inertia=_box(EYE_MASS, 0.3, 0.3, 0.3), unit=unit.name)
+    vb.add_body(
+        eye,
+        parent,
+        "pitch_yaw",
+        at,
+        mass=EYE_MASS,
+        cg=at,
+        inertia=_box(EYE_MASS, 0.3, 0.3, 0.3),
+        unit=unit.name,
+    )
     stiffness = {} if cp.roll_stiffness is None else {"stiffness": cp.roll_stiffness}
     if not cp.hinged_at_towed:
-        return add_chassis(vb, unit, eye, "revolute", at, removed, axis=roll,
-                           joint_name=f"{unit.name}.drawbar_roll", **stiffness)
+        return add_chassis(
+            vb,
+            unit,
+            eye,
+            "revolute",
+            at,
+            removed,
+            axis=roll,
+            joint_name=f"{unit.name}.drawbar_roll",
+            **stiffness,
+        )
     hinge = vb.world(unit.name, unit.axles[0].x, 0.0, cp.height)
     bar = f"{unit.name}.drawbar"
-    vb.add_body(bar, eye, "revolute", at, mass=BAR_MASS, cg=0.5 * (at + hinge),
-                inertia=_box(BAR_MASS, float(np.linalg.norm(hinge - at)), 0.2, 0.2),
-                unit=unit.name, axis=roll, joint_name=f"{unit.name}.drawbar_roll", **stiffness)
-    return add_chassis(vb, unit, bar, "revolute", hinge, removed, axis=(0.0, 1.0, 0.0),
-                       joint_name=f"{unit.name}.drawbar_hinge")
+    vb.add_body(
+        bar,
+        eye,
+        "revolute",
+        at,
+        mass=BAR_MASS,
+        cg=0.5 * (at + hinge),
+        inertia=_box(BAR_MASS, float(np.linalg.norm(hinge - at)), 0.2, 0.2),
+        unit=unit.name,
+        axis=roll,
+        joint_name=f"{unit.name}.drawbar_roll",
+        **stiffness,
+    )
+    return add_chassis(
+        vb,
+        unit,
+        bar,
+        "revolute",
+        hinge,
+        removed,
+        axis=(0.0, 1.0, 0.0),
+        joint_name=f"{unit.name}.drawbar_hinge",
+    )

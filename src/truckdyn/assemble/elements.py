@@ -120,8 +120,9 @@ def _strut_geometry(ea: ElementArrays, d: Data, mount: np.ndarray, e: int) -> tu
     about a's x axis (a deformed beam chassis; zeros otherwise)."""
     a, b, ax = ea.st_a[e], ea.st_b[e], ea.st_axis[e]
     px, py, pz, vbx, vby, vbz = body_point(d, b, ea.st_pb[e, 0], ea.st_pb[e, 1], ea.st_pb[e, 2])
-    qx, qy, qz, _, _, _ = body_point(d, a, ea.st_pa[e, 0], ea.st_pa[e, 1] + mount[e, 0],
-                                     ea.st_pa[e, 2] + mount[e, 1])
+    qx, qy, qz, _, _, _ = body_point(
+        d, a, ea.st_pa[e, 0], ea.st_pa[e, 1] + mount[e, 0], ea.st_pa[e, 2] + mount[e, 1]
+    )
     wa = cross(d.vel[a, 3], d.vel[a, 4], d.vel[a, 5], px, py, pz)  # a's point at p_b
     ex, ey, ez = d.R[a, 0, ax], d.R[a, 1, ax], d.R[a, 2, ax]
     phi = mount[e, 2]
@@ -221,8 +222,9 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
     for t in range(ea.ty_body.shape[0]):
         i, k = ea.ty_body[t], ea.ty_axle[t]
         q = ea.ty_params[t]
-        cx, cy, cz, vcx, vcy, vcz = body_point(d, i, ea.ty_centre[t, 0], ea.ty_centre[t, 1],
-                                               ea.ty_centre[t, 2])
+        cx, cy, cz, vcx, vcy, vcz = body_point(
+            d, i, ea.ty_centre[t, 0], ea.ty_centre[t, 1], ea.ty_centre[t, 2]
+        )
         # spin rate about the wheel's own axis, then the axis turned by the steer angle about
         # the axle's z axis (Rodrigues)
         sx, sy, sz = d.R[i, 0, 1], d.R[i, 1, 1], d.R[i, 2, 1]
@@ -231,8 +233,11 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         cd, sd = math.cos(steer[t]), math.sin(steer[t])
         kxs = cross(kx, ky, kz, sx, sy, sz)
         kd = (kx * sx + ky * sy + kz * sz) * (1.0 - cd)
-        sx, sy, sz = sx * cd + kxs[0] * sd + kx * kd, sy * cd + kxs[1] * sd + ky * kd, \
-            sz * cd + kxs[2] * sd + kz * kd
+        sx, sy, sz = (
+            sx * cd + kxs[0] * sd + kx * kd,
+            sy * cd + kxs[1] * sd + ky * kd,
+            sz * cd + kxs[2] * sd + kz * kd,
+        )
         zg, sx_road, sy_road, mu = road_point(road, cx + d.origin[0], cy + d.origin[1])
         nn = math.sqrt(1.0 + sx_road * sx_road + sy_road * sy_road)
         nx, ny, nz = -sx_road / nn, -sy_road / nn, 1.0 / nn
@@ -253,8 +258,9 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         vsy = (vcx + w[0]) * lx + (vcy + w[1]) * ly + (vcz + w[2]) * lz
         rho_dot = -(vcx * nx + vcy * ny + vcz * nz) / cos_g
         version = ea.ty_version[t]
-        fz = vertical_force(q, version, ea.ty_tables[t], ea.ty_counts[t], rho, rho_dot, omega,
-                            0.0, 0.0, math.nan)
+        fz = vertical_force(
+            q, version, ea.ty_tables[t], ea.ty_counts[t], rho, rho_dot, omega, 0.0, 0.0, math.nan
+        )
         re = rolling_radius(q, omega, fz, pressure_ratio(q, version, math.nan))
         vsx = vx - omega * re
         if fz > 0.0:
@@ -264,11 +270,21 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         else:
             force[:] = 0.0
             damper = 0.0
-            sigma_x, sigma_y = relaxation_lengths(q, ea.ty_kind[t], version, 0.0, gamma,
-                                                  pressure_ratio(q, version, math.nan))
+            sigma_x, sigma_y = relaxation_lengths(
+                q, ea.ty_kind[t], version, 0.0, gamma, pressure_ratio(q, version, math.nan)
+            )
         fx, fy = force[FX], force[FY]
-        add_point_force(d, fext, i, px, py, pz, fx * hx + fy * lx + fz * nx,
-                        fx * hy + fy * ly + fz * ny, fx * hz + fy * lz + fz * nz)
+        add_point_force(
+            d,
+            fext,
+            i,
+            px,
+            py,
+            pz,
+            fx * hx + fy * lx + fz * nx,
+            fx * hy + fy * ly + fz * ny,
+            fx * hz + fy * lz + fz * nz,
+        )
         mx, my, mz = force[MX], force[MY], force[MZ]
         fext[i, 3] += mx * hx + my * lx + mz * nx
         fext[i, 4] += mx * hy + my * ly + mz * ny
@@ -281,4 +297,3 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
         o[TY_SIGMA_X], o[TY_SIGMA_Y] = sigma_x, sigma_y
         o[TY_SLIP_LIMIT_X], o[TY_SLIP_LIMIT_Y] = slip_limits(force)
         o[TY_DAMPER_X] = damper
-

@@ -56,27 +56,53 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
     vb.add_body(name, chassis, "bounce_roll", rc, mass=m_beam, cg=centre,
                 inertia=(roll_beam, m_beam * 0.15**2, roll_beam), unit=unit,
                 stiffness=(0.0, s.anti_roll_stiffness))  # fmt: skip
-    sprung = {"left": load.fz_left - 0.5 * axle.unsprung_mass * G,
-              "right": load.fz_right - 0.5 * axle.unsprung_mass * G}
+    sprung = {
+        "left": load.fz_left - 0.5 * axle.unsprung_mass * G,
+        "right": load.fz_right - 0.5 * axle.unsprung_mass * G,
+    }
     wheels = {}
     for side, sgn in (("left", 1.0), ("right", -1.0)):
-        vb.add_strut(f"{name}.{side}.spring", chassis, name,
-                     vb.world(unit, axle.x, sgn * 0.5 * s.spring_spacing, s.roll_centre_height),
-                     "z", 1.0, preload=sprung[side], spring=s.spring, stops=s.bump_stops,
-                     levelling=s.levelling.time_constant if s.levelling else 0.0,
-                     share=f"{unit}.{group}.{side}" if group and s.levelling else None,
-                     valve=f"{unit}.{group or axle.name}")
-        vb.add_strut(f"{name}.{side}.damper", chassis, name,
-                     vb.world(unit, axle.x, sgn * 0.5 * s.damper_spacing, s.roll_centre_height),
-                     "z", 1.0, damper=s.damper)
+        vb.add_strut(
+            f"{name}.{side}.spring",
+            chassis,
+            name,
+            vb.world(unit, axle.x, sgn * 0.5 * s.spring_spacing, s.roll_centre_height),
+            "z",
+            1.0,
+            preload=sprung[side],
+            spring=s.spring,
+            stops=s.bump_stops,
+            levelling=s.levelling.time_constant if s.levelling else 0.0,
+            share=f"{unit}.{group}.{side}" if group and s.levelling else None,
+            valve=f"{unit}.{group or axle.name}",
+        )
+        vb.add_strut(
+            f"{name}.{side}.damper",
+            chassis,
+            name,
+            vb.world(unit, axle.x, sgn * 0.5 * s.damper_spacing, s.roll_centre_height),
+            "z",
+            1.0,
+            damper=s.damper,
+        )
         wheel = f"{name}.{side}.wheel"
         tilt = 0.5 * spin + (m_wheel * (0.5 * axle.twin_spacing) ** 2 if per_side == 2 else 0.0)
         at = vb.world(unit, axle.x, sgn * 0.5 * axle.track, axle.z)
-        vb.add_body(wheel, name, "revolute", at, mass=m_wheel, cg=at,
-                    inertia=(tilt, spin, tilt), unit=unit, axis=(0.0, 1.0, 0.0))
+        vb.add_body(
+            wheel,
+            name,
+            "revolute",
+            at,
+            mass=m_wheel,
+            cg=at,
+            inertia=(tilt, spin, tilt),
+            unit=unit,
+            axis=(0.0, 1.0, 0.0),
+        )
         offsets = (0.0,) if per_side == 1 else (0.5 * axle.twin_spacing, -0.5 * axle.twin_spacing)
-        names = ("",) if per_side == 1 else (".outer", ".inner") if sgn > 0 else (".inner",
-                                                                                   ".outer")
+        names = (
+            ("",) if per_side == 1 else (".outer", ".inner") if sgn > 0 else (".inner", ".outer")
+        )
         for dy, tag in zip(offsets, names, strict=True):
             vb.add_tyre(f"{name}.{side}{tag}", wheel, name, (0.0, dy, 0.0), tyre, side)
         wheels[side] = wheel
@@ -106,13 +132,31 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                                ("rear", cabin.rear, 1.0 - front_share)):  # fmt: skip
         for side, sgn in (("left", 1.0), ("right", -1.0)):
             at = vb.world(unit, mx + corner.x, my + sgn * corner.y, mz + corner.z)
-            vb.add_strut(f"{name}.{tag}_{side}", chassis, name, at, "z", -1.0,
-                         preload=0.5 * share * cabin.mass * G, spring=corner.spring,
-                         damper=corner.damper, stops=corner.bump_stops, levelling=level,
-                         valve=name)
+            vb.add_strut(
+                f"{name}.{tag}_{side}",
+                chassis,
+                name,
+                at,
+                "z",
+                -1.0,
+                preload=0.5 * share * cabin.mass * G,
+                spring=corner.spring,
+                damper=corner.damper,
+                stops=corner.bump_stops,
+                levelling=level,
+                valve=name,
+            )
             for axis, rate, damping in restraints[tag]:
-                vb.add_strut(f"{name}.{tag}_{side}.{axis}", chassis, name, at, axis, 1.0,
-                             spring=_linear(rate), damper=_linear(damping))
+                vb.add_strut(
+                    f"{name}.{tag}_{side}.{axis}",
+                    chassis,
+                    name,
+                    at,
+                    axis,
+                    1.0,
+                    spring=_linear(rate),
+                    damper=_linear(damping),
+                )
     return name
 
 
@@ -138,19 +182,43 @@ def add_driveline(vb: VehicleBuilder, unit: str, dl: Driveline, chassis: str) ->
     own = (spin, 0.5 * spin, 0.5 * spin)
     rest = tuple(a - b for a, b in zip(dl.inertia, own, strict=True))
     if dl.mass <= FLYWHEEL_MASS or min(rest) <= 0.0 or 2.0 * max(rest) > sum(rest):
-        raise SpecError(f"{unit}.driveline: engine_inertia {spin:g} kg m² does not fit in the "
-                        f"engine's inertia {dl.inertia}; lower it or raise the inertia")
-    vb.add_body(name, chassis, "free", vb.world(unit, mx, my, mz), mass=dl.mass - FLYWHEEL_MASS,
-                cg=cg, inertia=rest, unit=unit)
-    vb.add_body(f"{unit}.crank", name, "revolute", cg, mass=FLYWHEEL_MASS, cg=cg,
-                inertia=own, unit=unit, axis=(1.0, 0.0, 0.0))
+        raise SpecError(
+            f"{unit}.driveline: engine_inertia {spin:g} kg m² does not fit in the "
+            f"engine's inertia {dl.inertia}; lower it or raise the inertia"
+        )
+    vb.add_body(
+        name,
+        chassis,
+        "free",
+        vb.world(unit, mx, my, mz),
+        mass=dl.mass - FLYWHEEL_MASS,
+        cg=cg,
+        inertia=rest,
+        unit=unit,
+    )
+    vb.add_body(
+        f"{unit}.crank",
+        name,
+        "revolute",
+        cg,
+        mass=FLYWHEEL_MASS,
+        cg=cg,
+        inertia=own,
+        unit=unit,
+        axis=(1.0, 0.0, 0.0),
+    )
     for tag, pair in (("front", dl.front_mounts), ("rear", dl.rear_mounts)):
         for side, sgn in (("left", 1.0), ("right", -1.0)):
             at = vb.world(unit, mx + pair.x, my + sgn * pair.y, mz + pair.z)
-            vb.tree.add_bushing(f"{name}.{tag}_{side}", chassis, vb.local(chassis, at), name,
-                                vb.local(name, at),
-                                stiffness=(pair.longitudinal, pair.lateral, pair.vertical),
-                                damping=pair.damping)
+            vb.tree.add_bushing(
+                f"{name}.{tag}_{side}",
+                chassis,
+                vb.local(chassis, at),
+                name,
+                vb.local(name, at),
+                stiffness=(pair.longitudinal, pair.lateral, pair.vertical),
+                damping=pair.damping,
+            )
     return name
 
 
@@ -161,4 +229,3 @@ def unsprung_check(axle: Axle, load: AxleLoad, unit: str) -> None:
             f"{unit}.axles.{axle.name}: the static load {load.kg:.0f} kg does not exceed the "
             f"axle's unsprung mass {axle.unsprung_mass:g} kg: its springs would pull"
         )
-

@@ -94,8 +94,9 @@ def lumped_joint_stiffness(unit: Unit) -> np.ndarray:
     (:mod:`truckdyn.assemble.chassis`) and the steady model use it."""
     edges = np.concatenate(([0.0], lumped_splits(unit), [unit.chassis.length]))
     centres = 0.5 * (edges[:-1] + edges[1:])
-    return np.array([1.0 / torsion_compliance(unit.chassis.GJ, a, b)
-                     for a, b in itertools.pairwise(centres)])
+    return np.array(
+        [1.0 / torsion_compliance(unit.chassis.GJ, a, b) for a, b in itertools.pairwise(centres)]
+    )
 
 
 def split_item(item: Body, cuts: list[float]) -> list[Body]:
@@ -112,8 +113,9 @@ def split_item(item: Body, cuts: list[float]) -> list[Body]:
     for a, b in itertools.pairwise(edges):
         f = (b - a) / (2.0 * half)
         bar = f * m * (b - a) ** 2 / 12.0
-        out.append(Body(f * m, (0.5 * (a + b), y, z), (f * (syy + szz), f * szz + bar,
-                                                       f * syy + bar)))
+        out.append(
+            Body(f * m, (0.5 * (a + b), y, z), (f * (syy + szz), f * szz + bar, f * syy + bar))
+        )
     return out
 
 
@@ -141,8 +143,13 @@ def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
     for x0, end in zip(starts, ends, strict=True):
         q = float(line.at(x0))
         m, span = q * (end - x0), end - x0
-        out.append(Body(m, (0.5 * (x0 + end), 0.0, c.neutral_axis_height),
-                        (0.0, m * span**2 / 12, m * span**2 / 12)))
+        out.append(
+            Body(
+                m,
+                (0.5 * (x0 + end), 0.0, c.neutral_axis_height),
+                (0.0, m * span**2 / 12, m * span**2 / 12),
+            )
+        )
     for item in (*unit.masses, *unit.payload):
         own = item.inertia if item.inertia is not None else _box(item.mass, item.box)
         out.append(Body(item.mass, tuple(item.cg), tuple(own)))
@@ -160,8 +167,14 @@ def bodies(unit: Unit) -> list[Body]:
             out.append(Body(module.mass, at, tuple(module.inertia)))
     for a in unit.axles:
         spin = (4 if a.tyres == "twin" else 2) * a.wheel_spin_inertia
-        out.append(Body(a.unsprung_mass, (a.x, 0.0, a.z), (a.roll_inertia, spin, a.roll_inertia),
-                        sprung=False))
+        out.append(
+            Body(
+                a.unsprung_mass,
+                (a.x, 0.0, a.z),
+                (a.roll_inertia, spin, a.roll_inertia),
+                sprung=False,
+            )
+        )
     return out
 
 

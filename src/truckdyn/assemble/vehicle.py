@@ -91,8 +91,14 @@ class VehicleModel:
     def new_work(self) -> kernel.Work:
         """Fresh force-element states and inputs (levelling offsets, tyre deflections 0), on
         a flat road."""
-        return kernel.new_work(self.model.nb, self.model.nv, len(self.strut_names),
-                               len(self.tyre_names), self.beams, FLAT)
+        return kernel.new_work(
+            self.model.nb,
+            self.model.nv,
+            len(self.strut_names),
+            len(self.tyre_names),
+            self.beams,
+            FLAT,
+        )
 
     def system(self, work: kernel.Work | None = None) -> VehicleDynamics:
         """The vehicle as a :class:`truckdyn.multibody.Dynamics` (for equilibrium, modes)."""
@@ -151,7 +157,8 @@ class VehicleModel:
         raise RuntimeError(
             f"{self.combination.source}: the beam chassis' deformation does not settle at "
             f"rest after {max_rounds} rounds (mounts still move "
-            f"{np.abs(mount - before).max():.3g} m); check EI and GJ")
+            f"{np.abs(mount - before).max():.3g} m); check EI and GJ"
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,8 +196,20 @@ class VehicleDynamics:
         """The beam chassis' step after :meth:`accelerations` at (q, v) (see
         :mod:`.beam_frame`)."""
         x = self.work
-        return beam_step(self._m, self.vehicle.beams, self._ea, self._d, q, v, qdd,
-                         x.strut_points, x.strut_force, self._d.fext, x.beam, force)
+        return beam_step(
+            self._m,
+            self.vehicle.beams,
+            self._ea,
+            self._d,
+            q,
+            v,
+            qdd,
+            x.strut_points,
+            x.strut_force,
+            self._d.fext,
+            x.beam,
+            force,
+        )
 
 
 def build_vehicle(source: str | Path | Combination) -> VehicleModel:
@@ -228,9 +247,14 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
             first = len(vb.tyres)
             add_axle(vb, u.name, a, ch.body_at(a.x), load, group_of.get(a.name))
             sides = [t.side for t in vb.tyres[first:]]
-            axles.append(AxleTyres(u.name, a.name,
-                                   tuple(first + i for i, s in enumerate(sides) if s == "left"),
-                                   tuple(first + i for i, s in enumerate(sides) if s == "right")))
+            axles.append(
+                AxleTyres(
+                    u.name,
+                    a.name,
+                    tuple(first + i for i, s in enumerate(sides) if s == "left"),
+                    tuple(first + i for i, s in enumerate(sides) if s == "right"),
+                )
+            )
     model, ea = vb.build()
     beams = build_beam_arrays(vb, model, c, chassis, removed)
     masses = model.arrays.mass
@@ -239,8 +263,10 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
         unit_mass[vb.body_unit[b]] += masses[i]
     weight = float(masses.sum()) * G
     if abs(weight - loads.weight) > 1e-9 * loads.weight:
-        raise SpecError(f"{c.source}: assembled weight {weight:.6g} N differs from the file's "
-                        f"{loads.weight:.6g} N (an assembly defect)")
+        raise SpecError(
+            f"{c.source}: assembled weight {weight:.6g} N differs from the file's "
+            f"{loads.weight:.6g} N (an assembly defect)"
+        )
     return VehicleModel(
         combination=c, model=model, elements=ea, beams=beams,
         strut_names=tuple(s.name for s in vb.struts),

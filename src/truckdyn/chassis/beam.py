@@ -90,9 +90,7 @@ class BeamChassis:
         self.GJ = per_segment(GJ, "GJ", "positive")
         self.mass = per_segment(mass, "mass", "nonnegative")
         self.cg_y = per_segment(cg_y, "cg_y", "any")
-        self.cg_z = per_segment(
-            self.neutral_axis_height if cg_z is None else cg_z, "cg_z", "any"
-        )
+        self.cg_z = per_segment(self.neutral_axis_height if cg_z is None else cg_z, "cg_z", "any")
         self.supports = tuple(supports)
         self._check_supports()
         self._inv = (1.0 / self.EI_vertical, 1.0 / self.EI_lateral, 1.0 / self.GJ)
@@ -292,8 +290,16 @@ class BeamChassis:
         out_l = np.empty((nq, 4))
         out_t = np.empty((nq, 2))
         totals = kernel.deform(
-            self.lengths, *self._inv, *layout.arrays(), *layout.support_arrays(),
-            u, self._i_const, queries, out_v, out_l, out_t,
+            self.lengths,
+            *self._inv,
+            *layout.arrays(),
+            *layout.support_arrays(),
+            u,
+            self._i_const,
+            queries,
+            out_v,
+            out_l,
+            out_t,
         )
         return out_v, out_l, out_t, np.array(totals)
 
@@ -313,9 +319,13 @@ class BeamChassis:
                 f"segment_load: expected 'uniform' or 'point', got {segment_load!r}"
             )
         with np.errstate(over="ignore", invalid="ignore"):  # checked once at the end
-            return self._items(loads, _finite(gravity, "gravity"),
-                               _finite(lateral_acceleration, "lateral_acceleration"),
-                               segment_load, roll_feedback)
+            return self._items(
+                loads,
+                _finite(gravity, "gravity"),
+                _finite(lateral_acceleration, "lateral_acceleration"),
+                segment_load,
+                roll_feedback,
+            )
 
     def _items(self, loads, g, ay, segment_load, roll_feedback) -> LoadLayout:
         z_na = self.neutral_axis_height
@@ -364,12 +374,13 @@ class BeamChassis:
                     for x, c in zip(mids[sel], (-h * fz)[sel], strict=True):
                         b.feedback_couple(float(x), float(c))
             else:
-                b.segment_steps(self.x_nodes, fz / self.lengths, fy / self.lengths,
-                                tx / self.lengths)
+                b.segment_steps(
+                    self.x_nodes, fz / self.lengths, fy / self.lengths, tx / self.lengths
+                )
                 if roll_feedback and g != 0.0 and np.any(h != 0.0):
                     for i in np.nonzero((h != 0.0) & (fz != 0.0))[0]:
                         coef = float(-h[i] * fz[i] / self.lengths[i])
-                        b.feedback_pieces(self.x_nodes[i:i + 2], coef)
+                        b.feedback_pieces(self.x_nodes[i : i + 2], coef)
         layout = b.build().with_supports(self._support_items, self.x_nodes)
         if not all(np.all(np.isfinite(a)) for a in (*layout.amp, layout.fb_coef)):
             raise BeamInputError(
@@ -415,10 +426,16 @@ class BeamChassis:
         ``segment_load``: the segments' mass loads as a uniform load over each segment, or
         as a point load at its centre. ``stations``: where to report (default: all nodes).
         """
-        problem = self.load_case(loads, gravity=gravity,
-                                 lateral_acceleration=lateral_acceleration,
-                                 segment_load=segment_load, roll_feedback=roll_feedback,
-                                 tol=tol, max_newton=max_newton, max_feedback=max_feedback)
+        problem = self.load_case(
+            loads,
+            gravity=gravity,
+            lateral_acceleration=lateral_acceleration,
+            segment_load=segment_load,
+            roll_feedback=roll_feedback,
+            tol=tol,
+            max_newton=max_newton,
+            max_feedback=max_feedback,
+        )
         problem.solve()
         q = self.x_nodes if stations is None else np.asarray(list(stations), dtype=float)
         return problem.deformation(q)
@@ -451,7 +468,9 @@ class BeamChassis:
         problem.set_feedback_from(old)
         force, moment, mismatch = problem.residuals()
         return ResolveCheck(
-            force, moment, mismatch,
+            force,
+            moment,
+            mismatch,
             bool(force > force_tol or moment > moment_tol or mismatch > mismatch_tol),
         )
 
@@ -518,22 +537,53 @@ class BeamLoadCase:
         n_fq = layout.fb_query_pos.size
         # the factorised support system, kept while no spring changes table piece, and the
         # kernel's scratch arrays: a re-solve allocates nothing
-        factors = (np.zeros((n, n)), np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.int64),
-                   np.full(n_c + 1, -2))
-        work = (np.zeros(n_c + 5), np.zeros(n_c + 5), np.zeros(n),
-                np.zeros(n_c, dtype=np.int64), np.zeros((n_fq, 2)), np.zeros(n_fq))
+        factors = (
+            np.zeros((n, n)),
+            np.zeros(n),
+            np.zeros(n),
+            np.zeros(n, dtype=np.int64),
+            np.full(n_c + 1, -2),
+        )
+        work = (
+            np.zeros(n_c + 5),
+            np.zeros(n_c + 5),
+            np.zeros(n),
+            np.zeros(n_c, dtype=np.int64),
+            np.zeros((n_fq, 2)),
+            np.zeros(n_fq),
+        )
         self.iterations = {"newton": 0, "roll_feedback": 0}
         c = chassis
         lay = layout
         #: the arguments of ``core.beam.solve_supports``, built once: a compiled loop (a
         #: time simulation) calls the kernel with them directly
         self.kernel_args = (
-            c.lengths, c._inv[2], *lay.arrays(),
-            *(np.ascontiguousarray(G.T) for G in influence(c, lay)), c._B, c._E,
-            c._row_dir, c._row_u, *lay.support_arrays(), c._tab_ptr, c._tab_comp,
-            c._tab_force, c._base, c._rigid, self.delta, lay.fb_item, lay.fb_coef, lay.fb_query,
-            lay.fb_query_idx, int(c._i_const[4]), *factors, work, float(tol),
-            int(max_newton), int(max_feedback), self.u,
+            c.lengths,
+            c._inv[2],
+            *lay.arrays(),
+            *(np.ascontiguousarray(G.T) for G in influence(c, lay)),
+            c._B,
+            c._E,
+            c._row_dir,
+            c._row_u,
+            *lay.support_arrays(),
+            c._tab_ptr,
+            c._tab_comp,
+            c._tab_force,
+            c._base,
+            c._rigid,
+            self.delta,
+            lay.fb_item,
+            lay.fb_coef,
+            lay.fb_query,
+            lay.fb_query_idx,
+            int(c._i_const[4]),
+            *factors,
+            work,
+            float(tol),
+            int(max_newton),
+            int(max_feedback),
+            self.u,
         )
 
     def solve(self) -> None:
@@ -599,13 +649,15 @@ class BeamLoadCase:
         for k, s in enumerate(c.supports):
             iz, iy, ir = c._u_index[k]
             m_roll = 0.0 if ir is None else self.u[ir]
-            reactions.append(SupportReaction(
-                s.x,
-                0.0 if iz is None else float(self.u[iz]),
-                0.0 if iy is None else float(self.u[iy]),
-                float(m_roll * math.cos(s.psi)),
-                float(m_roll * math.sin(s.psi)),
-            ))
+            reactions.append(
+                SupportReaction(
+                    s.x,
+                    0.0 if iz is None else float(self.u[iz]),
+                    0.0 if iy is None else float(self.u[iy]),
+                    float(m_roll * math.cos(s.psi)),
+                    float(m_roll * math.sin(s.psi)),
+                )
+            )
         return Deformation(
             stations=st,
             vertical_deflection=out_v[:, 3],

@@ -23,8 +23,15 @@ def build(case: ChassisCase) -> tuple[BeamChassis, list[Load], dict]:
     """The chassis, its loads and the solve options of a validated case."""
     supports = [
         Support.of(
-            s.x, s.kz, s.ky, s.k_roll, s.psi,
-            s.base_z, s.base_y, s.base_roll, name=f"supports[{i}]",
+            s.x,
+            s.kz,
+            s.ky,
+            s.k_roll,
+            s.psi,
+            s.base_z,
+            s.base_y,
+            s.base_roll,
+            name=f"supports[{i}]",
         )
         for i, s in enumerate(case.supports)
     ]
@@ -67,8 +74,17 @@ def _chassis_key(err: BeamInputError) -> str:
     text = str(err)
     head = text.split(":", 1)[0]
     if head == "mass":
-        return f"chassis.mass_per_length{text[len(head):]}"
-    if head in {"length", "segments", "EI_vertical", "EI_lateral", "GJ", "mass_per_length",
-                "neutral_axis_height", "cg_height", "cg_y"}:
+        return f"chassis.mass_per_length{text[len(head) :]}"
+    if head in {
+        "length",
+        "segments",
+        "EI_vertical",
+        "EI_lateral",
+        "GJ",
+        "mass_per_length",
+        "neutral_axis_height",
+        "cg_height",
+        "cg_y",
+    }:
         return f"chassis.{text}"
     return text

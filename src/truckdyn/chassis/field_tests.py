@@ -48,8 +48,12 @@ def identify_file(path: str | Path) -> dict[str, Any]:
     :class:`SpecError` naming the file and the key path.
     """
     spec = read_field_test(path)
-    head = {"file": str(path), "test": spec.test, "name": spec.name,
-            "description": spec.description}
+    head = {
+        "file": str(path),
+        "test": spec.test,
+        "name": spec.name,
+        "description": spec.description,
+    }
     try:
         if isinstance(spec, BendingTest):
             return head | _bending(spec)
@@ -124,8 +128,10 @@ def describe(result: dict[str, Any]) -> str:
     if result["description"]:
         lines.append(result["description"])
     if any(result.get("load_cases", [])):
-        lines.append("load cases: " + "; ".join(
-            f"{i}: {name}" for i, name in enumerate(result["load_cases"]) if name))
+        lines.append(
+            "load cases: "
+            + "; ".join(f"{i}: {name}" for i, name in enumerate(result["load_cases"]) if name)
+        )
     if result["test"] == "torsion":
         lines.append(
             f"torque T = {result['torque']:.6g} N m, twist θ = {result['twist']:.6g} rad "
@@ -133,7 +139,8 @@ def describe(result: dict[str, Any]) -> str:
         )
         lines.append(f"GJ = T L / θ = {result['GJ']:.4g} N m²/rad (whole span)")
     name, unit, key = (
-        ("GJ", "N m²/rad", "GJ_sections") if result["test"] == "torsion"
+        ("GJ", "N m²/rad", "GJ_sections")
+        if result["test"] == "torsion"
         else ("EI", "N m²", "EI_vertical")
     )
     if result["sections"]:
@@ -154,8 +161,10 @@ def describe(result: dict[str, Any]) -> str:
             f"{fit['max_residual_at']}), condition {fit['condition']:.3g}"
         )
         if result.get("single_station"):
-            lines.append("one-station formula (one EI over the span): " + ", ".join(
-                f"{s['x']:g} m: {s['EI']:.4g}" for s in result["single_station"]))
+            lines.append(
+                "one-station formula (one EI over the span): "
+                + ", ".join(f"{s['x']:g} m: {s['EI']:.4g}" for s in result["single_station"])
+            )
         table = ", ".join(f"[{a:g}, {v:.4g}]" for a, v in result[key])
         lines.append(f"case-file value: {'GJ' if name == 'GJ' else 'EI_vertical'}: [{table}]")
     return "\n".join(lines)

@@ -113,8 +113,12 @@ class SectionFit:
                     "relative_std_error": None if math.isnan(e) else float(e),
                 }
                 for a, b, v, (lo, hi), e in zip(
-                    self.x_from, self.x_to, self.stiffness, self.identified_over,
-                    self.relative_std_error, strict=True,
+                    self.x_from,
+                    self.x_to,
+                    self.stiffness,
+                    self.identified_over,
+                    self.relative_std_error,
+                    strict=True,
                 )
             ],
             "fit": {
@@ -162,8 +166,7 @@ def _span(supports: Sequence[float], chassis_length: float | None) -> tuple[floa
     if chassis_length is None:
         xa, xb = (_finite(x, f"supports[{i}]") for i, x in enumerate(supports))
     else:
-        xa, xb = (_on_chassis(x, f"supports[{i}]", chassis_length)
-                  for i, x in enumerate(supports))
+        xa, xb = (_on_chassis(x, f"supports[{i}]", chassis_length) for i, x in enumerate(supports))
     if xb <= xa:
         raise IdentificationError(
             f"supports[1]: the rear support ({xb:g} m) must lie behind the front one "
@@ -240,7 +243,8 @@ def single_station_ei(
     stations, rel, _, _ = _relative_to_support_line(load_case, (xa, xb), "load_case")
     return [
         (float(x), ei_from_bending(load.fz, load.x, x, d, (xa, xb)))
-        for x, d in zip(stations, rel, strict=True) if xa < x < xb
+        for x, d in zip(stations, rel, strict=True)
+        if xa < x < xb
     ]
 
 
@@ -406,8 +410,9 @@ def ei_sections_from_bending(
         key = f"load_cases[{c}]"
         if not case.loads:
             raise IdentificationError(f"{key}.loads: at least one load is needed")
-        fx = np.array([_on_chassis(ld.x, f"{key}.loads[{j}].x", length)
-                       for j, ld in enumerate(case.loads)])
+        fx = np.array(
+            [_on_chassis(ld.x, f"{key}.loads[{j}].x", length) for j, ld in enumerate(case.loads)]
+        )
         fzs = np.array([_finite(ld.fz, f"{key}.loads[{j}].fz") for j, ld in enumerate(case.loads)])
         for j, f in enumerate(fzs):
             if f == 0.0:
@@ -456,8 +461,15 @@ def ei_sections_from_bending(
         A, np.array(y), 0, names, keys, "EI", "load_cases", covariance
     )
     return SectionFit(
-        starts, ends, 1.0 / comp, _identified_over(starts, ends, extents), rel_err,
-        residuals, keys, S, condition,
+        starts,
+        ends,
+        1.0 / comp,
+        _identified_over(starts, ends, extents),
+        rel_err,
+        residuals,
+        keys,
+        S,
+        condition,
     )
 
 
@@ -556,6 +568,13 @@ def gj_sections_from_roll(
     )
     extents = [(float(x.min()), float(x.max()))]
     return SectionFit(
-        starts, ends, 1.0 / comp, _identified_over(starts, ends, extents), rel_err,
-        residuals, keys, S + 1, condition,
+        starts,
+        ends,
+        1.0 / comp,
+        _identified_over(starts, ends, extents),
+        rel_err,
+        residuals,
+        keys,
+        S + 1,
+        condition,
     )

@@ -286,12 +286,43 @@ def _accumulate(G, amp, acc):
 
 @njit(cache=True)
 def solve_supports(
-    lengths, inv_GJ, v_items, l_items, t_items, Gv, Gl, Gt, B, E, row_dir, row_u,
-    sup_plane, sup_item, sup_u, sup_coef,
-    tab_ptr, tab_comp, tab_force, base, rigid, delta,
-    fb_item, fb_coef, fb_query, fb_query_idx, i_phi0,
-    lu, lu_rsc, lu_csc, lu_piv, lu_pieces, work,
-    tol, max_newton, max_feedback, u,
+    lengths,
+    inv_GJ,
+    v_items,
+    l_items,
+    t_items,
+    Gv,
+    Gl,
+    Gt,
+    B,
+    E,
+    row_dir,
+    row_u,
+    sup_plane,
+    sup_item,
+    sup_u,
+    sup_coef,
+    tab_ptr,
+    tab_comp,
+    tab_force,
+    base,
+    rigid,
+    delta,
+    fb_item,
+    fb_coef,
+    fb_query,
+    fb_query_idx,
+    i_phi0,
+    lu,
+    lu_rsc,
+    lu_csc,
+    lu_piv,
+    lu_pieces,
+    work,
+    tol,
+    max_newton,
+    max_feedback,
+    u,
 ):
     """Solve for the unknowns ``u``: support reactions and the rigid-motion constants.
 
@@ -349,8 +380,8 @@ def solve_supports(
                     rhs[r] = base[d_i] - p[i]
                     continue
                 lo = tab_ptr[d_i]
-                comp = tab_comp[lo:tab_ptr[d_i + 1]]
-                force = tab_force[lo:tab_ptr[d_i + 1]]
+                comp = tab_comp[lo : tab_ptr[d_i + 1]]
+                force = tab_force[lo : tab_ptr[d_i + 1]]
                 j = spring_branch(comp, delta[i])
                 if it == 0 and force[j + 1] == force[j]:
                     j = _nearest_rising_piece(force, j)
@@ -370,8 +401,8 @@ def solve_supports(
                     if rigid[d_i]:
                         continue
                     lo = tab_ptr[d_i]
-                    comp = tab_comp[lo:tab_ptr[d_i + 1]]
-                    force = tab_force[lo:tab_ptr[d_i + 1]]
+                    comp = tab_comp[lo : tab_ptr[d_i + 1]]
+                    force = tab_force[lo : tab_ptr[d_i + 1]]
                     j = piece[i]
                     k_t = (force[j + 1] - force[j]) / (comp[j + 1] - comp[j])
                     if k_t > 0.0:
@@ -434,8 +465,23 @@ def solve_supports(
 
 @njit(cache=True)
 def deform(
-    lengths, inv_EIv, inv_EIl, inv_GJ, v_items, l_items, t_items,
-    sup_plane, sup_item, sup_u, sup_coef, u, i_const, queries, out_v, out_l, out_t,
+    lengths,
+    inv_EIv,
+    inv_EIl,
+    inv_GJ,
+    v_items,
+    l_items,
+    t_items,
+    sup_plane,
+    sup_item,
+    sup_u,
+    sup_coef,
+    u,
+    i_const,
+    queries,
+    out_v,
+    out_l,
+    out_t,
 ):
     """Full state at the sorted ``queries`` for the solution ``u`` (support items set from
     it). ``i_const`` = indices of (w0, θ0, v0, λ0, φ0) in ``u``. Returns the rear-end totals
@@ -444,11 +490,7 @@ def deform(
     set_support_amplitudes(
         u, sup_plane, sup_item, sup_u, sup_coef, v_items[3], l_items[3], t_items[3], 1.0
     )
-    Vv, Mv = sweep_bending(
-        lengths, inv_EIv, v_items, queries, u[i_const[0]], u[i_const[1]], out_v
-    )
-    Vl, Ml = sweep_bending(
-        lengths, inv_EIl, l_items, queries, u[i_const[2]], u[i_const[3]], out_l
-    )
+    Vv, Mv = sweep_bending(lengths, inv_EIv, v_items, queries, u[i_const[0]], u[i_const[1]], out_v)
+    Vl, Ml = sweep_bending(lengths, inv_EIl, l_items, queries, u[i_const[2]], u[i_const[3]], out_l)
     T = sweep_torsion(lengths, inv_GJ, t_items, queries, u[i_const[4]], out_t)
     return Vv, Mv, Vl, Ml, T

@@ -80,12 +80,19 @@ class LoadLayout:
         )
         fb_item = np.array([where[(2, "load", int(i))] for i in self.fb_item], dtype=np.int64)
         return LoadLayout(
-            tuple(new_pos), tuple(new_kind), tuple(new_amp),
-            np.array([it[0] for it in support_items], dtype=np.int64), sup_item,
+            tuple(new_pos),
+            tuple(new_kind),
+            tuple(new_amp),
+            np.array([it[0] for it in support_items], dtype=np.int64),
+            sup_item,
             np.array([it[3] for it in support_items], dtype=np.int64),
             np.array([it[4] for it in support_items], dtype=float),
-            fb_item, self.fb_coef, self.fb_query_pos, self.fb_query_idx,
-            tuple(_bucket(x_nodes, p) for p in new_pos), locate(x_nodes, self.fb_query_pos),
+            fb_item,
+            self.fb_coef,
+            self.fb_query_pos,
+            self.fb_query_idx,
+            tuple(_bucket(x_nodes, p) for p in new_pos),
+            locate(x_nodes, self.fb_query_pos),
         )
 
 
@@ -127,22 +134,32 @@ def influence(chassis: BeamChassis, layout: LoadLayout) -> tuple[np.ndarray, ...
         k = layout.kind[plane][:, None]
         A = a[:, None]
         I0, I1, I2, I3 = integrals(comp, a)
-        w = np.where(k == kernel.FORCE, -I2 + (A + s) * I1 - A * s * I0,
-                     np.where(k == kernel.COUPLE, s * I0 - I1,
-                              0.5 * (-I3 + (s + 2 * A) * I2 - (2 * A * s + A * A) * I1
-                                     + A * A * s * I0)))
-        theta = np.where(k == kernel.FORCE, I1 - A * I0,
-                         np.where(k == kernel.COUPLE, I0, 0.5 * (I2 - 2 * A * I1 + A * A * I0)))
+        w = np.where(
+            k == kernel.FORCE,
+            -I2 + (A + s) * I1 - A * s * I0,
+            np.where(
+                k == kernel.COUPLE,
+                s * I0 - I1,
+                0.5 * (-I3 + (s + 2 * A) * I2 - (2 * A * s + A * A) * I1 + A * A * s * I0),
+            ),
+        )
+        theta = np.where(
+            k == kernel.FORCE,
+            I1 - A * I0,
+            np.where(k == kernel.COUPLE, I0, 0.5 * (I2 - 2 * A * I1 + A * A * I0)),
+        )
         G = np.zeros((pos.size, n_c + 5))
         G[:, :n_c] = np.where(kind == w_kind, w, 0.0)
         if plane == 0:
             G[:, :n_c] += np.where(kind == 2, sin_r * theta, 0.0)
         rest = c.length - pos
         kk = layout.kind[plane]
-        G[:, n_c + total] = np.where(kk == kernel.FORCE, 1.0,
-                                     np.where(kk == kernel.COUPLE, 0.0, rest))
-        G[:, n_c + total + 1] = np.where(kk == kernel.FORCE, rest,
-                                         np.where(kk == kernel.COUPLE, 1.0, 0.5 * rest**2))
+        G[:, n_c + total] = np.where(
+            kk == kernel.FORCE, 1.0, np.where(kk == kernel.COUPLE, 0.0, rest)
+        )
+        G[:, n_c + total + 1] = np.where(
+            kk == kernel.FORCE, rest, np.where(kk == kernel.COUPLE, 1.0, 0.5 * rest**2)
+        )
         return G
 
     Gv = bending(0, c._inv[0], 0, 0)
@@ -235,8 +252,11 @@ class ItemBuilder:
         pos, kind, amp = [], [], []
         for plane in range(3):
             pos.append(np.concatenate(self.pos[plane]) if self.pos[plane] else np.zeros(0))
-            kind.append(np.concatenate(self.kind[plane]) if self.kind[plane]
-                        else np.zeros(0, dtype=np.int64))
+            kind.append(
+                np.concatenate(self.kind[plane])
+                if self.kind[plane]
+                else np.zeros(0, dtype=np.int64)
+            )
             amp.append(np.concatenate(self.amp[plane]) if self.amp[plane] else np.zeros(0))
         fb_item = np.array([f[0] for f in self.fb], dtype=np.int64)
         fb_coef = np.array([f[1] for f in self.fb], dtype=float)
@@ -244,5 +264,16 @@ class ItemBuilder:
         q_pos, q_idx = np.unique(stations, return_inverse=True)
         e = np.zeros(0)
         ei = np.zeros(0, dtype=np.int64)
-        return LoadLayout(tuple(pos), tuple(kind), tuple(amp), ei, ei, ei, e, fb_item, fb_coef,
-                      q_pos, q_idx.astype(np.int64))
+        return LoadLayout(
+            tuple(pos),
+            tuple(kind),
+            tuple(amp),
+            ei,
+            ei,
+            ei,
+            e,
+            fb_item,
+            fb_coef,
+            q_pos,
+            q_idx.astype(np.int64),
+        )

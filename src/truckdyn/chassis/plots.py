@@ -24,8 +24,11 @@ def plot_chassis_deformation(d: Deformation, path: str | Path, title: str = "") 
     fig, axes = plt.subplots(3, 1, figsize=(9, 8.5), sharex=True, constrained_layout=True)
     panels = (
         (d.vertical_deflection * 1e3, "vertical deflection [mm]", "tab:blue"),
-        (d.bending_moment_vertical * 1e-3, "bending moment, vertical [kN m]\n(sagging +)",
-         "tab:green"),
+        (
+            d.bending_moment_vertical * 1e-3,
+            "bending moment, vertical [kN m]\n(sagging +)",
+            "tab:green",
+        ),
         (np.degrees(d.twist), "twist φ [deg]\n(right side down +)", "tab:red"),
     )
     for ax, (y, label, colour) in zip(axes, panels, strict=True):
@@ -36,8 +39,14 @@ def plot_chassis_deformation(d: Deformation, path: str | Path, title: str = "") 
         for r in d.support_reactions:
             ax.axvline(r.x, color="0.3", lw=0.8, ls=":")
     for r in d.support_reactions:
-        axes[0].annotate(f"{r.fz / 1e3:.1f} kN", (r.x, 1.0), xycoords=("data", "axes fraction"),
-                         ha="center", va="bottom", fontsize=8)
+        axes[0].annotate(
+            f"{r.fz / 1e3:.1f} kN",
+            (r.x, 1.0),
+            xycoords=("data", "axes fraction"),
+            ha="center",
+            va="bottom",
+            fontsize=8,
+        )
     axes[-1].set_xlabel("station x from the front end [m]  (supports dotted, reactions on top)")
     axes[-1].set_xlim(x.min(), x.max())
     if title:

@@ -96,8 +96,13 @@ class Spring:
         if rebound_clearance is not None:
             if rebound_clearance <= 0.0:
                 raise BeamInputError(f"{name}: rebound clearance must be positive")
-            c = [-rebound_clearance - 1.0, -rebound_clearance, 0.0, jounce_clearance,
-                 jounce_clearance + 1.0]
+            c = [
+                -rebound_clearance - 1.0,
+                -rebound_clearance,
+                0.0,
+                jounce_clearance,
+                jounce_clearance + 1.0,
+            ]
         c_arr = np.array(c)
         f = preload + k * c_arr
         f = f + ks * np.maximum(c_arr - jounce_clearance, 0.0)
@@ -107,8 +112,9 @@ class Spring:
 
     def force_at(self, compression: float) -> float:
         """Support force (N or N m) at ``compression``."""
-        f, _ = kernel.spring_force(np.array(self.compression), np.array(self.force),
-                                   float(compression))
+        f, _ = kernel.spring_force(
+            np.array(self.compression), np.array(self.force), float(compression)
+        )
         return float(f)
 
 

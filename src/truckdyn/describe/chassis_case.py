@@ -42,9 +42,10 @@ Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffnes
 
 class ChassisSpec(StrictModel):
     length: plausible(Number, "length") = Field(gt=0, description="m")
-    segments: plausible(Annotated[int, Field(ge=1)], "count") | Annotated[
-        list[plausible(Number, "length")], Field(max_length=1000)] = Field(
-        description="a count (equal lengths) or lengths, m")
+    segments: (
+        plausible(Annotated[int, Field(ge=1)], "count")
+        | Annotated[list[plausible(Number, "length")], Field(max_length=1000)]
+    ) = Field(description="a count (equal lengths) or lengths, m")
     EI_vertical: Property = Field(description="N m², number or [[x_from, value], ...]")
     EI_lateral: Property = Field(description="N m²")
     GJ: Property = Field(description="N m²/rad")
@@ -103,7 +104,8 @@ class SupportSpec(StrictModel):
     ky: Stiffness | None = None
     k_roll: Stiffness | None = None
     psi: plausible(Number, "angle") = Field(
-        0.0, description="rad, articulation angle of the support's axis")
+        0.0, description="rad, articulation angle of the support's axis"
+    )
     base_z: plausible(Number, "position") = 0.0
     base_y: plausible(Number, "position") = 0.0
     base_roll: plausible(Number, "angle") = 0.0
@@ -115,9 +117,11 @@ class ChassisCase(StrictModel):
     description: str = ""
     chassis: ChassisSpec
     gravity: plausible(Number, "gravity") = Field(
-        0.0, description="m/s², weight of the chassis mass")
+        0.0, description="m/s², weight of the chassis mass"
+    )
     lateral_acceleration: plausible(Number, "acceleration") = Field(
-        0.0, description="m/s², inertia of the chassis mass")
+        0.0, description="m/s², inertia of the chassis mass"
+    )
     segment_load: Literal["uniform", "point"] = "uniform"
     roll_feedback: bool = True
     loads: list[LoadSpec] = Field(default_factory=list)

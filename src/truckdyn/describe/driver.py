@@ -70,8 +70,9 @@ class Polyline(Spec):
     """A path through ``points`` [[x, y], ...] (m), straight between them."""
 
     kind: Literal["polyline"]
-    points: Annotated[list[Annotated[list[Number], Field(min_length=2, max_length=2)]],
-                      Field(min_length=2)]
+    points: Annotated[
+        list[Annotated[list[Number], Field(min_length=2, max_length=2)]], Field(min_length=2)
+    ]
 
     @model_validator(mode="after")
     def _distinct(self) -> Polyline:

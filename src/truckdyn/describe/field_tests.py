@@ -114,17 +114,22 @@ class TorsionTest(_FieldTest):
         for key in ("shim_at", "shim_side"):
             given = getattr(self, key) is not None
             if self.inclinometers and not given:
-                raise ValueError(f"{key}: needed with inclinometers (the shim's place sets "
-                                 f"which way the chassis rolls between the supports)")
+                raise ValueError(
+                    f"{key}: needed with inclinometers (the shim's place sets "
+                    f"which way the chassis rolls between the supports)"
+                )
             if given and not self.inclinometers:
-                raise ValueError(f"{key}: has no effect without inclinometers (the "
-                                 f"whole-span GJ = T L / θ takes the load-cell change, the "
-                                 f"track and the shim height only)")
+                raise ValueError(
+                    f"{key}: has no effect without inclinometers (the "
+                    f"whole-span GJ = T L / θ takes the load-cell change, the "
+                    f"track and the shim height only)"
+                )
         return self
 
 
 _TESTS: dict[str, type[BendingTest | TorsionTest]] = {
-    "bending": BendingTest, "torsion": TorsionTest,
+    "bending": BendingTest,
+    "torsion": TorsionTest,
 }
 
 

@@ -88,8 +88,11 @@ _FLOAT_12 = re.compile(
 )
 _BOOL_12 = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
 _Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v
-        if tag not in ("tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")]
+    k: [
+        (tag, rx)
+        for tag, rx in v
+        if tag not in ("tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")
+    ]
     for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
 _Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
@@ -130,8 +133,14 @@ def read_text(path: str | Path, error: type[SpecError] = SpecError) -> str:
 def looks_like_tir(text: str) -> bool:
     """Whether ``text`` is a TNO/ADAMS tyre property file: a line ``[MDI_HEADER]``,
     ``[UNITS]``, ``[MODEL]``, ``[DIMENSION]`` or ``[VERTICAL]``, or ``FILE_TYPE = 'tir'``."""
-    return bool(re.search(r"^\s*\[(?:MDI_HEADER|UNITS|MODEL|DIMENSION|VERTICAL)\]\s*$"
-                          r"|^\s*FILE_TYPE\s*=\s*'?tir", text, re.M | re.I))
+    return bool(
+        re.search(
+            r"^\s*\[(?:MDI_HEADER|UNITS|MODEL|DIMENSION|VERTICAL)\]\s*$"
+            r"|^\s*FILE_TYPE\s*=\s*'?tir",
+            text,
+            re.M | re.I,
+        )
+    )
 
 
 def read_yaml(path: str | Path) -> Any:
@@ -140,8 +149,10 @@ def read_yaml(path: str | Path) -> Any:
     path = Path(path)
     text = read_text(path)
     if path.suffix.lower() == ".tir" or looks_like_tir(text):
-        raise SpecError(f"{path}: a tyre property file (.tir), not a YAML file; a .tir is "
-                        "named from an axle's tyre: {file: NAME.tir}")
+        raise SpecError(
+            f"{path}: a tyre property file (.tir), not a YAML file; a .tir is "
+            "named from an axle's tyre: {file: NAME.tir}"
+        )
     try:
         return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as err:
@@ -198,7 +209,8 @@ def validate(model: type[M], data: Any, path: str | Path) -> M:
 def is_union_tag(part: object) -> bool:
     """Whether a part of a pydantic error location names a union alternative, not a key."""
     return isinstance(part, str) and (
-        any(ch in part for ch in "[](),'") or part in {"float", "int", "str", "bool"}
+        any(ch in part for ch in "[](),'")
+        or part in {"float", "int", "str", "bool"}
         or part.startswith("function-")
     )
 

@@ -71,7 +71,8 @@ class Manoeuvre(Spec):
             raise ValueError(
                 f"duration × output_rate_hz is {samples:.3g} samples, above the {MAX_SAMPLES:g} "
                 "a run may record (docs/file-formats.md, Plausibility): shorten the run or "
-                "lower output_rate_hz")
+                "lower output_rate_hz"
+            )
         return self
 
 
@@ -89,12 +90,14 @@ def stop_limits(stop: Stop | None) -> np.ndarray:
     x_above], unset conditions as ∓inf (never reached)."""
     if stop is None:
         return np.array([np.inf, -np.inf, np.inf, np.inf])
-    return np.array([
-        stop.min_time,
-        -np.inf if stop.speed_below is None else stop.speed_below,
-        np.inf if stop.speed_above is None else stop.speed_above,
-        np.inf if stop.x_above is None else stop.x_above,
-    ])
+    return np.array(
+        [
+            stop.min_time,
+            -np.inf if stop.speed_below is None else stop.speed_below,
+            np.inf if stop.speed_above is None else stop.speed_above,
+            np.inf if stop.x_above is None else stop.x_above,
+        ]
+    )
 
 
 def manoeuvres_dir() -> Path:
@@ -112,13 +115,17 @@ def shipped_manoeuvre(name: str) -> Path:
     names."""
     path = manoeuvres_dir() / f"{name}.yaml"
     if not path.is_file():
-        raise SpecError(f"unknown manoeuvre {name!r}; shipped manoeuvres are: "
-                        f"{', '.join(shipped_manoeuvres())}")
+        raise SpecError(
+            f"unknown manoeuvre {name!r}; shipped manoeuvres are: {', '.join(shipped_manoeuvres())}"
+        )
     return path
 
 
 def find_manoeuvre(name_or_path: str | Path) -> Path:
     """A manoeuvre file given as a path, else as a shipped manoeuvre's name."""
     path = Path(name_or_path)
-    return path if path.suffix in (".yaml", ".yml") or path.is_file() else shipped_manoeuvre(
-        str(name_or_path))
+    return (
+        path
+        if path.suffix in (".yaml", ".yml") or path.is_file()
+        else shipped_manoeuvre(str(name_or_path))
+    )

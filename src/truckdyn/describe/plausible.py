@@ -71,8 +71,10 @@ def out_of_bounds(value: float, name: str) -> str | None:
     if b.low <= value <= b.high:
         return None
     unit = f" {b.unit}" if b.unit and b.unit != "-" else ""
-    return (f"{value:g}{unit} is outside the plausible range [{b.low:g}, {b.high:g}]{unit} "
-            f"of {b.what} (docs/file-formats.md, Plausibility)")
+    return (
+        f"{value:g}{unit} is outside the plausible range [{b.low:g}, {b.high:g}]{unit} "
+        f"of {b.what} (docs/file-formats.md, Plausibility)"
+    )
 
 
 def check(value: float, name: str) -> None:
@@ -116,5 +118,6 @@ def triangle(inertia: list[float]) -> list[float]:
             raise ValueError(
                 f"i{axis}{axis} {inertia[k]:g} kg m² exceeds the sum of the other two "
                 f"({others:g}): no rigid body has these principal moments (triangle "
-                "inequality)")
+                "inequality)"
+            )
     return inertia

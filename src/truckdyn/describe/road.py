@@ -42,8 +42,9 @@ def _ordered(rows: list[list[float]], strict: bool) -> list[list[float]]:
         a, b = rows[i - 1][0], rows[i][0]
         if b < a or (strict and b == a):
             rule = "increase strictly" if strict else "not decrease"
-            raise ValueError(f"the first column must {rule}; row {i} ({b:g}) follows "
-                             f"row {i - 1} ({a:g})")
+            raise ValueError(
+                f"the first column must {rule}; row {i} ({b:g}) follows row {i - 1} ({a:g})"
+            )
     return rows
 
 
@@ -51,8 +52,11 @@ def _table(value: object) -> list[list[float]]:
     return pairs_table(value, "a table [[x, value], ...] of finite numbers")
 
 
-Table = Annotated[list[list[float]], BeforeValidator(_table),
-                  AfterValidator(lambda rows: _ordered(rows, strict=True))]
+Table = Annotated[
+    list[list[float]],
+    BeforeValidator(_table),
+    AfterValidator(lambda rows: _ordered(rows, strict=True)),
+]
 """[[a, b], ...]: one or more rows of two finite numbers, the first column strictly
 increasing; linear between rows, the end rows' values held outside."""
 
@@ -76,8 +80,9 @@ def _positive_values(rows: list[list[float]]) -> list[list[float]]:
     return rows
 
 
-MuTrack = Annotated[list[list[float]], BeforeValidator(_number_or_step_table),
-                    AfterValidator(_positive_values)]
+MuTrack = Annotated[
+    list[list[float]], BeforeValidator(_number_or_step_table), AfterValidator(_positive_values)
+]
 
 
 class TableProfile(Spec):
@@ -86,8 +91,9 @@ class TableProfile(Spec):
 
     kind: Literal["table"]
     side: Side
-    points: Annotated[Table, AfterValidator(
-        lambda rows: table_in(rows, "road_length", "profile_height") or rows)]
+    points: Annotated[
+        Table, AfterValidator(lambda rows: table_in(rows, "road_length", "profile_height") or rows)
+    ]
 
     def heights(self) -> list[list[float]]:
         """The profile as a height table [[x, z], ...]."""
@@ -129,7 +135,8 @@ class ISO8608Profile(Spec):
     gd_n0: Positive | None = Field(None, description="m³")
     waviness: Positive = 2.0
     band: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
-        default_factory=lambda: [0.011, 2.83], description="cycles/m")
+        default_factory=lambda: [0.011, 2.83], description="cycles/m"
+    )
     spacing: plausible(Positive, "road_spacing") = 0.05
     x_start: plausible(Number, "road_length") = 0.0
     length: plausible(Positive, "road_length")
@@ -144,15 +151,21 @@ class ISO8608Profile(Spec):
         if n_min >= n_max:
             raise ValueError(f"band: n_min {n_min:g} must be below n_max {n_max:g} cycles/m")
         if n_max > 0.5 / self.spacing:
-            raise ValueError(f"spacing {self.spacing:g} m cannot carry n_max {n_max:g} "
-                             f"cycles/m (at most 1 / (2 n_max) = {0.5 / n_max:g} m)")
+            raise ValueError(
+                f"spacing {self.spacing:g} m cannot carry n_max {n_max:g} "
+                f"cycles/m (at most 1 / (2 n_max) = {0.5 / n_max:g} m)"
+            )
         if self.length / self.spacing > MAX_ROAD_POINTS:
-            raise ValueError(f"length / spacing is {self.length / self.spacing:.3g} points, above "
-                             f"the {MAX_ROAD_POINTS:g} a road may have (docs/file-formats.md, "
-                             "Plausibility)")
+            raise ValueError(
+                f"length / spacing is {self.length / self.spacing:.3g} points, above "
+                f"the {MAX_ROAD_POINTS:g} a road may have (docs/file-formats.md, "
+                "Plausibility)"
+            )
         if self.length * n_min < 1.0:
-            raise ValueError(f"length {self.length:g} m is shorter than the longest wave "
-                             f"1 / n_min = {1 / n_min:g} m")
+            raise ValueError(
+                f"length {self.length:g} m is shorter than the longest wave "
+                f"1 / n_min = {1 / n_min:g} m"
+            )
         return self
 
     @property
@@ -183,7 +196,8 @@ class Road(Spec):
     name: str = ""
     description: str = ""
     track_y: plausible(Positive, "half_width") = Field(
-        1.0, description="m, lateral position of each track's centre")
+        1.0, description="m, lateral position of each track's centre"
+    )
     grade: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dx, fraction")
     crossfall: Annotated[Number, Field(ge=-1, le=1)] = Field(0.0, description="dz/dy, fraction")
     profiles: list[Profile] = Field(default_factory=list)

@@ -40,8 +40,10 @@ class Spec(StrictModel):
     def _known_keys(cls, data: Any) -> Any:
         fields = cls.model_fields
         if isinstance(data, dict) and not set(data) <= set(fields):
-            return {k: v if k in fields else _UnknownKey(_unknown_key(str(k), fields))
-                    for k, v in data.items()}
+            return {
+                k: v if k in fields else _UnknownKey(_unknown_key(str(k), fields))
+                for k, v in data.items()
+            }
         return data
 
 
@@ -64,7 +66,8 @@ def kinds(*models: type[Spec]) -> tuple[dict[str, type[Spec]], Any]:
     registry = {get_args(m.model_fields["kind"].annotation)[0]: m for m in models}
     choices = tuple(Annotated[m, Tag(k)] for k, m in registry.items())
     tag = Discriminator(
-        _kind_of, custom_error_type="unknown_kind",
+        _kind_of,
+        custom_error_type="unknown_kind",
         custom_error_message=f"expected kind to be one of: {', '.join(registry)}",
     )
     return registry, Annotated[Union[choices], tag]  # noqa: UP007
@@ -87,8 +90,9 @@ class Sources:
     def resolve(self, data: Any, file: Path, here: tuple, local: tuple, chain: tuple) -> Any:
         self.origins[here] = (file, local)
         if isinstance(data, list):
-            return [self.resolve(v, file, (*here, i), (*local, i), chain)
-                    for i, v in enumerate(data)]
+            return [
+                self.resolve(v, file, (*here, i), (*local, i), chain) for i, v in enumerate(data)
+            ]
         if not isinstance(data, dict):
             return data
         out: dict = {}
@@ -173,7 +177,9 @@ def _data_loc(data: Any, loc: tuple) -> tuple:
     for i, part in enumerate(loc):
         nxt = loc[i + 1] if i + 1 < len(loc) else None
         if is_union_tag(part) or (
-            not tagged and isinstance(data, dict) and part == data.get("kind")
+            not tagged
+            and isinstance(data, dict)
+            and part == data.get("kind")
             and (part not in data or nxt in data)
         ):
             tagged = True

@@ -187,14 +187,17 @@ class Steering(Spec):
     ratio: Ratio
     ackermann: Fraction = 0.0
     kingpin_track: Track | None = Field(
-        None, description="m, between the kingpin axes at the ground (default: the track)")
+        None, description="m, between the kingpin axes at the ground (default: the track)"
+    )
     max_angle_deg: AngleDeg = Field(description="largest road-wheel angle (inner wheel)")
 
     @model_validator(mode="after")
     def _kingpin_track_needs_ackermann(self) -> Steering:
         if self.kingpin_track is not None and self.ackermann == 0.0:
-            raise ValueError("kingpin_track: has no effect with ackermann 0 (parallel steer); "
-                             "give ackermann > 0 or leave it out")
+            raise ValueError(
+                "kingpin_track: has no effect with ackermann 0 (parallel steer); "
+                "give ackermann > 0 or leave it out"
+            )
         return self
 
 
@@ -220,7 +223,8 @@ class Axle(Spec):
     track: Track = Field(description="m, between wheel centres (twin: pair centres)")
     tyres: Literal["single", "twin"] = "single"
     twin_spacing: plausible(Positive, "twin_spacing") | None = Field(
-        None, description="m, twin tyres centre to centre")
+        None, description="m, twin tyres centre to centre"
+    )
     tyre: TyreRef
     unsprung_mass: Mass = Field(description="kg, beam, hubs, brakes and wheels")
     roll_inertia: Inertia = Field(description="kg m², unsprung mass about its roll axis")
@@ -246,7 +250,8 @@ class MassItem(Spec):
     cg: Vec3
     inertia: Inertias | None = Field(None, description="kg m², [ixx, iyy, izz]")
     box: plausible(PositiveVec3, "length") | None = Field(
-        None, description="m, [length, width, height]")
+        None, description="m, [length, width, height]"
+    )
 
     @model_validator(mode="after")
     def _one_inertia(self) -> MassItem:
@@ -344,16 +349,17 @@ class Gears(Spec):
     """A gearbox: ratios from first to top gear, each strictly below the one before."""
 
     kind: Literal["gears"]
-    ratios: plausible(Annotated[list[Positive], Field(min_length=1, max_length=40)],
-                      "gear_ratio")
+    ratios: plausible(Annotated[list[Positive], Field(min_length=1, max_length=40)], "gear_ratio")
     shift_time: Time = Field(0.0, description="s, traction interruption per shift")
 
     @model_validator(mode="after")
     def _descending(self) -> Gears:
         for i in range(1, len(self.ratios)):
             if self.ratios[i] >= self.ratios[i - 1]:
-                raise ValueError(f"ratios: gear {i + 1} ({self.ratios[i]:g}) is not below "
-                                 f"gear {i} ({self.ratios[i - 1]:g}); list first gear first")
+                raise ValueError(
+                    f"ratios: gear {i + 1} ({self.ratios[i]:g}) is not below "
+                    f"gear {i} ({self.ratios[i - 1]:g}); list first gear first"
+                )
         return self
 
 
@@ -388,13 +394,18 @@ class Driveline(Spec):
     final_drive: Ratio
     driven_axles: list[Name] = Field(min_length=1)
     engine_inertia: Inertia = Field(
-        3.0, description="kg m², crankshaft, flywheel and clutch about the crank axis "
-        "(default: a 13 l diesel, guess)")
+        3.0,
+        description="kg m², crankshaft, flywheel and clutch about the crank axis "
+        "(default: a 13 l diesel, guess)",
+    )
     shaft_stiffness: plausible(Positive, "rotational_stiffness") = Field(
-        2.0e5, description="N m/rad, torsional stiffness of the drive-line (shafts, "
-        "couplings) as seen at the driven wheels, all of them together (default: guess)")
+        2.0e5,
+        description="N m/rad, torsional stiffness of the drive-line (shafts, "
+        "couplings) as seen at the driven wheels, all of them together (default: guess)",
+    )
     shaft_damping: Damping = Field(
-        2.0e3, description="N m s/rad, at the driven wheels, all together (default: guess)")
+        2.0e3, description="N m s/rad, at the driven wheels, all together (default: guess)"
+    )
 
 
 class Aerodynamics(Spec):
@@ -430,8 +441,10 @@ class BeamOptions(Spec):
     """The quasi-static beam: segments (a count or lengths) and the error-estimate
     tolerances that decide a re-solve (docs/physics.md, error estimate)."""
 
-    segments: plausible(Annotated[int, Field(ge=1)], "count") | Annotated[
-        list[plausible(Positive, "length")], Field(min_length=1, max_length=1000)] = 50
+    segments: (
+        plausible(Annotated[int, Field(ge=1)], "count")
+        | Annotated[list[plausible(Positive, "length")], Field(min_length=1, max_length=1000)]
+    ) = 50
     force_tol: Positive = Field(50.0, description="N")
     moment_tol: Positive = Field(50.0, description="N m")
 
@@ -439,8 +452,10 @@ class BeamOptions(Spec):
     @classmethod
     def _no_segment_load(cls, data: object) -> object:
         if isinstance(data, dict) and "segment_load" in data:
-            raise ValueError("segment_load: a vehicle's beam carries the frame's mass at its "
-                             "nodes; the choice exists in chassis case files only")
+            raise ValueError(
+                "segment_load: a vehicle's beam carries the frame's mass at its "
+                "nodes; the choice exists in chassis case files only"
+            )
         return data
 
 
@@ -631,8 +646,10 @@ def find_vehicle(name_or_path: str | Path) -> Path:
     if path.suffix in (".yaml", ".yml") or path.is_file():
         return path
     if not shipped_vehicle(str(name_or_path)).is_file():
-        raise SpecError(f"{name_or_path}: no such vehicle file, and no shipped vehicle of that "
-                        f"name; shipped vehicles are: {', '.join(shipped_vehicles())}")
+        raise SpecError(
+            f"{name_or_path}: no such vehicle file, and no shipped vehicle of that "
+            f"name; shipped vehicles are: {', '.join(shipped_vehicles())}"
+        )
     return shipped_vehicle(str(name_or_path))
 
 
@@ -642,8 +659,9 @@ def with_chassis(c: Combination, kinds: dict[str, str]) -> Combination:
     for name, kind in kinds.items():
         c.unit(name)
         if kind not in CHASSIS_KINDS:
-            raise SpecError(f"unit {name}: unknown chassis kind {kind!r}; kinds are: "
-                            f"{', '.join(CHASSIS_KINDS)}")
+            raise SpecError(
+                f"unit {name}: unknown chassis kind {kind!r}; kinds are: {', '.join(CHASSIS_KINDS)}"
+            )
     units = [_with_kind(u, kinds[u.name]) if u.name in kinds else u for u in c.units]
     out = c.model_copy(update={"units": units})
     out._source = c._source
@@ -653,8 +671,9 @@ def with_chassis(c: Combination, kinds: dict[str, str]) -> Combination:
 def _with_kind(unit: Unit, kind: str) -> Unit:
     missing = [k for k in CHASSIS_KINDS[kind] if getattr(unit.chassis, k) is None]
     if missing:
-        raise SpecError(f"unit {unit.name}: chassis kind {kind} needs {', '.join(missing)} "
-                        "in its chassis")
+        raise SpecError(
+            f"unit {unit.name}: chassis kind {kind} needs {', '.join(missing)} in its chassis"
+        )
     return unit.model_copy(update={"chassis": unit.chassis.model_copy(update={"kind": kind})})
 
 
@@ -692,8 +711,13 @@ def _unit_problems(u: Unit, at: tuple) -> list[tuple[tuple, str]]:
         out += _inside((*here, "x"), a.x, u, f"axle {a.name}")
         if i and a.x <= u.axles[i - 1].x:
             ahead = u.axles[i - 1]
-            out.append(((*here, "x"), f"axles are listed front to rear: {a.x:g} m is not "
-                                      f"behind axle {ahead.name} at {ahead.x:g} m"))
+            out.append(
+                (
+                    (*here, "x"),
+                    f"axles are listed front to rear: {a.x:g} m is not "
+                    f"behind axle {ahead.name} at {ahead.x:g} m",
+                )
+            )
         if (a.kind == "steer") != (a.steering is not None):
             need = "needs steering" if a.kind == "steer" else "takes no steering (not a steer axle)"
             out.append(((*here, "steering"), f"a {a.kind} axle {need}"))
@@ -703,15 +727,20 @@ def _unit_problems(u: Unit, at: tuple) -> list[tuple[tuple, str]]:
         if a.kind in ("steer", "drive") and not rules.motor:
             out.append(((*here, "kind"), f"a {u.kind} has no {a.kind} axle (use kind trailer)"))
         if a.kind == "drive" and (u.driveline is None or a.name not in u.driveline.driven_axles):
-            out.append((here, f"drive axle {a.name} is not among the driven_axles "
-                                         f"of a driveline on {u.name}"))
+            out.append(
+                (
+                    here,
+                    f"drive axle {a.name} is not among the driven_axles of a driveline on {u.name}",
+                )
+            )
     grouped: dict[str, str] = {}
     for g, group in enumerate(u.axle_groups):
         for k, name in enumerate(group.axles):
             here = (*at, "axle_groups", g, "axles", k)
             if name not in names:
-                out.append((here, f"unknown axle {name!r}; axles of {u.name} are: "
-                                  f"{_names(u.axles)}"))
+                out.append(
+                    (here, f"unknown axle {name!r}; axles of {u.name} are: {_names(u.axles)}")
+                )
             elif name in grouped:
                 out.append((here, f"axle {name} is already in group {grouped[name]}"))
             grouped[name] = group.name
@@ -725,35 +754,57 @@ def _unit_problems(u: Unit, at: tuple) -> list[tuple[tuple, str]]:
             kinds_of = {a.name: a.kind for a in u.axles}
             if kinds_of.get(name) != "drive":
                 drive = ", ".join(n for n, kd in kinds_of.items() if kd == "drive") or "none"
-                out.append(((*at, "driveline", "driven_axles", k),
-                            f"{name!r} is not a drive axle of {u.name}; drive axles are: {drive}"))
+                out.append(
+                    (
+                        (*at, "driveline", "driven_axles", k),
+                        f"{name!r} is not a drive axle of {u.name}; drive axles are: {drive}",
+                    )
+                )
         for key in ("front_mounts", "rear_mounts"):
-            out += _inside((*at, "driveline", key, "x"), d.mount[0] + getattr(d, key).x, u,
-                           f"driveline {key}")
+            out += _inside(
+                (*at, "driveline", key, "x"), d.mount[0] + getattr(d, key).x, u, f"driveline {key}"
+            )
     if u.cabin is not None:
         for key in ("front", "rear"):
-            out += _inside((*at, "cabin", key, "x"), u.cabin.mount[0] + getattr(u.cabin, key).x,
-                           u, f"cabin {key} corners")
+            out += _inside(
+                (*at, "cabin", key, "x"),
+                u.cabin.mount[0] + getattr(u.cabin, key).x,
+                u,
+                f"cabin {key} corners",
+            )
     seen: set[str] = set()
     for key in ("masses", "payload"):
         for i, item in enumerate(getattr(u, key)):
             out += _inside((*at, key, i, "cg"), item.cg[0], u, f"the CG of {item.name}")
             if item.name in seen:
-                out.append(((*at, key, i, "name"), f"the name {item.name!r} is used twice "
-                                                   f"among the masses and payload of {u.name}"))
+                out.append(
+                    (
+                        (*at, key, i, "name"),
+                        f"the name {item.name!r} is used twice "
+                        f"among the masses and payload of {u.name}",
+                    )
+                )
             seen.add(item.name)
             out += _envelope((*at, key, i), item, u)
     for key in ("cabin", "driveline"):
         module = getattr(u, key)
         if module is not None and module.mount[2] + module.cg[2] <= 0.0:
-            out.append(((*at, key, "cg"), f"the {key}'s CG is {module.mount[2] + module.cg[2]:g} "
-                                          "m above the ground (mount z + cg z): not above it"))
+            out.append(
+                (
+                    (*at, key, "cg"),
+                    f"the {key}'s CG is {module.mount[2] + module.cg[2]:g} "
+                    "m above the ground (mount z + cg z): not above it",
+                )
+            )
     splits = u.chassis.lumped.split_stations or []
     for i, x in enumerate(splits):
         if not 0.0 < x < u.chassis.length:
-            out.append(((*at, "chassis", "lumped", "split_stations", i),
-                        f"split station {x:g} m is not inside the chassis "
-                        f"(0, {u.chassis.length:g}) m"))
+            out.append(
+                (
+                    (*at, "chassis", "lumped", "split_stations", i),
+                    f"split station {x:g} m is not inside the chassis (0, {u.chassis.length:g}) m",
+                )
+            )
     return out
 
 
@@ -768,13 +819,23 @@ def _envelope(loc: tuple, item: MassItem, u: Unit) -> list[tuple[tuple, str]]:
         out.append(((*loc, "cg"), f"{item.name} is not above the ground: {what}"))
     half = BOUNDS["half_width"].high
     if abs(y) + ly / 2 > half:
-        out.append(((*loc, "cg"), f"{item.name} reaches {abs(y) + ly / 2:g} m from the centre "
-                                  f"line of {u.name}, beyond the plausible {half:g} m "
-                                  "(docs/file-formats.md, Plausibility)"))
+        out.append(
+            (
+                (*loc, "cg"),
+                f"{item.name} reaches {abs(y) + ly / 2:g} m from the centre "
+                f"line of {u.name}, beyond the plausible {half:g} m "
+                "(docs/file-formats.md, Plausibility)",
+            )
+        )
     if item.box and (x - lx / 2 < -OVERHANG or x + lx / 2 > u.chassis.length + OVERHANG):
-        out.append(((*loc, "box"), f"the box of {item.name} spans {x - lx / 2:g} to "
-                                   f"{x + lx / 2:g} m, beyond the chassis of {u.name} [0, "
-                                   f"{u.chassis.length:g}] m and an overhang of {OVERHANG:g} m"))
+        out.append(
+            (
+                (*loc, "box"),
+                f"the box of {item.name} spans {x - lx / 2:g} to "
+                f"{x + lx / 2:g} m, beyond the chassis of {u.name} [0, "
+                f"{u.chassis.length:g}] m and an overhang of {OVERHANG:g} m",
+            )
+        )
     return out
 
 
@@ -797,30 +858,45 @@ def _topology(c: Combination) -> list[tuple[tuple, str]]:
         here = ("couplings", j)
         bad = [key for key in ("towing", "towed") if getattr(cp, key) not in order]
         for key in bad:
-            out.append(((*here, key), f"unknown unit {getattr(cp, key)!r}; units are: "
-                                      f"{_names(c.units)}"))
+            out.append(
+                ((*here, key), f"unknown unit {getattr(cp, key)!r}; units are: {_names(c.units)}")
+            )
         if bad:
             unknown = True
             continue
         towing, towed = c.units[order[cp.towing]], c.units[order[cp.towed]]
         if order[cp.towed] <= order[cp.towing]:
-            out.append(((*here, "towed"), f"{towed.name} must come after {towing.name} in units "
-                                          "(a unit is towed by one before it)"))
+            out.append(
+                (
+                    (*here, "towed"),
+                    f"{towed.name} must come after {towing.name} in units "
+                    "(a unit is towed by one before it)",
+                )
+            )
         allowed = UNIT_KINDS[towed.kind].towed_by
         if cp.kind not in allowed:
             choice = ", ".join(allowed) or "nothing: it is a motor unit"
-            out.append(((*here, "kind"), f"a {towed.kind} is not towed by a {cp.kind}; "
-                                         f"it is towed by: {choice}"))
+            out.append(
+                (
+                    (*here, "kind"),
+                    f"a {towed.kind} is not towed by a {cp.kind}; it is towed by: {choice}",
+                )
+            )
         if cp.towed in towed_by:
-            out.append(((*here, "towed"), f"{cp.towed} is already towed by "
-                                          f"couplings[{towed_by[cp.towed]}]"))
+            out.append(
+                (
+                    (*here, "towed"),
+                    f"{cp.towed} is already towed by couplings[{towed_by[cp.towed]}]",
+                )
+            )
         towed_by.setdefault(cp.towed, j)
         out += _inside((*here, "x_towing"), cp.x_towing, towing, f"the {cp.kind}")
         out += _inside((*here, "x_towed"), cp.x_towed, towed, f"the {cp.kind}")
     for i, u in enumerate(c.units[1:], start=1):
         if u.name not in towed_by and not unknown:
-            out.append((("units", i), f"unit {u.name} is not towed: add a coupling with "
-                                      f"towed: {u.name}"))
+            out.append(
+                (("units", i), f"unit {u.name} is not towed: add a coupling with towed: {u.name}")
+            )
     return out
 
 
@@ -838,9 +914,14 @@ def _tyres(c: Combination, sources: Sources) -> list[tuple[tuple, str]]:
             found = next((p for p in candidates if p.is_file()), None)
             if found is None:
                 names = ", ".join(sorted(p.name for p in shipped.glob("*.tir")))
-                out.append((loc, f"tyre file {a.tyre.file!r} not found next to "
-                                 f"{sources.file_of(loc).name} nor among the shipped tyres: "
-                                 f"{names}"))
+                out.append(
+                    (
+                        loc,
+                        f"tyre file {a.tyre.file!r} not found next to "
+                        f"{sources.file_of(loc).name} nor among the shipped tyres: "
+                        f"{names}",
+                    )
+                )
             else:
                 a.tyre._path = found.resolve()
     return out

@@ -10,5 +10,12 @@ from truckdyn.describe.driver import Driver
 from truckdyn.driver.build import build_driver, path_of
 from truckdyn.driver.kernel import N_OUT, DriverArrays, driver_step, stop_reached
 
-__all__ = ["N_OUT", "Driver", "DriverArrays", "build_driver", "driver_step", "path_of",
-           "stop_reached"]
+__all__ = [
+    "N_OUT",
+    "Driver",
+    "DriverArrays",
+    "build_driver",
+    "driver_step",
+    "path_of",
+    "stop_reached",
+]

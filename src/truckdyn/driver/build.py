@@ -67,8 +67,10 @@ def build_driver(driver: Driver, steering_ratio: float, wheelbase: float,
     ``top_ratio``: the drive-line's total ratio in its top gear (0: no drive-line), which
     the speed controller's gains refer to."""
     if steering_ratio <= 0 or wheelbase <= 0:
-        raise ValueError(f"steering_ratio and wheelbase must be positive, got "
-                         f"{steering_ratio:g} and {wheelbase:g}")
+        raise ValueError(
+            f"steering_ratio and wheelbase must be positive, got "
+            f"{steering_ratio:g} and {wheelbase:g}"
+        )
     p = np.zeros(k.N_PARAMS)
     p[k.RATIO], p[k.WHEELBASE] = steering_ratio, wheelbase
     p[k.OMEGA_C] = 2.0 * np.pi * driver.steering_cutoff_hz
@@ -95,6 +97,11 @@ def build_driver(driver: Driver, steering_ratio: float, wheelbase: float,
     p[k.GEAR_AUTO] = float(driver.gear == "auto")
     rows = [np.array(tables[i], dtype=float) for i in range(k.N_TABLES)]
     start = np.cumsum([0] + [len(r) for r in rows]).astype(np.int64)
-    arrays = DriverArrays(p, start, np.concatenate([r[:, 0] for r in rows]),
-                          np.concatenate([r[:, 1] for r in rows]), path)
+    arrays = DriverArrays(
+        p,
+        start,
+        np.concatenate([r[:, 0] for r in rows]),
+        np.concatenate([r[:, 1] for r in rows]),
+        path,
+    )
     return arrays, np.zeros(k.STATE_SIZE)

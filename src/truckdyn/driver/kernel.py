@@ -49,8 +49,21 @@ from numba import njit
 SWA, THROTTLE, BRAKE, GEAR, CLUTCH, TARGET_SPEED = range(6)
 N_TABLES = 6
 # DriverArrays.params
-(STEER_MODE, PEDAL_MODE, GEAR_AUTO, OMEGA_C, RATIO, WHEELBASE, PREVIEW_TIME, PREVIEW_MIN, GAIN,
- KP, KI, BRAKE_GAIN, TOP_RATIO) = range(13)
+(
+    STEER_MODE,
+    PEDAL_MODE,
+    GEAR_AUTO,
+    OMEGA_C,
+    RATIO,
+    WHEELBASE,
+    PREVIEW_TIME,
+    PREVIEW_MIN,
+    GAIN,
+    KP,
+    KI,
+    BRAKE_GAIN,
+    TOP_RATIO,
+) = range(13)
 N_PARAMS = 13
 STEER_TABLE, STEER_PATH = 0, 1
 PEDAL_TABLES, PEDAL_SPEED = 0, 1
@@ -78,8 +91,18 @@ class DriverArrays(NamedTuple):
 
 
 @njit(cache=True)
-def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: float, y: float,
-                yaw: float, speed: float, ratio: float, out: np.ndarray) -> None:
+def driver_step(
+    drv: DriverArrays,
+    dstate: np.ndarray,
+    t: float,
+    dt: float,
+    x: float,
+    y: float,
+    yaw: float,
+    speed: float,
+    ratio: float,
+    out: np.ndarray,
+) -> None:
     """Driver inputs at time t [s] (see the module docstring); ``dt`` [s] is the time since
     the previous call (unused on the first); ``ratio`` the drive-line's engaged total ratio
     (0: none, or neutral). Allocates nothing."""
@@ -100,8 +123,11 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
                     lo = mid
                 else:
                     hi = mid
-            v = vs[lo] if k == GEAR else vs[lo] + (vs[hi] - vs[lo]) * (t - ts[lo]) / (
-                ts[hi] - ts[lo])
+            v = (
+                vs[lo]
+                if k == GEAR
+                else vs[lo] + (vs[hi] - vs[lo]) * (t - ts[lo]) / (ts[hi] - ts[lo])
+            )
         if k == SWA:
             swa = v
         elif k == THROTTLE:
@@ -164,8 +190,7 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
         # pursuit from the vehicle, minus pursuit from P on the path (the feedback is zero on
         # the path), plus the path's own steady angle
         delta = delta_ff
-        for sign, fx, fy, heading in ((1.0, x, y, yaw),
-                                      (-1.0, px, py, theta - delta_ff)):
+        for sign, fx, fy, heading in ((1.0, x, y, yaw), (-1.0, px, py, theta - delta_ff)):
             gamma = math.atan2(ty - fy, tx - fx) - heading
             gamma -= 2.0 * math.pi * math.floor((gamma + math.pi) / (2.0 * math.pi))
             a = p[GAIN] * 2.0 * p[WHEELBASE] / math.hypot(tx - fx, ty - fy)
@@ -188,8 +213,9 @@ def driver_step(drv: DriverArrays, dstate: np.ndarray, t: float, dt: float, x: f
         integral = dstate[SPEED_INTEGRAL] + (e * dt if started else 0.0)
         scale = p[TOP_RATIO] / ratio if ratio > 0.0 and p[TOP_RATIO] > 0.0 else 1.0
         pe = p[KP] * e
-        if ((scale * pe + p[KI] * integral > 1.0 and e > 0.0)
-                or (-p[BRAKE_GAIN] * (pe + p[KI] * integral) > 1.0 and e < 0.0)):  # windup
+        if (scale * pe + p[KI] * integral > 1.0 and e > 0.0) or (
+            -p[BRAKE_GAIN] * (pe + p[KI] * integral) > 1.0 and e < 0.0
+        ):  # windup
             integral = dstate[SPEED_INTEGRAL]
         dstate[SPEED_INTEGRAL] = integral
         throttle = min(max(scale * pe + p[KI] * integral, 0.0), 1.0)

@@ -77,10 +77,15 @@ def check_channel_name(name: object) -> str:
 
 
 CHANNEL_MEANINGS: tuple[tuple[str, str], ...] = (
-    ("*.articulation", "yaw of this (towed) unit minus the towing unit's, ψ_towed − ψ_towing: "
-                       "negative in a steady left turn"),
-    ("*.ltr", "load transfer ratio (Fz_right − Fz_left) / (Fz_right + Fz_left): positive in a "
-              "left turn"),
+    (
+        "*.articulation",
+        "yaw of this (towed) unit minus the towing unit's, ψ_towed − ψ_towing: "
+        "negative in a steady left turn",
+    ),
+    (
+        "*.ltr",
+        "load transfer ratio (Fz_right − Fz_left) / (Fz_right + Fz_left): positive in a left turn",
+    ),
     ("*.left.fx", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
     ("*.right.fx", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
     ("*.left.fy", "tyre force, ISO-W (x along the wheel, y left, z up), summed over twins"),
@@ -106,8 +111,11 @@ def missing_channel_message(name: str, names: Iterable[str], where: str = "the r
     """``no channel 'x' in the result; close matches: a, b`` (or how many there are)."""
     names = list(names)
     near = close_matches(name, names)
-    hint = (f"close matches: {', '.join(near)}" if near
-            else f"{len(names)} channels, none close (list them with `truckdyn channels FILE`)")
+    hint = (
+        f"close matches: {', '.join(near)}"
+        if near
+        else f"{len(names)} channels, none close (list them with `truckdyn channels FILE`)"
+    )
     return f"no channel {name!r} in {where}; {hint}"
 
 
@@ -166,16 +174,24 @@ class RunInfo:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RunInfo:
         """The inverse of :meth:`to_dict` (``input_hash`` is derived, not read)."""
-        keys = {"status", "message", "solver", "inputs", "names", "descriptions",
-                "truckdyn_version"}
+        keys = {
+            "status",
+            "message",
+            "solver",
+            "inputs",
+            "names",
+            "descriptions",
+            "truckdyn_version",
+        }
         return cls(**{k: data[k] for k in keys if k in data})
 
 
 def _frozen(values: Any, n: int | None, what: str) -> np.ndarray:
     """A read-only float64 copy of ``values`` (a read-only float64 array is shared, so that
     derived results do not copy every channel)."""
-    shared = isinstance(values, np.ndarray) and values.dtype == np.float64 \
-        and not values.flags.writeable
+    shared = (
+        isinstance(values, np.ndarray) and values.dtype == np.float64 and not values.flags.writeable
+    )
     a = values if shared else np.array(values, dtype=np.float64)
     if a.ndim != 1:
         raise ResultError(f"{what}: expected a 1-D array, got shape {a.shape}")
@@ -193,8 +209,13 @@ class Result:
     :class:`RunInfo`. Arrays are read-only; :meth:`with_channels` makes a changed copy.
     """
 
-    def __init__(self, time: Any, channels: Mapping[str, Any], units: Mapping[str, str],
-                 info: RunInfo | None = None) -> None:
+    def __init__(
+        self,
+        time: Any,
+        channels: Mapping[str, Any],
+        units: Mapping[str, str],
+        info: RunInfo | None = None,
+    ) -> None:
         self.time = _frozen(time, None, "time")
         if self.time.size == 0:
             raise ResultError("time: expected at least one sample")
@@ -203,8 +224,10 @@ class Result:
         steps = np.diff(self.time)
         if np.any(steps <= 0.0):
             i = int(np.argmax(steps <= 0.0))
-            raise ResultError(f"time must increase strictly: sample {i + 1} "
-                              f"({float(self.time[i + 1])!r} s) follows {float(self.time[i])!r} s")
+            raise ResultError(
+                f"time must increase strictly: sample {i + 1} "
+                f"({float(self.time[i + 1])!r} s) follows {float(self.time[i])!r} s"
+            )
         extra = sorted(set(units) - set(channels))
         if extra:
             raise ResultError(f"units given for unknown channel(s): {', '.join(extra)}")
@@ -216,8 +239,10 @@ class Result:
                 raise ResultError(f"channel {name!r}: no unit given")
             unit = units[name]
             if not isinstance(unit, str) or not unit.strip():
-                raise ResultError(f"channel {name!r}: unit must be a non-empty string "
-                                  f"('1' if dimensionless), got {unit!r}")
+                raise ResultError(
+                    f"channel {name!r}: unit must be a non-empty string "
+                    f"('1' if dimensionless), got {unit!r}"
+                )
             self._data[name] = _frozen(values, self.time.size, f"channel {name!r}")
             self._units[name] = unit
         self.info = info if info is not None else RunInfo()
@@ -254,11 +279,14 @@ class Result:
             raise ChannelError(missing_channel_message(name, self._data))
 
     def __repr__(self) -> str:
-        return (f"Result({self.time.size} samples, {self.time[0]:g}..{self.time[-1]:g} s, "
-                f"{len(self._data)} channels, status {self.info.status!r})")
+        return (
+            f"Result({self.time.size} samples, {self.time[0]:g}..{self.time[-1]:g} s, "
+            f"{len(self._data)} channels, status {self.info.status!r})"
+        )
 
-    def with_channels(self, values: Mapping[str, Any],
-                      units: Mapping[str, str] | None = None) -> Result:
+    def with_channels(
+        self, values: Mapping[str, Any], units: Mapping[str, str] | None = None
+    ) -> Result:
         """A copy with some channels' values replaced or channels added (new ones need a
         unit in ``units``; a unit given for an existing channel replaces its unit)."""
         units = dict(units or {})
@@ -276,8 +304,9 @@ class Result:
         return df
 
     # -- plots ----------------------------------------------------------------------------
-    def plot(self, channels: str | Iterable[str], *, title: str = "",
-             path: str | Path | None = None):
+    def plot(
+        self, channels: str | Iterable[str], *, title: str = "", path: str | Path | None = None
+    ):
         """One panel per channel against time (Matplotlib); returns the figure, and also
         writes it (PNG/SVG by suffix, atomically) when ``path`` is given."""
         import matplotlib.pyplot as plt
@@ -287,8 +316,14 @@ class Result:
             raise ResultError("plot: no channels given")
         for name in names:
             self._check(name)
-        fig, axes = plt.subplots(len(names), 1, sharex=True, squeeze=False,
-                                 figsize=(9.0, 1.2 + 1.9 * len(names)), constrained_layout=True)
+        fig, axes = plt.subplots(
+            len(names),
+            1,
+            sharex=True,
+            squeeze=False,
+            figsize=(9.0, 1.2 + 1.9 * len(names)),
+            constrained_layout=True,
+        )
         for ax, name in zip(axes[:, 0], names, strict=True):
             ax.plot(self.time, self._data[name], lw=1.4)
             ax.set_title(name, loc="left", fontsize=9)
@@ -309,8 +344,10 @@ class Result:
         import pyarrow.parquet as pq
 
         fields = [pa.field("time", pa.float64(), nullable=False, metadata={b"unit": b"s"})]
-        fields += [pa.field(n, pa.float64(), nullable=False,
-                            metadata={b"unit": u.encode()}) for n, u in self._units.items()]
+        fields += [
+            pa.field(n, pa.float64(), nullable=False, metadata={b"unit": u.encode()})
+            for n, u in self._units.items()
+        ]
         meta = {"format": FORMAT, "units": self._units, "info": self.info.to_dict()}
         try:
             text = json.dumps(meta, default=_plain)
@@ -336,19 +373,26 @@ class Result:
             raise ResultError(f"{path}: not a readable Parquet file ({err})") from None
         raw = (table.schema.metadata or {}).get(METADATA_KEY)
         if raw is None:
-            raise ResultError(f"{path}: not a truckdyn result (no {METADATA_KEY.decode()!r} "
-                              f"schema metadata)")
+            raise ResultError(
+                f"{path}: not a truckdyn result (no {METADATA_KEY.decode()!r} schema metadata)"
+            )
         meta = json.loads(raw)
         if meta.get("format") != FORMAT:
-            raise ResultError(f"{path}: result format {meta.get('format')!r} is not "
-                              f"{FORMAT}, the one this truckdyn reads")
+            raise ResultError(
+                f"{path}: result format {meta.get('format')!r} is not "
+                f"{FORMAT}, the one this truckdyn reads"
+            )
         names = table.column_names
         if not names or names[0] != "time":
             raise ResultError(f"{path}: the first column must be 'time'")
         data = {n: table.column(n).to_numpy() for n in names[1:]}
         try:
-            return cls(table.column("time").to_numpy(), data, meta["units"],
-                       RunInfo.from_dict(meta["info"]))
+            return cls(
+                table.column("time").to_numpy(),
+                data,
+                meta["units"],
+                RunInfo.from_dict(meta["info"]),
+            )
         except ResultError as err:
             raise ResultError(f"{path}: {err}") from None
 
@@ -360,8 +404,9 @@ class Result:
         names = list(self._data) if channels is None else list(channels)
         for name in names:
             self._check(name)
-        df = pd.DataFrame({"time [s]": self.time,
-                           **{f"{n} [{self._units[n]}]": self._data[n] for n in names}})
+        df = pd.DataFrame(
+            {"time [s]": self.time, **{f"{n} [{self._units[n]}]": self._data[n] for n in names}}
+        )
         return write_atomic(path, lambda tmp: df.to_csv(tmp, index=False, na_rep="nan"))
 
 

@@ -829,7 +829,11 @@ def aba(model: Model, q: object, v: object, tau: object | None = None,
 
 
 def forward_dynamics(
-    model: Model, q: object, v: object, tau: object | None = None, fext: object | None = None,
+    model: Model,
+    q: object,
+    v: object,
+    tau: object | None = None,
+    fext: object | None = None,
     data: Data | None = None,
 ) -> np.ndarray:
     """Joint accelerations under gravity, the model's force elements (joint springs/dampers,

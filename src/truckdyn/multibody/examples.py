@@ -50,50 +50,152 @@ def tractor_semitrailer(springs: bool = True) -> Model:
 
     mount6 = sd(np.array([2e5, 2e5, 4e5, 3e5, 3e5, 2e5]), np.array([4e3] * 3 + [3e3] * 3))
     roll = (1.0, 0.0, 0.0)
-    b.add_body("tractor_front", "world", "free", **box(3500.0, 3.0, 1.0, 0.4),
-               com=(0.0, 0.0, 0.05), translation=(0.0, 0.0, 1.0))
-    b.add_body("tractor_rear", "tractor_front", "revolute", axis=roll,
-               **box(2500.0, 3.0, 1.0, 0.4), com=(-1.5, 0.0, 0.05),
-               translation=(-1.5, 0.0, 0.0), **sd(2.0e6, 2.0e4))
-    b.add_body("cabin", "tractor_front", "free", **box(1400.0, 2.0, 2.4, 2.2),
-               com=(0.0, 0.0, 0.8), translation=(0.9, 0.0, 0.5), **mount6)
-    b.add_body("engine", "tractor_front", "free", **box(1200.0, 1.6, 0.9, 1.0),
-               translation=(0.3, 0.0, -0.1), **mount6)
-    b.add_body("steer_axle", "tractor_front", "bounce_roll", **box(900.0, 0.3, 2.0, 0.3),
-               translation=(1.0, 0.0, -0.5), **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])))
-    b.add_body("drive_axle", "tractor_rear", "bounce_roll", **box(1100.0, 0.3, 2.0, 0.3),
-               translation=(-1.5, 0.0, -0.5), **sd(np.array([9e5, 6e5]), np.array([3e4, 1.5e4])))
-    b.add_body("coupler", "tractor_rear", "pitch_yaw", **box(150.0, 1.2, 1.2, 0.2),
-               translation=(-1.0, 0.0, 0.3), **sd(np.array([2e4, 5e3]), np.array([2e3, 5e2])))
-    b.add_body("trailer_front", "coupler", "revolute", axis=roll, **box(4000.0, 5.0, 2.5, 0.6),
-               com=(-2.5, 0.0, 0.3), translation=(0.0, 0.0, 0.1), **sd(3e6, 3e4))
-    b.add_body("trailer_mid", "trailer_front", "revolute", axis=roll, **box(3500.0, 4.0, 2.5, 0.6),
-               com=(-2.0, 0.0, 0.3), translation=(-5.0, 0.0, 0.0), **sd(2.5e6, 2.5e4))
-    b.add_body("trailer_rear", "trailer_mid", "revolute", axis=roll, **box(3000.0, 4.0, 2.5, 0.6),
-               com=(-2.0, 0.0, 0.3), translation=(-4.0, 0.0, 0.0), **sd(2.5e6, 2.5e4))
-    b.add_body("payload_front", "trailer_front", "fixed", **box(6000.0, 2.0, 2.4, 1.5),
-               translation=(-3.0, 0.0, 1.2))
-    b.add_body("payload_rear", "trailer_rear", "fixed", **box(5000.0, 2.0, 2.4, 1.5),
-               translation=(-2.0, 0.0, 1.2))
+    b.add_body(
+        "tractor_front",
+        "world",
+        "free",
+        **box(3500.0, 3.0, 1.0, 0.4),
+        com=(0.0, 0.0, 0.05),
+        translation=(0.0, 0.0, 1.0),
+    )
+    b.add_body(
+        "tractor_rear",
+        "tractor_front",
+        "revolute",
+        axis=roll,
+        **box(2500.0, 3.0, 1.0, 0.4),
+        com=(-1.5, 0.0, 0.05),
+        translation=(-1.5, 0.0, 0.0),
+        **sd(2.0e6, 2.0e4),
+    )
+    b.add_body(
+        "cabin",
+        "tractor_front",
+        "free",
+        **box(1400.0, 2.0, 2.4, 2.2),
+        com=(0.0, 0.0, 0.8),
+        translation=(0.9, 0.0, 0.5),
+        **mount6,
+    )
+    b.add_body(
+        "engine",
+        "tractor_front",
+        "free",
+        **box(1200.0, 1.6, 0.9, 1.0),
+        translation=(0.3, 0.0, -0.1),
+        **mount6,
+    )
+    b.add_body(
+        "steer_axle",
+        "tractor_front",
+        "bounce_roll",
+        **box(900.0, 0.3, 2.0, 0.3),
+        translation=(1.0, 0.0, -0.5),
+        **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])),
+    )
+    b.add_body(
+        "drive_axle",
+        "tractor_rear",
+        "bounce_roll",
+        **box(1100.0, 0.3, 2.0, 0.3),
+        translation=(-1.5, 0.0, -0.5),
+        **sd(np.array([9e5, 6e5]), np.array([3e4, 1.5e4])),
+    )
+    b.add_body(
+        "coupler",
+        "tractor_rear",
+        "pitch_yaw",
+        **box(150.0, 1.2, 1.2, 0.2),
+        translation=(-1.0, 0.0, 0.3),
+        **sd(np.array([2e4, 5e3]), np.array([2e3, 5e2])),
+    )
+    b.add_body(
+        "trailer_front",
+        "coupler",
+        "revolute",
+        axis=roll,
+        **box(4000.0, 5.0, 2.5, 0.6),
+        com=(-2.5, 0.0, 0.3),
+        translation=(0.0, 0.0, 0.1),
+        **sd(3e6, 3e4),
+    )
+    b.add_body(
+        "trailer_mid",
+        "trailer_front",
+        "revolute",
+        axis=roll,
+        **box(3500.0, 4.0, 2.5, 0.6),
+        com=(-2.0, 0.0, 0.3),
+        translation=(-5.0, 0.0, 0.0),
+        **sd(2.5e6, 2.5e4),
+    )
+    b.add_body(
+        "trailer_rear",
+        "trailer_mid",
+        "revolute",
+        axis=roll,
+        **box(3000.0, 4.0, 2.5, 0.6),
+        com=(-2.0, 0.0, 0.3),
+        translation=(-4.0, 0.0, 0.0),
+        **sd(2.5e6, 2.5e4),
+    )
+    b.add_body(
+        "payload_front",
+        "trailer_front",
+        "fixed",
+        **box(6000.0, 2.0, 2.4, 1.5),
+        translation=(-3.0, 0.0, 1.2),
+    )
+    b.add_body(
+        "payload_rear",
+        "trailer_rear",
+        "fixed",
+        **box(5000.0, 2.0, 2.4, 1.5),
+        translation=(-2.0, 0.0, 1.2),
+    )
     for k, x in ((1, -0.2), (2, -1.5), (3, -2.8)):
-        b.add_body(f"trailer_axle_{k}", "trailer_rear", "bounce_roll", **box(700.0, 0.3, 2.0, 0.3),
-                   translation=(x, 0.0, -0.6), **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])))
+        b.add_body(
+            f"trailer_axle_{k}",
+            "trailer_rear",
+            "bounce_roll",
+            **box(700.0, 0.3, 2.0, 0.3),
+            translation=(x, 0.0, -0.6),
+            **sd(np.array([6e5, 4e5]), np.array([2e4, 1e4])),
+        )
     wheels = []
     for axle, tag, mass in [("steer_axle", "steer", 60.0), ("drive_axle", "drive", 120.0)] + [
         (f"trailer_axle_{k}", f"trailer_{k}", 60.0) for k in (1, 2, 3)
     ]:
         for side, y in (("left", 0.95), ("right", -0.95)):
-            wheels.append((b.add_body(f"wheel_{tag}_{side}", axle, "revolute", axis=(0.0, 1.0, 0.0),
-                                      mass=mass, inertia=_wheel(mass, 0.5, 0.3),
-                                      translation=(0.0, y, 0.0), **sd(0.0, 5.0)), mass / 60.0))
+            wheels.append(
+                (
+                    b.add_body(
+                        f"wheel_{tag}_{side}",
+                        axle,
+                        "revolute",
+                        axis=(0.0, 1.0, 0.0),
+                        mass=mass,
+                        inertia=_wheel(mass, 0.5, 0.3),
+                        translation=(0.0, y, 0.0),
+                        **sd(0.0, 5.0),
+                    ),
+                    mass / 60.0,
+                )
+            )
     if not springs:
         return b.build()
     design = b.build()
     centres = forward_kinematics(design, design.rest_q()).position
     for name, twin in wheels:  # a twin pair (the drive wheels) counts as two tyres
-        b.add_bushing(f"tyre_{name.removeprefix('wheel_')}", "world",
-                      centres[design.body_index(name)], name, (0.0, 0.0, 0.0),
-                      twin * np.array([3e5, 2e5, 9e5]), twin * np.array([3e3, 2e3, 2e3]))
+        b.add_bushing(
+            f"tyre_{name.removeprefix('wheel_')}",
+            "world",
+            centres[design.body_index(name)],
+            name,
+            (0.0, 0.0, 0.0),
+            twin * np.array([3e5, 2e5, 9e5]),
+            twin * np.array([3e3, 2e3, 2e3]),
+        )
     return b.build()
 
 

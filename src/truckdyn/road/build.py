@@ -14,8 +14,11 @@ TRACKS = ("left", "right")
 
 
 def _track_table(road: Road, track: str) -> tuple[np.ndarray, np.ndarray]:
-    tables = [np.array(p.heights(), dtype=float) for p in road.profiles
-              if p.kind != "iso8608" and p.side in (track, "both")]
+    tables = [
+        np.array(p.heights(), dtype=float)
+        for p in road.profiles
+        if p.kind != "iso8608" and p.side in (track, "both")
+    ]
     if not tables:
         return np.array([0.0]), np.array([0.0])
     xs = np.unique(np.concatenate([t[:, 0] for t in tables]))

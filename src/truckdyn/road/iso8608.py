@@ -28,8 +28,15 @@ def band_variance(gd_n0: float, band: tuple[float, float], waviness: float = 2.0
     return gd_n0 * N0**waviness * (n2**p - n1**p) / p
 
 
-def sample_profiles(gd_n0: float, waviness: float, band: tuple[float, float], spacing: float,
-                    length: float, rng: np.random.Generator, count: int) -> np.ndarray:
+def sample_profiles(
+    gd_n0: float,
+    waviness: float,
+    band: tuple[float, float],
+    spacing: float,
+    length: float,
+    rng: np.random.Generator,
+    count: int,
+) -> np.ndarray:
     """``count`` independent profiles [m] on the grid 0, spacing, …, ≥ length: shape
     (count, N + 1), periodic (the last sample repeats the first)."""
     n = int(np.ceil(length / spacing / 2.0)) * 2  # even number of intervals

@@ -43,17 +43,24 @@ class RoadArrays(NamedTuple):
         """Table ``k``'s rows (x, value), for inspection."""
         d = self.data
         a, b, n = int(d[TAB_AT + k]), int(d[TAB_AT + k + 1]), int(d[TAB_ROWS])
-        return d[a:b], d[a + n:b + n]
+        return d[a:b], d[a + n : b + n]
 
     def grid(self) -> tuple[float, float, np.ndarray]:
         """The random part: (x0 [m], dx [m], heights [m] shape (2, n): left, right)."""
         d = self.data
         n, at = int(d[GRID_N]), int(d[GRID_AT])
-        return d[GRID_X0], d[GRID_DX], d[at:at + 2 * n].reshape(2, n)
+        return d[GRID_X0], d[GRID_DX], d[at : at + 2 * n].reshape(2, n)
 
 
-def pack_road(track_y: float, grade: float, crossfall: float, grid_x0: float, grid_dx: float,
-              grid_z: np.ndarray, tables: list[tuple[np.ndarray, np.ndarray]]) -> RoadArrays:
+def pack_road(
+    track_y: float,
+    grade: float,
+    crossfall: float,
+    grid_x0: float,
+    grid_dx: float,
+    grid_z: np.ndarray,
+    tables: list[tuple[np.ndarray, np.ndarray]],
+) -> RoadArrays:
     """:class:`RoadArrays` from its parts: ``grid_z`` (2, n ≥ 2) and the four tables in the
     order LEFT_Z, RIGHT_Z, LEFT_MU, RIGHT_MU."""
     n = grid_z.shape[1]

@@ -36,8 +36,7 @@ def adaptive_run(vm: VehicleModel, manoeuvre: str | Path | Manoeuvre, *, rtol: f
     docstring); ``info.solver`` has the method, the tolerances, the smallest and largest
     steps used and the number of periods stepped again."""
     if not (rtol > 0.0 and atol > 0.0):
-        raise ValueError(f"adaptive_run: rtol and atol must be positive, got {rtol!r} and "
-                         f"{atol!r}")
+        raise ValueError(f"adaptive_run: rtol and atol must be positive, got {rtol!r} and {atol!r}")
     man = manoeuvre if isinstance(manoeuvre, Manoeuvre) else load_manoeuvre(manoeuvre)
     controller_rate(man, None)  # no controller here: a rate for one is an error
     rate = output_rate_hz or man.output_rate_hz or DEFAULT_OUTPUT_HZ
@@ -59,11 +58,12 @@ def adaptive_run(vm: VehicleModel, manoeuvre: str | Path | Manoeuvre, *, rtol: f
             k += status != loop.STOPPED
             break
         if run.cmd[BRAKE] > 0.0:
-            raise ValueError(f"adaptive_run: {man.name} brakes at {k * period:.3f} s; the "
-                             "brakes' dead time counts base steps, not time")
+            raise ValueError(
+                f"adaptive_run: {man.name} brakes at {k * period:.3f} s; the "
+                "brakes' dead time counts base steps, not time"
+            )
         fine = np.concatenate([run.q, run.v])
-        error = float(np.sqrt(np.mean(((fine - coarse) / 3.0 / (atol + rtol * np.abs(fine)))
-                                      ** 2)))
+        error = float(np.sqrt(np.mean(((fine - coarse) / 3.0 / (atol + rtol * np.abs(fine))) ** 2)))
         if error > 1.0 and 2 * n < MAX_SPLIT:
             for a, b in zip(kept, saved, strict=True):
                 np.copyto(a, b)
@@ -78,7 +78,16 @@ def adaptive_run(vm: VehicleModel, manoeuvre: str | Path | Manoeuvre, *, rtol: f
         #                              half a step back, and the sample extrapolates it)
         status, _, lifted = run.advance(k * split, 1, period / split, split)
         k += 1
-    return run.finish(status, k, lifted, {
-        "method": "leapfrog, step doubling", "rtol": rtol, "atol": atol,
-        "dt": period / max(used, default=1), "dt_max": period / min(used, default=1),
-        "periods_redone": redone})
+    return run.finish(
+        status,
+        k,
+        lifted,
+        {
+            "method": "leapfrog, step doubling",
+            "rtol": rtol,
+            "atol": atol,
+            "dt": period / max(used, default=1),
+            "dt_max": period / min(used, default=1),
+            "periods_redone": redone,
+        },
+    )

@@ -26,12 +26,17 @@ def run(
     output: Annotated[Path, typer.Option("-o", "--output", help="results file (.parquet)")],
     plot: Annotated[Path | None, typer.Option(help="folder for the figures")] = None,
     csv: Annotated[bool, typer.Option("--csv", help="also write RESULTS.csv")] = False,
-    chassis: Annotated[str | None, typer.Option(
-        help="switch every unit's chassis: rigid, lumped or beam")] = None,
+    chassis: Annotated[
+        str | None, typer.Option(help="switch every unit's chassis: rigid, lumped or beam")
+    ] = None,
     dt: Annotated[float | None, typer.Option(help="time step [s] (default 4 ms)")] = None,
-    measured: Annotated[Path | None, typer.Option(
-        help="measurement CSV (as for truckdyn compare) to overlay on the --plot figures: "
-             "measured solid, simulated dashed, both filtered alike")] = None,
+    measured: Annotated[
+        Path | None,
+        typer.Option(
+            help="measurement CSV (as for truckdyn compare) to overlay on the --plot figures: "
+            "measured solid, simulated dashed, both filtered alike"
+        ),
+    ] = None,
 ) -> None:
     """Simulate a vehicle through a manoeuvre; write the results (Parquet, CSV) and plots."""
     import math
@@ -49,8 +54,10 @@ def run(
     try:
         check_writable(output)
         if output.suffix != ".parquet":
-            raise OutputError(f"-o: {output}: the results file is Parquet, its name ends in "
-                              ".parquet (--csv writes the CSV beside it)")
+            raise OutputError(
+                f"-o: {output}: the results file is Parquet, its name ends in "
+                ".parquet (--csv writes the CSV beside it)"
+            )
         if csv:
             check_writable(output.with_suffix(".csv"))
         if plot is not None and plot.exists() and not plot.is_dir():
@@ -111,8 +118,11 @@ def pbs(
     report = pbs_report(vm)
     for name, m in report.items():
         value = "—" if m["value"] is None else f"{m['value']:.3f} {m['unit']}"
-        verdict = (f"level {m['level']}" if m["level"] is not None else "no level") \
-            if "level" in m else ("pass" if m["pass"] else "fail")
+        verdict = (
+            (f"level {m['level']}" if m["level"] is not None else "no level")
+            if "level" in m
+            else ("pass" if m["pass"] else "fail")
+        )
         typer.echo(f"  {name.upper():5s} {value:>12s}  {verdict:9s} {m.get('limit', '')}")
     if json_out is not None:
         write_json(json_out, report)

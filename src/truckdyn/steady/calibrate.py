@@ -38,8 +38,10 @@ def with_payload_height(c: Combination, unit: str, z: float, deck: float) -> Com
         box = None if item.box is None else [item.box[0], item.box[1], 2.0 * (z - deck)]
         return item.model_copy(update={"cg": [item.cg[0], item.cg[1], z], "box": box})
 
-    units = [u.model_copy(update={"payload": [moved(p) for p in u.payload]})
-             if u.name == unit else u for u in c.units]
+    units = [
+        u.model_copy(update={"payload": [moved(p) for p in u.payload]}) if u.name == unit else u
+        for u in c.units
+    ]
     return c.model_copy(update={"units": units})
 
 
@@ -49,20 +51,28 @@ def static_deflection(c: Combination, unit: str) -> float:
     return float(abs(vertical).max())
 
 
-def payload_height_for_srt(c: Combination, unit: str, srt_g: float, deck: float,
-                           z_max: float = 5.0, tol: float = 1e-3) -> Calibration:
+def payload_height_for_srt(
+    c: Combination, unit: str, srt_g: float, deck: float, z_max: float = 5.0, tol: float = 1e-3
+) -> Calibration:
     """The payload CG height of ``unit`` (see :func:`with_payload_height`) at which the
     combination's SRT is ``srt_g`` [g], to ``tol`` [m]."""
 
     def excess(z: float) -> float:
-        return rollover_threshold(with_payload_height(c, unit, z, deck),
-                                  tilt_table=False).srt_g - srt_g
+        return (
+            rollover_threshold(with_payload_height(c, unit, z, deck), tilt_table=False).srt_g
+            - srt_g
+        )
 
     low = deck + 0.05  # m: a block 0.1 m tall
     if excess(low) < 0.0 or excess(z_max) > 0.0:
-        raise ValueError(f"SRT {srt_g:g} g is not reached with the payload of {unit} between "
-                         f"{low:g} and {z_max:g} m")
+        raise ValueError(
+            f"SRT {srt_g:g} g is not reached with the payload of {unit} between "
+            f"{low:g} and {z_max:g} m"
+        )
     z = brentq(excess, low, z_max, xtol=tol)
     calibrated = with_payload_height(c, unit, z, deck)
-    return Calibration(z, rollover_threshold(calibrated, tilt_table=False).srt_g,
-                       static_deflection(calibrated, unit))
+    return Calibration(
+        z,
+        rollover_threshold(calibrated, tilt_table=False).srt_g,
+        static_deflection(calibrated, unit),
+    )

@@ -24,8 +24,10 @@ JsonOpt = Annotated[Path | None, typer.Option("--json", help="write the result a
 PlotOpt = Annotated[Path | None, typer.Option("--plot", help="write a plot here (PNG or SVG)")]
 ChassisOpt = Annotated[
     list[str] | None,
-    typer.Option("--chassis", help="UNIT=KIND: take this chassis kind (rigid, lumped, beam) "
-                                   "for the unit; repeatable"),
+    typer.Option(
+        "--chassis",
+        help="UNIT=KIND: take this chassis kind (rigid, lumped, beam) for the unit; repeatable",
+    ),
 ]
 
 
@@ -77,24 +79,31 @@ def describe_steady(r) -> str:
     """The text ``truckdyn steady`` prints."""
     from truckdyn.constants import G
 
-    lines = [f"steady turn at a_y = {r.ay / G:.4f} g (roll deg, right side down +)",
-             f"  {'unit':<14} {'chassis':<7} {'front':>7} {'rear':>7} {'twist':>7}"]
+    lines = [
+        f"steady turn at a_y = {r.ay / G:.4f} g (roll deg, right side down +)",
+        f"  {'unit':<14} {'chassis':<7} {'front':>7} {'rear':>7} {'twist':>7}",
+    ]
     for u in r.units:
-        lines.append(f"  {u.name:<14} {u.kind:<7} {math.degrees(u.roll[0]):7.3f} "
-                     f"{math.degrees(u.roll[-1]):7.3f} {math.degrees(u.twist):7.3f}")
+        lines.append(
+            f"  {u.name:<14} {u.kind:<7} {math.degrees(u.roll[0]):7.3f} "
+            f"{math.degrees(u.roll[-1]):7.3f} {math.degrees(u.twist):7.3f}"
+        )
     lines.append(f"  {'unit':<14} {'axle':<10} {'left [N]':>10} {'right [N]':>10} {'LTR':>7}")
     for a in r.axles:
-        lines.append(f"  {a.unit:<14} {a.axle:<10} {a.fz_left:10.0f} {a.fz_right:10.0f} "
-                     f"{a.ltr:7.3f}")
+        lines.append(
+            f"  {a.unit:<14} {a.axle:<10} {a.fz_left:10.0f} {a.fz_right:10.0f} {a.ltr:7.3f}"
+        )
     return "\n".join(lines)
 
 
 def steady(
     vehicle: VehicleArg,
-    ay: Annotated[float | None, typer.Option("--ay", help="lateral acceleration in g "
-                                                          "(+ left turn)")] = None,
-    radius: Annotated[float | None, typer.Option(help="turn radius in m (+ left), with "
-                                                      "--speed instead of --ay")] = None,
+    ay: Annotated[
+        float | None, typer.Option("--ay", help="lateral acceleration in g (+ left turn)")
+    ] = None,
+    radius: Annotated[
+        float | None, typer.Option(help="turn radius in m (+ left), with --speed instead of --ay")
+    ] = None,
     speed: Annotated[float | None, typer.Option(help="speed in m/s, with --radius")] = None,
     json_out: JsonOpt = None,
     plot: PlotOpt = None,
@@ -109,8 +118,11 @@ def steady(
         _fail("give --ay, or --radius and --speed", 2)
     if ay is None:
         if not (math.isfinite(radius) and math.isfinite(speed)) or radius == 0.0:
-            _fail(f"--radius, --speed: expected finite numbers and a radius other than 0, "
-                  f"got {radius}, {speed}", 2)
+            _fail(
+                f"--radius, --speed: expected finite numbers and a radius other than 0, "
+                f"got {radius}, {speed}",
+                2,
+            )
         ay = speed**2 / radius / G
     ay = _accel(ay, "--ay")
     c = _vehicle(vehicle, chassis)
@@ -136,9 +148,11 @@ def srt(vehicle: VehicleArg, json_out: JsonOpt = None, chassis: ChassisOpt = Non
 
     c = _vehicle(vehicle, chassis)
     r = rollover_threshold(c, model=_model(c))
-    lines = [f"static rollover threshold {r.srt_g:.4f} g (left turn); tilt table "
-             f"{r.tilt_table_deg:.2f} deg (tan = {math.tan(math.radians(r.tilt_table_deg)):.4f})",
-             "lift-off of the inner wheels:"]
+    lines = [
+        f"static rollover threshold {r.srt_g:.4f} g (left turn); tilt table "
+        f"{r.tilt_table_deg:.2f} deg (tan = {math.tan(math.radians(r.tilt_table_deg)):.4f})",
+        "lift-off of the inner wheels:",
+    ]
     for unit, axle, g in r.lift_off:
         lines.append(f"  {unit:<14} {axle:<10} " + ("-" if g is None else f"{g:.4f} g"))
     typer.echo("\n".join(lines))
@@ -150,8 +164,9 @@ def steady_compare(
     vehicle: Annotated[str, typer.Argument(help="vehicle file or shipped name")] = "flatbed",
     unit: Annotated[str, typer.Option(help="the unit whose chassis kind is switched")] = "trailer",
     ay: Annotated[float, typer.Option("--ay", help="lateral acceleration in g")] = 0.2,
-    roll_steer: Annotated[float, typer.Option(help="axle steer per suspension roll, rad/rad")]
-    = 0.1,
+    roll_steer: Annotated[
+        float, typer.Option(help="axle steer per suspension roll, rad/rad")
+    ] = 0.1,
     json_out: JsonOpt = None,
     plot: PlotOpt = None,
 ) -> None:
@@ -190,4 +205,3 @@ def steady_compare(
             sweeps[f"{unit} {kind}"] = rollover_threshold(variant, tilt_table=False).results()
         out = plot_roll_sweep(sweeps, plot, f"{c.name or vehicle}: roll against a_y")
         typer.echo(f"wrote {out}")
-

@@ -29,8 +29,9 @@ def plot_steady(result: SteadyResult, path: str | Path, title: str = "") -> Path
     dotted. Rigid and lumped chassis: their rigid motion from the static state; a beam: its
     deflection on its mounts."""
     n = len(result.units)
-    fig, axes = plt.subplots(2, n, figsize=(4.2 * n, 6.0), squeeze=False, sharey="row",
-                             constrained_layout=True)
+    fig, axes = plt.subplots(
+        2, n, figsize=(4.2 * n, 6.0), squeeze=False, sharey="row", constrained_layout=True
+    )
     for j, u in enumerate(result.units):
         top, bottom = axes[0, j], axes[1, j]
         top.plot(u.stations, u.vertical * 1e3, color="tab:blue", lw=1.8)
@@ -47,13 +48,20 @@ def plot_steady(result: SteadyResult, path: str | Path, title: str = "") -> Path
     return _save(fig, path)
 
 
-def plot_roll_sweep(sweeps: dict[str, list[SteadyResult]], path: str | Path,
-                    title: str = "") -> Path:
+def plot_roll_sweep(
+    sweeps: dict[str, list[SteadyResult]], path: str | Path, title: str = ""
+) -> Path:
     """Roll at the front and rear end of each unit against a_y, one panel per chassis
     model (``{label: results along the ramp}``), side by side on shared axes."""
     labels = list(sweeps)
-    fig, axes = plt.subplots(1, len(labels), figsize=(5.0 * len(labels), 4.5), sharey=True,
-                             squeeze=False, constrained_layout=True)
+    fig, axes = plt.subplots(
+        1,
+        len(labels),
+        figsize=(5.0 * len(labels), 4.5),
+        sharey=True,
+        squeeze=False,
+        constrained_layout=True,
+    )
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for ax, label in zip(axes[0], labels, strict=True):
         results = sweeps[label]
@@ -62,8 +70,9 @@ def plot_roll_sweep(sweeps: dict[str, list[SteadyResult]], path: str | Path,
             rolls = np.array([[r.units[i].roll[0], r.units[i].roll[-1]] for r in results])
             colour = colours[i % len(colours)]
             ax.plot(ay, np.degrees(rolls[:, 0]), color=colour, lw=1.8, label=f"{name} front")
-            ax.plot(ay, np.degrees(rolls[:, 1]), color=colour, lw=1.8, ls="--",
-                    label=f"{name} rear")
+            ax.plot(
+                ay, np.degrees(rolls[:, 1]), color=colour, lw=1.8, ls="--", label=f"{name} rear"
+            )
         ax.set_title(f"{label}: rollover at {ay[-1]:.3f} g")
         ax.set_xlabel("lateral acceleration a_y [g]")
         ax.grid(True, alpha=0.3)

@@ -60,8 +60,13 @@ def _inner_load(model: SteadyModel, q: np.ndarray) -> np.ndarray:
     return np.array([f[ref.tyres][ref.tyre_y > 0].sum() for ref in model.axles])
 
 
-def ramp_to_rollover(model: SteadyModel, loads: Callable[[float], tuple[float, float]],
-                     step: float, tol: float, s_max: float) -> Ramp:
+def ramp_to_rollover(
+    model: SteadyModel,
+    loads: Callable[[float], tuple[float, float]],
+    step: float,
+    tol: float,
+    s_max: float,
+) -> Ramp:
     """Raise the parameter s from 0 (``loads(s)`` = (a_y, g_v) in m/s²) until no stable
     equilibrium exists; bisect each lift-off and the loss to ``tol``."""
     lifted_at = 1e-9 * model.weight
@@ -119,8 +124,12 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
     points = [RampPoint(0.0, q)]
     for _ in range(max_kinks):
         for _fix in range(len(laws) + 1):  # at a breakpoint, take the piece ahead
-            k = np.array([(w.force[j + 1] - w.force[j]) / (w.comp[j + 1] - w.comp[j])
-                          for w, j in zip(laws, branch, strict=True)])
+            k = np.array(
+                [
+                    (w.force[j + 1] - w.force[j]) / (w.comp[j + 1] - w.comp[j])
+                    for w, j in zip(laws, branch, strict=True)
+                ]
+            )
             J = K + A.T @ (k[:, None] * A)
             stable = cholesky(J, L)
             if not stable:
@@ -145,12 +154,14 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
                 break
             q, s = q_new, s + 1e-4
             delta = A @ q
-            branch = np.array([kernel.spring_branch(w.comp, d)
-                               for w, d in zip(laws, delta, strict=True)])
+            branch = np.array(
+                [kernel.spring_branch(w.comp, d) for w, d in zip(laws, delta, strict=True)]
+            )
         else:
             with np.errstate(divide="ignore", invalid="ignore"):
-                room = np.where(rate > 0, (hi - delta) / rate,
-                                np.where(rate < 0, (lo - delta) / rate, np.inf))
+                room = np.where(
+                    rate > 0, (hi - delta) / rate, np.where(rate < 0, (lo - delta) / rate, np.inf)
+                )
             room[((rate > 0) & (branch == last)) | ((rate < 0) & (branch == 0))] = np.inf
             room = np.maximum(room, 0.0)
             ds = min(float(room.min()), s_max - s)
@@ -183,7 +194,7 @@ class RolloverResult:
     def results(self, n: int = 40) -> list[SteadyResult]:
         """Steady results along the turn's ramp (every kink, thinned to about ``n``)."""
         pts = self.ramp.points
-        keep = [*pts[::max(1, len(pts) // n)], pts[-1]]
+        keep = [*pts[:: max(1, len(pts) // n)], pts[-1]]
         return [result_of(self.model, p.q, p.s * G) for p in keep]
 
     def to_dict(self) -> dict:
@@ -195,8 +206,14 @@ class RolloverResult:
         }
 
 
-def rollover_threshold(c: Combination, *, tilt_table: bool = True, step_g: float = 0.02,
-                       tol_g: float = 2e-4, model: SteadyModel | None = None) -> RolloverResult:
+def rollover_threshold(
+    c: Combination,
+    *,
+    tilt_table: bool = True,
+    step_g: float = 0.02,
+    tol_g: float = 2e-4,
+    model: SteadyModel | None = None,
+) -> RolloverResult:
     """Static rollover threshold of ``c`` in a left turn, with each axle's lift-off and
     (``tilt_table``) the tilt-table angle; a_y resolved to ``tol_g`` (g), the tilt angle to
     the same in radians."""
@@ -207,9 +224,18 @@ def rollover_threshold(c: Combination, *, tilt_table: bool = True, step_g: float
     names = [(c.units[ref.unit].name, ref.axle.name) for ref in model.axles]
     tilt = None
     if tilt_table:
-        t = ramp_to_rollover(model, lambda th: (G * math.sin(th), G * math.cos(th)),
-                             step_g, tol_g, s_max=math.radians(80.0))
+        t = ramp_to_rollover(
+            model,
+            lambda th: (G * math.sin(th), G * math.cos(th)),
+            step_g,
+            tol_g,
+            s_max=math.radians(80.0),
+        )
         tilt = math.degrees(t.limit)
-    return RolloverResult(turn.limit, [(u, a, v) for (u, a), v in zip(names, turn.lift_off,
-                                                                      strict=True)],
-                          tilt, turn, model)
+    return RolloverResult(
+        turn.limit,
+        [(u, a, v) for (u, a), v in zip(names, turn.lift_off, strict=True)],
+        tilt,
+        turn,
+        model,
+    )

@@ -47,8 +47,16 @@ from .params import KIND_FIALA, KIND_LINEAR, KIND_MF, P
 from .simple import simple_point
 from .vertical import pressure_ratio, relaxation_lengths
 
-__all__ = ["KIND_FIALA", "KIND_LINEAR", "KIND_MF", "relax", "slip_limits", "state_forces",
-           "steady", "transient_step"]
+__all__ = [
+    "KIND_FIALA",
+    "KIND_LINEAR",
+    "KIND_MF",
+    "relax",
+    "slip_limits",
+    "state_forces",
+    "steady",
+    "transient_step",
+]
 
 
 @njit(cache=True, inline="always")
@@ -64,8 +72,20 @@ def steady(params, kind, version, flags, tyre, fz, kappa, alpha, gamma, vx, pres
     """Steady state of every point ``i`` with parameter row ``tyre[i]`` into ``out[i, :]``."""
     for i in range(fz.shape[0]):
         k = tyre[i]
-        _point(params[k], kind[k], version[k], flags[k], fz[i], kappa[i], alpha[i], gamma[i],
-               vx[i], pressure[i], mu[i], out[i])
+        _point(
+            params[k],
+            kind[k],
+            version[k],
+            flags[k],
+            fz[i],
+            kappa[i],
+            alpha[i],
+            gamma[i],
+            vx[i],
+            pressure[i],
+            mu[i],
+            out[i],
+        )
 
 
 @njit(cache=True, inline="always")
@@ -111,8 +131,9 @@ def relax(q, state, sx, sy, vx, vsx, vsy, dt, limit_x, limit_y):
 
 
 @njit(cache=True)
-def state_forces(q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
-                 tau_low, out, rest):
+def state_forces(
+    q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu, tau_low, out, rest
+):
     """One tyre's forces and moments (``out``, :data:`truckdyn.tyres.mf.OUT_NAMES`) from its
     deflection state ``state`` (2,) [m], with the low-speed terms; ``rest`` (N_OUT,) is
     scratch. Returns the relaxation lengths (σκ, σα) [m] at this load and the low-speed
@@ -133,8 +154,9 @@ def state_forces(q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressu
 
 
 @njit(cache=True)
-def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu,
-                   dt, tau_low, out):
+def transient_step(
+    params, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu, dt, tau_low, out
+):
     """Advance every tyre's deflection state (n, 2) by ``dt`` [s] and write its forces.
 
     Per tyre: ``fz`` [N], ``vx`` [m/s] longitudinal speed of the wheel centre over the road,
@@ -149,5 +171,20 @@ def transient_step(params, kind, version, flags, state, fz, vx, vsx, vsy, gamma,
         sx, sy = relaxation_lengths(q, kind[k], version[k], max(fz[k], 0.0), gamma[k], dpi)
         limit_x, limit_y = slip_limits(out[k])
         relax(q, state[k], sx, sy, vx[k], vsx[k], vsy[k], dt, limit_x, limit_y)
-        state_forces(params[k], kind[k], version[k], flags[k], state[k], fz[k], vx[k], vsx[k],
-                     vsy[k], gamma[k], pressure[k], mu[k], tau_low, out[k], rest)
+        state_forces(
+            params[k],
+            kind[k],
+            version[k],
+            flags[k],
+            state[k],
+            fz[k],
+            vx[k],
+            vsx[k],
+            vsy[k],
+            gamma[k],
+            pressure[k],
+            mu[k],
+            tau_low,
+            out[k],
+            rest,
+        )

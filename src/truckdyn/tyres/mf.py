@@ -72,8 +72,11 @@ def _weight(B: float, C: float, E: float, x: float, shift: float) -> float:
 def slip_stiffness(q, fz: float, dfz: float, dpi: float) -> float:
     """Longitudinal slip stiffness Kxκ [N per unit slip] (4.E15)."""
     return (
-        fz * (q[P.PKX1] + q[P.PKX2] * dfz) * math.exp(q[P.PKX3] * dfz)
-        * (1.0 + q[P.PPX1] * dpi + q[P.PPX2] * dpi * dpi) * q[P.LKX]
+        fz
+        * (q[P.PKX1] + q[P.PKX2] * dfz)
+        * math.exp(q[P.PKX3] * dfz)
+        * (1.0 + q[P.PPX1] * dpi + q[P.PPX2] * dpi * dpi)
+        * q[P.LKX]
     )
 
 
@@ -82,10 +85,16 @@ def cornering_stiffness(q, fz: float, gamma: float, dpi: float) -> float:
     """Cornering stiffness Kyα [N/rad] (4.E25; MF 5.2 is the same form without PKY5, PPY)."""
     fz0p = q[P.LFZO] * q[P.FNOMIN]
     return (
-        q[P.PKY1] * fz0p * (1.0 + q[P.PPY1] * dpi) * (1.0 - q[P.PKY3] * abs(gamma))
-        * math.sin(q[P.PKY4] * math.atan(
-            (fz / fz0p) / ((q[P.PKY2] + q[P.PKY5] * gamma * gamma) * (1.0 + q[P.PPY2] * dpi))
-        ))
+        q[P.PKY1]
+        * fz0p
+        * (1.0 + q[P.PPY1] * dpi)
+        * (1.0 - q[P.PKY3] * abs(gamma))
+        * math.sin(
+            q[P.PKY4]
+            * math.atan(
+                (fz / fz0p) / ((q[P.PKY2] + q[P.PKY5] * gamma * gamma) * (1.0 + q[P.PPY2] * dpi))
+            )
+        )
         * q[P.LKY]
     )
 
@@ -105,14 +114,18 @@ def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
     ay = alpha + shy
     cy = q[P.PCY1] * q[P.LCY]
     muy = (
-        (q[P.PDY1] + q[P.PDY2] * dfz) * (1.0 + q[P.PPY3] * dpi + q[P.PPY4] * dpi * dpi)
-        * (1.0 - q[P.PDY3] * gamma * gamma) * lmuy
+        (q[P.PDY1] + q[P.PDY2] * dfz)
+        * (1.0 + q[P.PPY3] * dpi + q[P.PPY4] * dpi * dpi)
+        * (1.0 - q[P.PDY3] * gamma * gamma)
+        * lmuy
     )
     dy = muy * fz
     sa = 0.0 if ay == 0.0 else (1.0 if ay > 0.0 else -1.0)
-    ey = (q[P.PEY1] + q[P.PEY2] * dfz) * (
-        1.0 + q[P.PEY5] * gamma * gamma - (q[P.PEY3] + q[P.PEY4] * gamma) * sa
-    ) * q[P.LEY]
+    ey = (
+        (q[P.PEY1] + q[P.PEY2] * dfz)
+        * (1.0 + q[P.PEY5] * gamma * gamma - (q[P.PEY3] + q[P.PEY4] * gamma) * sa)
+        * q[P.LEY]
+    )
     ey = min(ey, 1.0)
     by = kya / (cy * dy + EPS * _sgn(dy))
     fy0 = dy * math.sin(_mf(by, cy, ey, ay)) + svy
@@ -157,8 +170,10 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     kx = kappa + shx
     cx = q[P.PCX1] * q[P.LCX]
     mux = (
-        (q[P.PDX1] + q[P.PDX2] * dfz) * (1.0 + q[P.PPX3] * dpi + q[P.PPX4] * dpi * dpi)
-        * (1.0 - q[P.PDX3] * g2) * lmux
+        (q[P.PDX1] + q[P.PDX2] * dfz)
+        * (1.0 + q[P.PPX3] * dpi + q[P.PPX4] * dpi * dpi)
+        * (1.0 - q[P.PDX3] * g2)
+        * lmux
     )
     dx = mux * fz
     sk = 0.0 if kx == 0.0 else (1.0 if kx > 0.0 else -1.0)
@@ -200,8 +215,10 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
         dvyk = muy * fz * (q[P.RVY1] + q[P.RVY2] * dfz + q[P.RVY3] * gamma)
         if dvyk != 0.0:
             svyk = (
-                dvyk * _cos_atan(q[P.RVY4] * alpha)
-                * math.sin(q[P.RVY5] * math.atan(q[P.RVY6] * kappa)) * q[P.LVYKA]
+                dvyk
+                * _cos_atan(q[P.RVY4] * alpha)
+                * math.sin(q[P.RVY5] * math.atan(q[P.RVY6] * kappa))
+                * q[P.LVYKA]
             )
         fy = gyk * fy0 + svyk
 
@@ -216,12 +233,19 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     ar = alpha + shy + svy / kyap
     bt = (
         (q[P.QBZ1] + q[P.QBZ2] * dfz + q[P.QBZ3] * dfz * dfz)
-        * (1.0 + q[P.QBZ4] * gamma + q[P.QBZ5] * ag) * q[P.LKY] / lmuy
+        * (1.0 + q[P.QBZ4] * gamma + q[P.QBZ5] * ag)
+        * q[P.LKY]
+        / lmuy
     )
     ct = q[P.QCZ1]
     dt = (
-        fzl * (q[P.QDZ1] + q[P.QDZ2] * dfz) * (1.0 - q[P.PPZ1] * dpi)
-        * (1.0 + q[P.QDZ3] * gamma + q[P.QDZ4] * g2) * (r0 / fz0p) * q[P.LTR] * sgn_vx
+        fzl
+        * (q[P.QDZ1] + q[P.QDZ2] * dfz)
+        * (1.0 - q[P.PPZ1] * dpi)
+        * (1.0 + q[P.QDZ3] * gamma + q[P.QDZ4] * g2)
+        * (r0 / fz0p)
+        * q[P.LTR]
+        * sgn_vx
     )
     et = (q[P.QEZ1] + q[P.QEZ2] * dfz + q[P.QEZ3] * dfz * dfz) * (
         1.0 + (q[P.QEZ4] + q[P.QEZ5] * gamma) * (2.0 / math.pi) * math.atan(bt * ct * at)
@@ -229,11 +253,20 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     et = min(et, 1.0)
     br = q[P.QBZ9] * q[P.LKY] / lmuy + q[P.QBZ10] * by * cy
     dr = (
-        fzl * r0 * (
+        fzl
+        * r0
+        * (
             (q[P.QDZ6] + q[P.QDZ7] * dfz) * q[P.LRES]
-            + ((q[P.QDZ8] + q[P.QDZ9] * dfz) * (1.0 + q[P.PPZ2] * dpi)
-               + (q[P.QDZ10] + q[P.QDZ11] * dfz) * ag) * gamma * q[P.LKZC]
-        ) * lmuy * sgn_vx * cos_a
+            + (
+                (q[P.QDZ8] + q[P.QDZ9] * dfz) * (1.0 + q[P.PPZ2] * dpi)
+                + (q[P.QDZ10] + q[P.QDZ11] * dfz) * ag
+            )
+            * gamma
+            * q[P.LKZC]
+        )
+        * lmuy
+        * sgn_vx
+        * cos_a
     )
     kr = (kxk / kyap) * kappa
     kr2 = kr * kr
@@ -256,7 +289,8 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     if q[P.QSX4] != 0.0:
         z6 = q[P.QSX6] * fz / fz0
         mxs += (
-            q[P.QSX4] * math.cos(q[P.QSX5] * math.atan(z6 * z6))
+            q[P.QSX4]
+            * math.cos(q[P.QSX5] * math.atan(z6 * z6))
             * math.sin(q[P.QSX7] * gamma + q[P.QSX8] * math.atan(q[P.QSX9] * fyr))
         )
     if q[P.QSX10] != 0.0:

@@ -45,9 +45,7 @@ def shipped_tyre_path(name: str) -> Path:
     """Path of the shipped ``.tir`` file ``name`` (stem, or stem + '.tir')."""
     stem = name.removesuffix(".tir")
     if stem not in shipped_tyres():
-        raise TyreFileError(
-            f"no shipped tyre {name!r}; shipped: {', '.join(shipped_tyres())}"
-        )
+        raise TyreFileError(f"no shipped tyre {name!r}; shipped: {', '.join(shipped_tyres())}")
     return Path(str(resources.files("truckdyn") / "data" / "tyres" / f"{stem}.tir"))
 
 
@@ -104,8 +102,9 @@ def measured_side(tyre: TyreModel) -> Side:
     return None if side == "SYMMETRIC" else "right" if side == "RIGHT" else "left"
 
 
-def flags_for(tyre: TyreModel, *, limits: bool = True, combined: Combined = "file",
-              side: Side = None) -> int:
+def flags_for(
+    tyre: TyreModel, *, limits: bool = True, combined: Combined = "file", side: Side = None
+) -> int:
     """Kernel flags of ``tyre``: limit checks, combined-slip method and mirroring.
 
     ``side`` is the side the tyre is mounted on (None: as measured). A ``.tir`` file describes
@@ -134,15 +133,22 @@ def tables_of(tyres: Sequence[TyreModel]) -> tuple[np.ndarray, np.ndarray]:
     """The load–deflection and bottoming tables of ``tyres`` as padded arrays for the
     kernels: values (n, 4, m) (rows pen, fz, bottoming pen, bottoming fz) and counts (n, 2)."""
     found = [getattr(t, "tables", {}) for t in tyres]
-    m = max([2] + [len(tab[name]) for tab in found for name in
-                   ("DEFLECTION_LOAD_CURVE", "BOTTOMING_CURVE") if name in tab])
+    m = max(
+        [2]
+        + [
+            len(tab[name])
+            for tab in found
+            for name in ("DEFLECTION_LOAD_CURVE", "BOTTOMING_CURVE")
+            if name in tab
+        ]
+    )
     values = np.zeros((len(tyres), 4, m))
     counts = np.zeros((len(tyres), 2), dtype=np.int64)
     for i, tab in enumerate(found):
         for j, name in enumerate(("DEFLECTION_LOAD_CURVE", "BOTTOMING_CURVE")):
             if name in tab:
                 rows = tab[name]
-                values[i, 2 * j: 2 * j + 2, : len(rows)] = rows.T
+                values[i, 2 * j : 2 * j + 2, : len(rows)] = rows.T
                 counts[i, j] = len(rows)
     return values, counts
 
@@ -154,8 +160,14 @@ class TyreSet:
     sets mirroring. ``steady_state`` evaluates every tyre at once.
     """
 
-    def __init__(self, tyres: Sequence[TyreModel], sides: Sequence[Side] | None = None, *,
-                 limits: bool = True, combined: Combined = "file") -> None:
+    def __init__(
+        self,
+        tyres: Sequence[TyreModel],
+        sides: Sequence[Side] | None = None,
+        *,
+        limits: bool = True,
+        combined: Combined = "file",
+    ) -> None:
         if not tyres:
             raise ValueError("a TyreSet needs at least one tyre")
         sides = [None] * len(tyres) if sides is None else list(sides)
@@ -166,8 +178,11 @@ class TyreSet:
         self.kind = np.array([t.kind for t in tyres], dtype=np.int64)
         self.version = np.array([t.version for t in tyres], dtype=np.int64)
         self.flags = np.array(
-            [flags_for(t, limits=limits, combined=combined, side=s)
-             for t, s in zip(tyres, sides, strict=True)], dtype=np.int64,
+            [
+                flags_for(t, limits=limits, combined=combined, side=s)
+                for t, s in zip(tyres, sides, strict=True)
+            ],
+            dtype=np.int64,
         )
         self.index = np.arange(len(tyres), dtype=np.int64)
         self.tables, self.table_counts = tables_of(self.tyres)
@@ -175,24 +190,70 @@ class TyreSet:
     def __len__(self) -> int:
         return len(self.tyres)
 
-    def steady_state_into(self, fz: np.ndarray, kappa: np.ndarray, alpha: np.ndarray,
-                          gamma: np.ndarray, vx: np.ndarray, pressure: np.ndarray,
-                          mu: np.ndarray, out: np.ndarray) -> None:
+    def steady_state_into(
+        self,
+        fz: np.ndarray,
+        kappa: np.ndarray,
+        alpha: np.ndarray,
+        gamma: np.ndarray,
+        vx: np.ndarray,
+        pressure: np.ndarray,
+        mu: np.ndarray,
+        out: np.ndarray,
+    ) -> None:
         """Allocation-free evaluation: one value per tyre in each input, ``out`` (n, N_OUT)."""
-        kernel.steady(self.params, self.kind, self.version, self.flags, self.index, fz, kappa,
-                      alpha, gamma, vx, pressure, mu, out)
+        kernel.steady(
+            self.params,
+            self.kind,
+            self.version,
+            self.flags,
+            self.index,
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            vx,
+            pressure,
+            mu,
+            out,
+        )
 
     def new_state(self) -> np.ndarray:
         """A transient state (contact deflections u, v [m] per tyre) at rest: zeros (n, 2)."""
         return np.zeros((len(self), 2))
 
-    def transient_step(self, state: np.ndarray, fz: np.ndarray, vx: np.ndarray,
-                       vsx: np.ndarray, vsy: np.ndarray, gamma: np.ndarray,
-                       pressure: np.ndarray, mu: np.ndarray, dt: float, out: np.ndarray,
-                       tau_low: float = 0.2) -> None:
+    def transient_step(
+        self,
+        state: np.ndarray,
+        fz: np.ndarray,
+        vx: np.ndarray,
+        vsx: np.ndarray,
+        vsy: np.ndarray,
+        gamma: np.ndarray,
+        pressure: np.ndarray,
+        mu: np.ndarray,
+        dt: float,
+        out: np.ndarray,
+        tau_low: float = 0.2,
+    ) -> None:
         """Advance ``state`` by ``dt`` and write the forces (see :mod:`truckdyn.tyres.kernel`)."""
-        kernel.transient_step(self.params, self.kind, self.version, self.flags, state, fz, vx,
-                              vsx, vsy, gamma, pressure, mu, dt, tau_low, out)
+        kernel.transient_step(
+            self.params,
+            self.kind,
+            self.version,
+            self.flags,
+            state,
+            fz,
+            vx,
+            vsx,
+            vsy,
+            gamma,
+            pressure,
+            mu,
+            dt,
+            tau_low,
+            out,
+        )
 
 
 def _column(x, n: int, name: str) -> np.ndarray:
@@ -204,9 +265,20 @@ def _column(x, n: int, name: str) -> np.ndarray:
     return np.ascontiguousarray(a)
 
 
-def steady_state(tyre: TyreModel, fz, kappa, alpha, gamma=0.0, vx=None, pressure=None,
-                 mu=1.0, *, limits: bool = True, combined: Combined = "file",
-                 side: Side = None) -> dict[str, np.ndarray]:
+def steady_state(
+    tyre: TyreModel,
+    fz,
+    kappa,
+    alpha,
+    gamma=0.0,
+    vx=None,
+    pressure=None,
+    mu=1.0,
+    *,
+    limits: bool = True,
+    combined: Combined = "file",
+    side: Side = None,
+) -> dict[str, np.ndarray]:
     """Steady-state combined-slip forces and moments of ``tyre`` at many operating points.
 
     Scalars broadcast against the longest input. Returns arrays ``fx, fy, mz, mx, my``
@@ -217,31 +289,62 @@ def steady_state(tyre: TyreModel, fz, kappa, alpha, gamma=0.0, vx=None, pressure
     if vx is None:
         vx = tyre.params[P.LONGVL] if tyre.kind == kernel.KIND_MF else 10.0
     n = max(n, np.size(vx))
-    cols = [_column(v, n, name) for v, name in (
-        (fz, "fz"), (kappa, "kappa"), (alpha, "alpha"), (gamma, "gamma"), (vx, "vx"),
-        (np.nan if pressure is None else pressure, "pressure"), (mu, "mu"))]
+    cols = [
+        _column(v, n, name)
+        for v, name in (
+            (fz, "fz"),
+            (kappa, "kappa"),
+            (alpha, "alpha"),
+            (gamma, "gamma"),
+            (vx, "vx"),
+            (np.nan if pressure is None else pressure, "pressure"),
+            (mu, "mu"),
+        )
+    ]
     out = np.empty((n, N_OUT))
     flags = np.array([flags_for(tyre, limits=limits, combined=combined, side=side)], np.int64)
-    kernel.steady(tyre.params[None, :], np.array([tyre.kind], np.int64),
-                  np.array([tyre.version], np.int64), flags, np.zeros(n, np.int64), *cols, out)
+    kernel.steady(
+        tyre.params[None, :],
+        np.array([tyre.kind], np.int64),
+        np.array([tyre.version], np.int64),
+        flags,
+        np.zeros(n, np.int64),
+        *cols,
+        out,
+    )
     return {name: out[:, j] for j, name in enumerate(OUT_NAMES)}
 
 
 def _single(tyre: TyreModel, n: int):
     tabs, counts = tables_of([tyre])
-    return (tyre.params[None, :], np.array([tyre.kind], np.int64),
-            np.array([tyre.version], np.int64), tabs, counts, np.zeros(n, np.int64))
+    return (
+        tyre.params[None, :],
+        np.array([tyre.kind], np.int64),
+        np.array([tyre.version], np.int64),
+        tabs,
+        counts,
+        np.zeros(n, np.int64),
+    )
 
 
-def radii(tyre: TyreModel, fz, omega=0.0, fx=0.0, fy=0.0, gamma=0.0,
-          pressure=None) -> dict[str, np.ndarray]:
+def radii(
+    tyre: TyreModel, fz, omega=0.0, fx=0.0, fy=0.0, gamma=0.0, pressure=None
+) -> dict[str, np.ndarray]:
     """Deflection ``rho`` [m], loaded radius ``rl`` and effective rolling radius ``re`` [m],
     relaxation lengths ``sigma_x``, ``sigma_y`` [m] at load ``fz`` [N] and wheel speed
     ``omega`` [rad/s] (``fx``, ``fy`` [N] enter the MF 6.x vertical stiffness)."""
     n = max(np.size(v) for v in (fz, omega, fx, fy, gamma))
-    cols = [_column(v, n, name) for v, name in (
-        (fz, "fz"), (omega, "omega"), (fx, "fx"), (fy, "fy"), (gamma, "gamma"),
-        (np.nan if pressure is None else pressure, "pressure"))]
+    cols = [
+        _column(v, n, name)
+        for v, name in (
+            (fz, "fz"),
+            (omega, "omega"),
+            (fx, "fx"),
+            (fy, "fy"),
+            (gamma, "gamma"),
+            (np.nan if pressure is None else pressure, "pressure"),
+        )
+    ]
     params, kind, version, tabs, counts, index = _single(tyre, n)
     out = np.empty((n, N_VERT))
     vertical.vertical_state(params, kind, version, tabs, counts, index, *cols, out)
@@ -253,13 +356,22 @@ def vertical_parameters(tyre: TyreModel) -> dict[str, float]:
     return {k: float(v[0]) for k, v in radii(tyre, tyre.params[P.FNOMIN]).items()}
 
 
-def vertical_force(tyre: TyreModel, rho, rho_dot=0.0, omega=0.0, fx=0.0, fy=0.0,
-                   pressure=None) -> np.ndarray:
+def vertical_force(
+    tyre: TyreModel, rho, rho_dot=0.0, omega=0.0, fx=0.0, fy=0.0, pressure=None
+) -> np.ndarray:
     """Fz [N] from deflection ``rho`` [m] and its rate [m/s]; 0 when off the ground."""
     n = max(np.size(v) for v in (rho, rho_dot, omega, fx, fy))
-    cols = [_column(v, n, name) for v, name in (
-        (rho, "rho"), (rho_dot, "rho_dot"), (omega, "omega"), (fx, "fx"), (fy, "fy"),
-        (np.nan if pressure is None else pressure, "pressure"))]
+    cols = [
+        _column(v, n, name)
+        for v, name in (
+            (rho, "rho"),
+            (rho_dot, "rho_dot"),
+            (omega, "omega"),
+            (fx, "fx"),
+            (fy, "fy"),
+            (np.nan if pressure is None else pressure, "pressure"),
+        )
+    ]
     params, _, version, tabs, counts, index = _single(tyre, n)
     out = np.empty(n)
     vertical.vertical_forces(params, version, tabs, counts, index, *cols, out)
@@ -279,21 +391,51 @@ class _SimpleTyre:
     fe_method = False
 
     @classmethod
-    def of(cls, *, fnomin: float, kx: float, ky: float, mu_x: float, mu_y: float,
-           unloaded_radius: float, vertical_stiffness: float, vertical_damping: float = 0.0,
-           trail: float = 0.0, rolling_resistance: float = 0.0, slide: float = 1.0,
-           relaxation_x: float = 0.0, relaxation_y: float = 0.0, longvl: float = 16.7,
-           vxlow: float = 1.0):
+    def of(
+        cls,
+        *,
+        fnomin: float,
+        kx: float,
+        ky: float,
+        mu_x: float,
+        mu_y: float,
+        unloaded_radius: float,
+        vertical_stiffness: float,
+        vertical_damping: float = 0.0,
+        trail: float = 0.0,
+        rolling_resistance: float = 0.0,
+        slide: float = 1.0,
+        relaxation_x: float = 0.0,
+        relaxation_y: float = 0.0,
+        longvl: float = 16.7,
+        vxlow: float = 1.0,
+    ):
         """A model from its parameters (SI; stiffnesses at load ``fnomin``, signed as in ISO-W)."""
-        values = {"FNOMIN": fnomin, "SIMPLE_KX": kx, "SIMPLE_KY": ky, "SIMPLE_MUX": mu_x,
-                  "SIMPLE_MUY": mu_y, "UNLOADED_RADIUS": unloaded_radius,
-                  "VERTICAL_STIFFNESS": vertical_stiffness, "VERTICAL_DAMPING": vertical_damping,
-                  "SIMPLE_TRAIL": trail, "SIMPLE_RR": rolling_resistance, "SIMPLE_SLIDE": slide,
-                  "SIMPLE_SIGMA_X": relaxation_x, "SIMPLE_SIGMA_Y": relaxation_y,
-                  "LONGVL": longvl, "VXLOW": vxlow}
-        for name, value in (("fnomin", fnomin), ("mu_x", mu_x), ("mu_y", mu_y),
-                            ("unloaded_radius", unloaded_radius),
-                            ("vertical_stiffness", vertical_stiffness), ("longvl", longvl)):
+        values = {
+            "FNOMIN": fnomin,
+            "SIMPLE_KX": kx,
+            "SIMPLE_KY": ky,
+            "SIMPLE_MUX": mu_x,
+            "SIMPLE_MUY": mu_y,
+            "UNLOADED_RADIUS": unloaded_radius,
+            "VERTICAL_STIFFNESS": vertical_stiffness,
+            "VERTICAL_DAMPING": vertical_damping,
+            "SIMPLE_TRAIL": trail,
+            "SIMPLE_RR": rolling_resistance,
+            "SIMPLE_SLIDE": slide,
+            "SIMPLE_SIGMA_X": relaxation_x,
+            "SIMPLE_SIGMA_Y": relaxation_y,
+            "LONGVL": longvl,
+            "VXLOW": vxlow,
+        }
+        for name, value in (
+            ("fnomin", fnomin),
+            ("mu_x", mu_x),
+            ("mu_y", mu_y),
+            ("unloaded_radius", unloaded_radius),
+            ("vertical_stiffness", vertical_stiffness),
+            ("longvl", longvl),
+        ):
             if not value > 0:
                 raise ValueError(f"{name} must be positive, got {value}")
         if not 0.0 < slide <= 1.0:
@@ -311,22 +453,29 @@ class _SimpleTyre:
         slopes at small slip at that load (the MF's offsets SHx, SVy, … are not carried)."""
         fz = tyre["FNOMIN"] if fz is None else float(fz)
         h = 1e-7
-        r = steady_state(tyre, fz, [-h, h, 0.0, 0.0], [0.0, 0.0, -h, h], 0.0,
-                         combined="pacejka", limits=False)
+        r = steady_state(
+            tyre, fz, [-h, h, 0.0, 0.0], [0.0, 0.0, -h, h], 0.0, combined="pacejka", limits=False
+        )
         fnom = tyre["FNOMIN"]
         kx = (r["fx"][1] - r["fx"][0]) / (2 * h)
         ky = (r["fy"][3] - r["fy"][2]) / (2 * h)
         dmz = (r["mz"][3] - r["mz"][2]) / (2 * h)
         vert = vertical_parameters(tyre)
         return cls.of(
-            fnomin=fnom, kx=kx * fnom / fz, ky=ky * fnom / fz,
-            mu_x=abs(r["mux"][0]), mu_y=abs(r["muy"][0]),
+            fnomin=fnom,
+            kx=kx * fnom / fz,
+            ky=ky * fnom / fz,
+            mu_x=abs(r["mux"][0]),
+            mu_y=abs(r["muy"][0]),
             unloaded_radius=tyre["UNLOADED_RADIUS"],
             vertical_stiffness=tyre["VERTICAL_STIFFNESS"],
-            vertical_damping=tyre["VERTICAL_DAMPING"], trail=-dmz / ky if ky != 0 else 0.0,
+            vertical_damping=tyre["VERTICAL_DAMPING"],
+            trail=-dmz / ky if ky != 0 else 0.0,
             rolling_resistance=-r["my"][0] / (tyre["UNLOADED_RADIUS"] * fz),
-            relaxation_x=vert["sigma_x"], relaxation_y=vert["sigma_y"],
-            longvl=tyre["LONGVL"], vxlow=tyre["VXLOW"],
+            relaxation_x=vert["sigma_x"],
+            relaxation_y=vert["sigma_y"],
+            longvl=tyre["LONGVL"],
+            vxlow=tyre["VXLOW"],
         )
 
     def __getitem__(self, name: str) -> float:
@@ -343,4 +492,3 @@ class FialaTyre(_SimpleTyre):
     """Fiala brush tyre (see the module docstring)."""
 
     kind = KIND_FIALA
-

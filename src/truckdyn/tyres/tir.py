@@ -30,39 +30,114 @@ class TyreFileError(SpecError):
 
 
 # ---------------------------------------------------------------- units
-_LENGTH = {"meter": 1.0, "metre": 1.0, "m": 1.0, "millimeter": 1e-3, "millimetre": 1e-3,
-           "mm": 1e-3, "centimeter": 1e-2, "cm": 1e-2, "kilometer": 1e3, "km": 1e3,
-           "inch": 0.0254, "in": 0.0254, "foot": 0.3048, "ft": 0.3048}
-_FORCE = {"newton": 1.0, "n": 1.0, "kilonewton": 1e3, "kn": 1e3, "pound_force": 4.4482216152605,
-          "lbf": 4.4482216152605, "kg_force": 9.80665, "kgf": 9.80665}
-_ANGLE = {"radian": 1.0, "radians": 1.0, "rad": 1.0, "degree": math.pi / 180,
-          "degrees": math.pi / 180, "deg": math.pi / 180}
-_MASS = {"kg": 1.0, "kilogram": 1.0, "gram": 1e-3, "g": 1e-3, "tonne": 1e3,
-         "pound_mass": 0.45359237, "lbm": 0.45359237}
-_TIME = {"second": 1.0, "sec": 1.0, "s": 1.0, "millisecond": 1e-3, "ms": 1e-3, "minute": 60.0,
-         "min": 60.0, "hour": 3600.0, "h": 3600.0}
-_PRESSURE = {"pascal": 1.0, "pa": 1.0, "kpa": 1e3, "kilopascal": 1e3, "mpa": 1e6, "bar": 1e5,
-             "psi": 6894.757293168, "n/mm**2": 1e6}
-_UNIT_TABLES = {"LENGTH": _LENGTH, "FORCE": _FORCE, "ANGLE": _ANGLE, "MASS": _MASS,
-                "TIME": _TIME, "PRESSURE": _PRESSURE}
+_LENGTH = {
+    "meter": 1.0,
+    "metre": 1.0,
+    "m": 1.0,
+    "millimeter": 1e-3,
+    "millimetre": 1e-3,
+    "mm": 1e-3,
+    "centimeter": 1e-2,
+    "cm": 1e-2,
+    "kilometer": 1e3,
+    "km": 1e3,
+    "inch": 0.0254,
+    "in": 0.0254,
+    "foot": 0.3048,
+    "ft": 0.3048,
+}
+_FORCE = {
+    "newton": 1.0,
+    "n": 1.0,
+    "kilonewton": 1e3,
+    "kn": 1e3,
+    "pound_force": 4.4482216152605,
+    "lbf": 4.4482216152605,
+    "kg_force": 9.80665,
+    "kgf": 9.80665,
+}
+_ANGLE = {
+    "radian": 1.0,
+    "radians": 1.0,
+    "rad": 1.0,
+    "degree": math.pi / 180,
+    "degrees": math.pi / 180,
+    "deg": math.pi / 180,
+}
+_MASS = {
+    "kg": 1.0,
+    "kilogram": 1.0,
+    "gram": 1e-3,
+    "g": 1e-3,
+    "tonne": 1e3,
+    "pound_mass": 0.45359237,
+    "lbm": 0.45359237,
+}
+_TIME = {
+    "second": 1.0,
+    "sec": 1.0,
+    "s": 1.0,
+    "millisecond": 1e-3,
+    "ms": 1e-3,
+    "minute": 60.0,
+    "min": 60.0,
+    "hour": 3600.0,
+    "h": 3600.0,
+}
+_PRESSURE = {
+    "pascal": 1.0,
+    "pa": 1.0,
+    "kpa": 1e3,
+    "kilopascal": 1e3,
+    "mpa": 1e6,
+    "bar": 1e5,
+    "psi": 6894.757293168,
+    "n/mm**2": 1e6,
+}
+_UNIT_TABLES = {
+    "LENGTH": _LENGTH,
+    "FORCE": _FORCE,
+    "ANGLE": _ANGLE,
+    "MASS": _MASS,
+    "TIME": _TIME,
+    "PRESSURE": _PRESSURE,
+}
 
 # dimension of each dimensional parameter as exponents of (length, force, angle, mass, time,
 # pressure); keys not listed are dimensionless
 _L, _F, _A, _M, _T, _PR = (
-    (1, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0),
-    (0, 0, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1),
+    (1, 0, 0, 0, 0, 0),
+    (0, 1, 0, 0, 0, 0),
+    (0, 0, 1, 0, 0, 0),
+    (0, 0, 0, 1, 0, 0),
+    (0, 0, 0, 0, 1, 0),
+    (0, 0, 0, 0, 0, 1),
 )
 _STIFF = (-1, 1, 0, 0, 0, 0)
 _DAMP = (-1, 1, 0, 0, 1, 0)
 _SPEED = (1, 0, 0, 0, -1, 0)
 _INERTIA = (2, 0, 0, 1, 0, 0)
 _DIMENSIONS: dict[str, tuple[int, ...]] = {
-    **dict.fromkeys(("UNLOADED_RADIUS", "WIDTH", "RIM_RADIUS", "RIM_WIDTH", "BOTTOMING_RADIUS",
-                     "BOTTOM_OFFST", "MC_CONTOUR_A", "MC_CONTOUR_B", "ROAD_INCREMENT",
-                     "ELLIPS_MAX_STEP"), _L),
+    **dict.fromkeys(
+        (
+            "UNLOADED_RADIUS",
+            "WIDTH",
+            "RIM_RADIUS",
+            "RIM_WIDTH",
+            "BOTTOMING_RADIUS",
+            "BOTTOM_OFFST",
+            "MC_CONTOUR_A",
+            "MC_CONTOUR_B",
+            "ROAD_INCREMENT",
+            "ELLIPS_MAX_STEP",
+        ),
+        _L,
+    ),
     **dict.fromkeys(("FNOMIN", "FZMIN", "FZMAX"), _F),
-    **dict.fromkeys(("VERTICAL_STIFFNESS", "BOTTOM_STIFF", "LONGITUDINAL_STIFFNESS",
-                     "LATERAL_STIFFNESS"), _STIFF),
+    **dict.fromkeys(
+        ("VERTICAL_STIFFNESS", "BOTTOM_STIFF", "LONGITUDINAL_STIFFNESS", "LATERAL_STIFFNESS"),
+        _STIFF,
+    ),
     **dict.fromkeys(("VERTICAL_DAMPING",), _DAMP),
     **dict.fromkeys(("LONGVL", "VXLOW"), _SPEED),
     **dict.fromkeys(("INFLPRES", "NOMPRES", "PRESMIN", "PRESMAX", "IP", "IP_NOM"), _PR),
@@ -138,8 +213,10 @@ def read_tir(path: str | Path, text: str | None = None) -> TirFile:
     if text is None:
         text = read_text(path, TyreFileError)
     if not re.search(r"^\s*\[", text, re.M) and re.search(r"^[A-Za-z_]\w*\s*:", text, re.M):
-        raise TyreFileError(f"{path}: a YAML file, not a tyre property file (.tir: [SECTION] "
-                            "headers over KEY = value lines)")
+        raise TyreFileError(
+            f"{path}: a YAML file, not a tyre property file (.tir: [SECTION] "
+            "headers over KEY = value lines)"
+        )
     sections: dict[str, dict[str, TirEntry]] = {}
     tables: dict[str, tuple[list[list[float]], int]] = {}
     notes: list[str] = []
@@ -362,10 +439,12 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
             line = raw.section_lines.get(section)
             where = f"{raw.path}:{line}: [{section}]" if line else f"{raw.path}: [{section}]"
             raise TyreFileError(f"{where} {name}: required parameter is missing")
-    for name, where_key, positive in (("FNOMIN", "[VERTICAL]", True),
-                                      ("UNLOADED_RADIUS", "[DIMENSION]", True),
-                                      ("VERTICAL_STIFFNESS", "[VERTICAL]", True),
-                                      ("LONGVL", "[MODEL]", True)):
+    for name, where_key, positive in (
+        ("FNOMIN", "[VERTICAL]", True),
+        ("UNLOADED_RADIUS", "[DIMENSION]", True),
+        ("VERTICAL_STIFFNESS", "[VERTICAL]", True),
+        ("LONGVL", "[MODEL]", True),
+    ):
         if positive and not params[P[name]] > 0:
             line = _line_of(raw, name)
             raise TyreFileError(
@@ -375,8 +454,13 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
         raise TyreFileError(f"{raw.path}:{_line_of(raw, 'NOMPRES')}: NOMPRES: must be positive")
     if version != 52 and "INFLPRES" not in given:
         params[P.INFLPRES] = params[P.NOMPRES]
-    for lo, hi in (("FZMIN", "FZMAX"), ("KPUMIN", "KPUMAX"), ("ALPMIN", "ALPMAX"),
-                   ("CAMMIN", "CAMMAX"), ("PRESMIN", "PRESMAX")):
+    for lo, hi in (
+        ("FZMIN", "FZMAX"),
+        ("KPUMIN", "KPUMAX"),
+        ("ALPMIN", "ALPMAX"),
+        ("CAMMIN", "CAMMAX"),
+        ("PRESMIN", "PRESMAX"),
+    ):
         if lo in given and hi in given and not params[P[lo]] <= params[P[hi]]:
             raise TyreFileError(
                 f"{raw.path}:{_line_of(raw, lo)}: {lo}: must not exceed {hi} "
@@ -399,14 +483,21 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
                 )
             if np.any(np.diff(values[:, 1]) < 0):
                 raise TyreFileError(
-                    f"{raw.path}:{line}: [{name}]: the load must not fall as the deflection "
-                    "grows"
+                    f"{raw.path}:{line}: [{name}]: the load must not fall as the deflection grows"
                 )
         tables[name] = values
     return MagicFormulaTyre(
-        path=raw.path, version=version, fittyp=fittyp, params=params, tyreside=side,
-        fe_method=fe == "YES", use_mode=use_mode,
-        property_file_format=fmt, tables=tables, given=frozenset(given), unused=tuple(unused),
+        path=raw.path,
+        version=version,
+        fittyp=fittyp,
+        params=params,
+        tyreside=side,
+        fe_method=fe == "YES",
+        use_mode=use_mode,
+        property_file_format=fmt,
+        tables=tables,
+        given=frozenset(given),
+        unused=tuple(unused),
         notes=tuple(raw.notes),
     )
 
@@ -426,6 +517,7 @@ TYRE_BOUNDS = {
 
 def _plausible(raw: TirFile, params: np.ndarray, given: set[str]) -> None:
     """A :class:`TyreFileError` naming the key if a parameter is one no tyre has."""
+
     def fail(name: str, reason: str) -> None:
         section = next((s for s, e in raw.sections.items() if name in e), "?")
         raise TyreFileError(f"{raw.path}:{_line_of(raw, name)}: [{section}] {name}: {reason}")
@@ -436,15 +528,24 @@ def _plausible(raw: TirFile, params: np.ndarray, given: set[str]) -> None:
         v = params[P[name]]
         if not ((v >= lo if lo_in else v > lo) and (v <= hi if hi_in else v < hi)):
             rng = f"{'[' if lo_in else '('}{lo:g}, {hi:g}{']' if hi_in else ')'}"
-            fail(name, f"{v:g} is outside the plausible range {rng} (SI; docs/file-formats.md, "
-                       "Plausibility)")
+            fail(
+                name,
+                f"{v:g} is outside the plausible range {rng} (SI; docs/file-formats.md, "
+                "Plausibility)",
+            )
     for name in ("PCX1", "PCY1"):
         if name in given and params[P[name]] == 0.0:
-            fail(name, "must not be zero (the Magic Formula's shape factor C: zero gives no "
-                       "force at any slip)")
+            fail(
+                name,
+                "must not be zero (the Magic Formula's shape factor C: zero gives no "
+                "force at any slip)",
+            )
     if "RIM_RADIUS" in given and not params[P.RIM_RADIUS] < params[P.UNLOADED_RADIUS]:
-        fail("RIM_RADIUS", f"{params[P.RIM_RADIUS]:g} m is not below UNLOADED_RADIUS "
-                           f"{params[P.UNLOADED_RADIUS]:g} m")
+        fail(
+            "RIM_RADIUS",
+            f"{params[P.RIM_RADIUS]:g} m is not below UNLOADED_RADIUS "
+            f"{params[P.UNLOADED_RADIUS]:g} m",
+        )
 
 
 def _line_of(raw: TirFile, name: str) -> int | str:

@@ -144,8 +144,9 @@ def rolling_radius(q, omega: float, fz: float, dpi: float) -> float:
     fz0 = q[P.FNOMIN]
     rho_fz0 = fz0 / (q[P.VERTICAL_STIFFNESS] * (1.0 + q[P.PFZ1] * dpi))
     load = max(fz, 0.0) / fz0
-    return r_omega(q, omega) - rho_fz0 * (q[P.DREFF] * math.atan(q[P.BREFF] * load)
-                                          + q[P.FREFF] * load)
+    return r_omega(q, omega) - rho_fz0 * (
+        q[P.DREFF] * math.atan(q[P.BREFF] * load) + q[P.FREFF] * load
+    )
 
 
 @njit(cache=True)
@@ -159,19 +160,37 @@ def relaxation_lengths(q, kind, version, fz, gamma, dpi):
         sx = q[P.SIMPLE_SIGMA_X]
         sy = q[P.SIMPLE_SIGMA_Y]
     elif version >= 60:
-        cx = q[P.LONGITUDINAL_STIFFNESS] * (1.0 + q[P.PCFX1] * dfz + q[P.PCFX2] * dfz * dfz) * (
-            1.0 + q[P.PCFX3] * dpi)
-        cy = q[P.LATERAL_STIFFNESS] * (1.0 + q[P.PCFY1] * dfz + q[P.PCFY2] * dfz * dfz) * (
-            1.0 + q[P.PCFY3] * dpi)
+        cx = (
+            q[P.LONGITUDINAL_STIFFNESS]
+            * (1.0 + q[P.PCFX1] * dfz + q[P.PCFX2] * dfz * dfz)
+            * (1.0 + q[P.PCFX3] * dpi)
+        )
+        cy = (
+            q[P.LATERAL_STIFFNESS]
+            * (1.0 + q[P.PCFY1] * dfz + q[P.PCFY2] * dfz * dfz)
+            * (1.0 + q[P.PCFY3] * dpi)
+        )
         sx = abs(slip_stiffness(q, fz, dfz, dpi) / cx) if cx != 0.0 else 0.0
         sy = abs(cornering_stiffness(q, fz, gamma, dpi) / cy) if cy != 0.0 else 0.0
     else:
-        sx = ((q[P.PTX1] + q[P.PTX2] * dfz) * math.exp(-q[P.PTX3] * dfz) * q[P.LSGKP] * r0
-              * fz / q[P.FNOMIN])
+        sx = (
+            (q[P.PTX1] + q[P.PTX2] * dfz)
+            * math.exp(-q[P.PTX3] * dfz)
+            * q[P.LSGKP]
+            * r0
+            * fz
+            / q[P.FNOMIN]
+        )
         sy = 0.0
         if q[P.PTY2] != 0.0:
-            sy = (q[P.PTY1] * math.sin(2.0 * math.atan(fz / (q[P.PTY2] * fz0p)))
-                  * (1.0 - q[P.PKY3] * abs(gamma)) * r0 * q[P.LFZO] * q[P.LSGAL])
+            sy = (
+                q[P.PTY1]
+                * math.sin(2.0 * math.atan(fz / (q[P.PTY2] * fz0p)))
+                * (1.0 - q[P.PKY3] * abs(gamma))
+                * r0
+                * q[P.LFZO]
+                * q[P.LSGAL]
+            )
     if not sx > 0.0:
         sx = SIGMA_X_DEFAULT * r0
     if not sy > 0.0:
@@ -180,8 +199,9 @@ def relaxation_lengths(q, kind, version, fz, gamma, dpi):
 
 
 @njit(cache=True)
-def vertical_state(params, kind, version, tabs, ntabs, tyre, fz, omega, fx, fy, gamma,
-                   pressure, out):
+def vertical_state(
+    params, kind, version, tabs, ntabs, tyre, fz, omega, fx, fy, gamma, pressure, out
+):
     """For each point: deflection, loaded and effective radius, relaxation lengths at load
     ``fz`` and wheel speed ``omega`` into ``out[i, :]`` (columns :data:`VERT_NAMES`)."""
     for i in range(fz.shape[0]):
@@ -198,10 +218,19 @@ def vertical_state(params, kind, version, tabs, ntabs, tyre, fz, omega, fx, fy, 
 
 
 @njit(cache=True)
-def vertical_forces(params, version, tabs, ntabs, tyre, rho, rho_dot, omega, fx, fy, pressure,
-                    out):
+def vertical_forces(params, version, tabs, ntabs, tyre, rho, rho_dot, omega, fx, fy, pressure, out):
     """Fz [N] of every point from its deflection and deflection rate into ``out[i]``."""
     for i in range(rho.shape[0]):
         k = tyre[i]
-        out[i] = vertical_force(params[k], version[k], tabs[k], ntabs[k], rho[i], rho_dot[i],
-                                omega[i], fx[i], fy[i], pressure[i])
+        out[i] = vertical_force(
+            params[k],
+            version[k],
+            tabs[k],
+            ntabs[k],
+            rho[i],
+            rho_dot[i],
+            omega[i],
+            fx[i],
+            fy[i],
+            pressure[i],
+        )
