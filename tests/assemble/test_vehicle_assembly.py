@@ -13,7 +13,7 @@ from truckdyn.assemble.cli import vehicle_app
 from truckdyn.assemble.elements import ST_CBAR
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError, read_yaml
-from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.tyres import load_tyre, radii, vertical_force
 from truckdyn.tyres.params import P
 
@@ -218,6 +218,19 @@ def test_an_axle_too_light_for_its_wheels_is_named(tmp_path):
     )
     with pytest.raises(SpecError, match=r"truck\.axles\.front: unsprung_mass 200 kg"):
         build_vehicle(path)
+
+
+def test_a_lumped_span_with_only_the_frame_line_mass_is_named():
+    """The flatbed's middle span (4.143–6.687 m) carries only the rails' line mass, which has
+    no roll inertia: a SpecError naming the span, not the tree's positive-definite check."""
+    c = load_vehicle(shipped_vehicle("flatbed"))
+    lumped = with_chassis(c, {"trailer": "lumped"})
+    with pytest.raises(
+        SpecError,
+        match=r"trailer\.chassis: the span 4\.143–6\.687 m carries no "
+        r"mass with a positive inertia",
+    ):
+        build_vehicle(lumped)
 
 
 def test_a_lumped_span_without_mass_is_named():

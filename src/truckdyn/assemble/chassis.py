@@ -72,10 +72,11 @@ def add_chassis(vb: VehicleBuilder, unit: Unit, parent: str, joint: str, at: np.
         mine = [b for b in parts if s0 <= b.at[0] < s1 or (k == len(ends) - 1 and b.at[0] >= s1)
                 or (k == 0 and b.at[0] < s0)]  # fmt: skip
         mp = combine(mine) if mine else None
-        if mp is None or mp.mass <= 0.0 or min(mp.inertia) <= 0.0:
+        if mp is None or mp.mass <= 0.0 or min(mp.inertia) <= 1e-9 * max(mp.inertia):
             raise SpecError(
                 f"{unit.name}.chassis: the span {s0:g}–{s1:g} m carries no mass with a "
-                "positive inertia; give mass_per_length or masses there, or move split_stations"
+                "positive inertia (a frame's line mass has none in roll); give masses there, "
+                "or move split_stations"
             )
         cg = vb.world(unit.name, *mp.cg)
         if k == 0:
