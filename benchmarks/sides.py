@@ -18,6 +18,7 @@ import json
 import numpy as np
 
 from truckdyn.analysis.metrics import swept_path_width
+from truckdyn.analysis.offtracking import circle_radius
 from truckdyn.analysis.pbs import _wheel_paths
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
@@ -40,13 +41,6 @@ def _manoeuvre(duration: float, speed: float, steering: dict) -> Manoeuvre:
             "output_rate_hz": 20.0,
         }
     )
-
-
-def _radius(x: np.ndarray, y: np.ndarray) -> float:
-    """Least-squares circle through the points (Kåsa fit)."""
-    a = np.column_stack([x, y, np.ones_like(x)])
-    cx, cy, c = np.linalg.lstsq(a, x * x + y * y, rcond=None)[0]
-    return float(np.sqrt(c + (cx / 2) ** 2 + (cy / 2) ** 2))
 
 
 def run() -> dict[str, float]:
@@ -99,8 +93,8 @@ def run() -> dict[str, float]:
             ),
         )
         tail = slow["time"] > 55.0
-        r_front = _radius(slow[f"{front}.x"][tail], slow[f"{front}.y"][tail])
-        r_last = _radius(slow[f"{rear}.x"][tail], slow[f"{rear}.y"][tail])
+        r_front = circle_radius(slow[f"{front}.x"][tail], slow[f"{front}.y"][tail])
+        r_last = circle_radius(slow[f"{rear}.x"][tail], slow[f"{rear}.y"][tail])
         out[f"offtracking_25m_{d}_m"] = r_front - r_last
         fast = simulate(
             vm,
@@ -123,8 +117,10 @@ def run() -> dict[str, float]:
         out[f"articulation_80kmh_{d}_deg"] = float(
             np.degrees(fast["trailer.articulation"][tail].mean())
         )
-        out[f"radius_80kmh_{d}_m"] = _radius(fast[f"{front}.x"][tail], fast[f"{front}.y"][tail])
-        out[f"offtracking_80kmh_{d}_m"] = out[f"radius_80kmh_{d}_m"] - _radius(
+        out[f"radius_80kmh_{d}_m"] = circle_radius(
+            fast[f"{front}.x"][tail], fast[f"{front}.y"][tail]
+        )
+        out[f"offtracking_80kmh_{d}_m"] = out[f"radius_80kmh_{d}_m"] - circle_radius(
             fast[f"{rear}.x"][tail], fast[f"{rear}.y"][tail]
         )
     for key in (

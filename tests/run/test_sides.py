@@ -38,14 +38,6 @@ def _manoeuvre(duration: float, speed: float, wheel_deg: float) -> Manoeuvre:
     )
 
 
-def _radius(x: np.ndarray, y: np.ndarray) -> float:
-    """Least-squares circle through the points (Kåsa fit), m."""
-    cx, cy, c = np.linalg.lstsq(
-        np.column_stack([x, y, np.ones_like(x)]), x * x + y * y, rcond=None
-    )[0]
-    return float(np.sqrt(c + (cx / 2) ** 2 + (cy / 2) ** 2))
-
-
 @pytest.fixture(scope="module")
 def vm():
     return prepare(shipped_vehicle("tractor_semitrailer_4x2"))
@@ -134,8 +126,8 @@ def test_a_right_turn_mirrors_a_left_turn(vm, speed, wheel_deg, duration):
         r = simulate(vm, _manoeuvre(duration, speed, sign * wheel_deg))
         assert r.info.status == "success"
         tail = r["time"] > 0.75 * duration
-        front = _radius(r["tractor.steer.x"][tail], r["tractor.steer.y"][tail])
-        last = _radius(r["trailer.axle3.x"][tail], r["trailer.axle3.y"][tail])
+        front = circle_radius(r["tractor.steer.x"][tail], r["tractor.steer.y"][tail])
+        last = circle_radius(r["trailer.axle3.x"][tail], r["trailer.axle3.y"][tail])
         art = float(r["trailer.articulation"][tail].mean())
         assert np.sign(art) == -sign  # ψ_trailer − ψ_tractor: negative turning left
         out[sign] = np.array([front, abs(art), front - last])
