@@ -9,6 +9,7 @@ C_rr, the tyre file has none) at constant speed."""
 import numpy as np
 import pytest
 
+from truckdyn.analysis.offtracking import circle_radius
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
