@@ -9,17 +9,25 @@ rolled 3 % less than the steady model's). The left and right ramps are halved at
 |a_y|: the propshaft torque's roll (the same in both turns, which the steady model lacks)
 cancels (see ``test_steady_vs_dynamic.py``).
 
-Measured (halved / steady − 1, a_y 0.1 / 0.2 / 0.3 g): 4x2 trailer front end +2.4 / +1.3 /
-+0.6 %, the supports' mean (the frame body) +1.0 / +0.3 / 0.0 %, rear end −1.3 / −0.5 /
-−0.7 %, twist front − rear +11.8 / +7.4 / +6.4 % (0.92 against 0.82°, 1.25 / 1.16°, 1.51 /
-1.42°), the tractor +3.3 / +1.6 / +0.8 %; SRT (left ramp) 0.3818 g, steady 0.3820 g.
-Flatbed (a_y 0.1 / 0.2 g; its SRT is 0.31 g): front +2.9 / +1.4 %, supports +1.2 / +0.4 %,
-rear −3.5 / −2.8 %, twist −10.3 / −6.4 % (−2.05 against −2.28°, −4.77 / −5.09°); SRT
-0.3209 g, steady 0.3137 g. With GJ 10⁹ the 4x2's rolls agree within 0.6 % and its SRT to
-0.0002 g: what is left is in the twist, open (the ramp shares the lateral forces by the
-axles' slip, the steady model by the loads; the twist's gap is nearly constant on the 4x2,
-0.07–0.1°). The tolerances are those gaps with a margin; before, the twist was 25–34 %
-apart and the rear-end roll 9–10 %. Angles in rad.
+The roll and twist are compared on the shipped ramp slowed four times (0.5°/s of steering
+wheel): at the shipped 2°/s the ramp is not quasi-static for the twist. The gap is a lag in
+proportion to the rate, the same at every a_y: on the 4x2 the halved twist exceeds the
+steady model's by 0.100 / 0.091 / 0.100° at 0.1 / 0.2 / 0.3 g at the shipped rate, by
+0.032 / 0.028 / 0.032° at half of it and by +0.002 / −0.002 / −0.002° at a quarter (with no
+fifth-wheel lash the same 0.10°, so not the lash); the tractor's roll gap goes 0.064 →
+0.037 → 0.023° (0.1 g). The SRT is taken from the shipped ramp.
+
+Measured at a quarter of the rate (halved / steady − 1, a_y 0.1 / 0.2 / 0.3 g): 4x2 trailer
+front end +0.72 / +0.38 / +0.01 %, the supports' mean (the frame body) +0.04 / −0.19 /
+−0.33 %, rear end +0.91 / +0.53 / +0.04 %, twist front − rear +0.19 / −0.19 / −0.14 %
+(0.7623 against 0.7608°), the tractor +1.27 / +0.68 / +0.19 %; SRT (shipped left ramp)
+0.3818 g, steady 0.3820 g. Flatbed (a_y 0.1 / 0.2 g; its SRT is 0.31 g): front +0.66 /
++0.24 %, supports −0.03 / −0.25 %, rear −0.95 / −1.54 %, twist −2.59 / −2.99 % (at the
+shipped rate −9.7 / −6.1 %, at an eighth −1.6 / −2.6 %: 2–2.5 % of its 2–5° twist is not
+the rate and is left open — the ramp shares the tridem's lateral forces by the axles' slip,
+the steady model by their loads); SRT 0.321 g, steady 0.314 g. The tolerances are those
+gaps with a margin of the rate's remainder; before the beam had one roll physics, the twist
+was 25–34 % apart and the rear-end roll 9–10 %. Angles in rad.
 """
 
 import numpy as np
@@ -28,8 +36,9 @@ from test_steady_vs_dynamic import TRAILER_AXLES, _ramp, trailer_ay
 
 from truckdyn.analysis.metrics import load_transfer_ratio, static_rollover_threshold_from_ramp
 from truckdyn.constants import G
+from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
-from truckdyn.run import prepare
+from truckdyn.run import prepare, simulate
 from truckdyn.steady.model import SteadyModel, steady_state
 from truckdyn.steady.rollover import rollover_threshold
 
@@ -37,14 +46,29 @@ FRAME = ("trailer.frame.front_roll", "trailer.chassis.cg.roll", "trailer.frame.r
          "trailer.frame.twist", "tractor.chassis.cg.roll")
 
 
+SLOWER = 4.0
+"""The roll and twist comparison's ramp is the shipped one this many times slower."""
+TWIST_TOL = {"tractor_semitrailer_4x2": 0.01, "flatbed": 0.035}
+
+
+def _slow_ramp(vm, sign: float):
+    """The shipped ramp steer, :data:`SLOWER` times slower, to the left (``sign`` 1) or
+    right."""
+    man = load_manoeuvre(find_manoeuvre("ramp_steer_rollover"))
+    steering = man.driver.steering.model_copy(update={"angle_deg": [
+        [SLOWER * t, sign * a] for t, a in man.driver.steering.angle_deg]})
+    man = man.model_copy(update={"duration": SLOWER * man.duration,
+                                 "driver": man.driver.model_copy(update={"steering": steering})})
+    return simulate(vm, man, output_rate_hz=20.0)
+
+
 @pytest.fixture(scope="module", params=["tractor_semitrailer_4x2", "flatbed"])
 def ramps(request):
     c = with_chassis(load_vehicle(shipped_vehicle(request.param)),
                      {"tractor": "rigid", "trailer": "beam"})
     vm = prepare(c)
-    left, _ = _ramp(vm, [], 1.0)
-    right, _ = _ramp(vm, [], -1.0)
-    return request.param, c, SteadyModel(c), left, right
+    shipped, _ = _ramp(vm, [], 1.0)
+    return request.param, c, SteadyModel(c), _slow_ramp(vm, 1.0), _slow_ramp(vm, -1.0), shipped
 
 
 def _halved(left, right, ay_g: float):
@@ -62,7 +86,7 @@ def _halved(left, right, ay_g: float):
 
 @pytest.mark.parametrize("ay_g", [0.1, 0.2, 0.3])
 def test_the_beam_trailer_rolls_and_twists_as_the_steady_model_says(ramps, ay_g):
-    name, c, model, left, right = ramps
+    name, c, model, left, right, _ = ramps
     if name == "flatbed" and ay_g > 0.25:
         pytest.skip("the flatbed's SRT is 0.31 g")
     ay, halved = _halved(left, right, ay_g)
@@ -70,19 +94,19 @@ def test_the_beam_trailer_rolls_and_twists_as_the_steady_model_says(ramps, ay_g)
     u = c.unit("trailer")
     supports = [c.couplings[0].x_towed, float(np.mean([a.x for a in u.axles]))]
     front, rear = steady.roll("trailer", [0.0, u.chassis.length])
-    assert halved["trailer.frame.front_roll"] == pytest.approx(front, rel=0.035)
+    assert halved["trailer.frame.front_roll"] == pytest.approx(front, rel=0.02)
     assert halved["trailer.chassis.cg.roll"] == pytest.approx(
         np.mean(steady.roll("trailer", supports)), rel=0.02)
-    assert halved["trailer.frame.rear_roll"] == pytest.approx(rear, rel=0.045)
+    assert halved["trailer.frame.rear_roll"] == pytest.approx(rear, rel=0.02)
     assert halved["trailer.frame.twist"] == pytest.approx(steady.unit("trailer").twist,
-                                                          rel=0.13)
+                                                          rel=TWIST_TOL[name])
     assert halved["tractor.chassis.cg.roll"] == pytest.approx(
-        steady.roll("tractor", [3.0])[0], rel=0.045)
+        steady.roll("tractor", [3.0])[0], rel=0.02)
 
 
 def test_the_beam_trailer_srt_of_the_ramp_steer_matches_the_steady_model(ramps):
     """Within 0.01 g (the lumped and rigid chassis' bound)."""
-    _, c, model, left, _ = ramps
+    _, c, model, _, _, left = ramps
     ltr = load_transfer_ratio([left[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
                               [left[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(left), ltr)

@@ -27,14 +27,15 @@ the whole unit's frame masses. Each step, after the dynamics:
    those of the collected loads, and the loads are corrected by −K (δ − δ_last) before the
    final march. (A lagged,
    explicit coupling diverges once the beam's twist compliance times the suspension's roll
-   stiffness exceeds one, as on a long trailer.) What remains explicit — the loads passed
-   through the joints and the other units — can still alternate from step to step, so in a
-   run each re-solve moves the deformation half way (:data:`RELAX`) towards the solved one:
-   a steady load is reached within a few steps, and the error estimate keeps re-solving
-   until it is.
+   stiffness exceeds one, as on a long trailer.) What the mount solve leaves out — how the
+   changed mount loads change the bodies' accelerations, hence the loads passed through the
+   joints and the frames' d'Alembert loads — is converged within the step in a run
+   (:func:`truckdyn.assemble.kernel.coupled_beam_step`: the dynamics re-evaluated on the new
+   deformation until it stops moving, relaxed by Aitken's factor).
 4. The struts' chassis points then move with the deformation at their stations (vertical and
    lateral deflection; the twist moves them about the neutral axis and turns their axes), so
-   the next step's forces act on the deformed chassis: a lag of one step. The joints' springs
+   the forces act on the deformed chassis (in a run, the step's own deformation once the
+   coupling is converged; at rest, the equilibrium's rounds). The joints' springs
    and lash act on the angle to the deformed frame (``joint_twist``: the twist at the
    joint's station, taken off the joint's coordinate); the joints themselves (the axles'
    bounce + roll, couplings) stay at their undeformed places, so the deflections at an axle
@@ -66,8 +67,6 @@ from truckdyn.tables import Piecewise
 PV, CY, PL, CZ, TX = range(5)
 # columns of the nodal deformation: vertical, lateral deflection [m], twist [rad]
 DW, DV, DPHI = range(3)
-RELAX = 0.5
-"""Under-relaxation of each re-solve in a run (see the module docstring)."""
 STRUT_MOUNT, JOINT_MOUNT = 0, 1
 
 
@@ -111,14 +110,17 @@ class BeamArrays(NamedTuple):
 class BeamWork(NamedTuple):
     """Per-run beam state: nodal ``deformation`` (nn, 3), the loads of the last solve
     ``solved`` (nn, 5), scratch ``loads`` (nn, 5), each strut's chassis-point ``mount``
-    displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes), ``counts`` (steps, resolves),
+    displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes),
     ``imbalance`` (nf,) the largest balance correction [N]; ``joint_twist`` (nv) the
     deformation's roll at the joints' stations as seen by their rotation coordinates [rad];
     scratch ``tau`` (nv), ``a``, ``k`` (nm, nm) and ``b`` (nm, 2) of the mount solve;
     ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies' inertias and bias forces of the
     last kinematics, kept before the forward dynamics overwrites them (empty without a
     frame: :func:`keep_body_terms`); ``couple`` (nb) the roll feedback's resultant on each
-    frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies)."""
+    frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies);
+    ``residual`` (nn, 3) the last coupling iteration's deformation change, scaled by the
+    tolerances, and ``omega`` (1,) its relaxation factor (kept from step to step);
+    ``counts`` (3): steps, re-solves, coupling iterations of a run."""
 
     deformation: np.ndarray
     solved: np.ndarray
@@ -135,16 +137,19 @@ class BeamWork(NamedTuple):
     inertia: np.ndarray
     bias: np.ndarray
     couple: np.ndarray
+    residual: np.ndarray
+    omega: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
     nn, nm = ba.s.shape[0], ba.mount_kind.shape[0]
     kept = nb if ba.body.shape[0] > 0 else 0
     return BeamWork(np.zeros((nn, 3)), np.full((nn, 5), np.inf), np.zeros((nn, 5)),
-                    np.zeros((ns, 3)), np.zeros(2, dtype=np.int64),
+                    np.zeros((ns, 3)), np.zeros(3, dtype=np.int64),
                     np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
                     np.zeros((nm, 2)), np.zeros((nn, 3)), np.zeros(nv), np.zeros((nm, nm)),
-                    np.zeros((kept, 6, 6)), np.zeros((kept, 6)), np.zeros(kept))
+                    np.zeros((kept, 6, 6)), np.zeros((kept, 6)), np.zeros(kept),
+                    np.zeros((nn, 3)), np.ones(1))
 
 
 @njit(cache=True, inline="always")
@@ -544,7 +549,6 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
                 d.IA[i, a, b] = bw.inertia[i, a, b]
     rnea_passes(m, d, qdd, fext, bw.tau)
     collect_loads(m, ba, d, ea.st_pa, strut_points, strut_force, bw)
-    bw.counts[0] += 1
     moved = force
     for f in range(ba.body.shape[0]):
         ft, mt = ba.tol[f, 0], ba.tol[f, 1]
@@ -563,13 +567,7 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
     _solve_mounts(m, ba, ea, q, bw)
     for f in range(ba.body.shape[0]):
         march(ba, f, bw.loads, bw.deformation)
-    if not force:  # under-relaxed in time (see the module docstring)
-        for n in range(bw.deformation.shape[0]):
-            for c in range(3):
-                bw.deformation[n, c] = bw.previous[n, c] + RELAX * (
-                    bw.deformation[n, c] - bw.previous[n, c])
     move_mounts(ba, ea.st_pa, bw)
-    bw.counts[1] += 1
     return True
 
 

@@ -17,7 +17,16 @@ from truckdyn.road.kernel import RoadArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
-from .beam_frame import BeamArrays, BeamWork, apply_feedback, keep_body_terms, new_beam_work
+from .beam_frame import (
+    DPHI,
+    BeamArrays,
+    BeamWork,
+    apply_feedback,
+    beam_step,
+    keep_body_terms,
+    move_mounts,
+    new_beam_work,
+)
 from .elements import (
     N_STRUT_OUT,
     N_TYRE_OUT,
@@ -103,6 +112,72 @@ def accelerations(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: 
     vehicle_forces(m, ea, d, q, v, x)
     keep_body_terms(d, x.beam)
     aba_passes(m, d, d.tau, d.fext, qdd)
+
+
+DEFLECTION_TOL = 1.0e-4
+"""m: the beam coupling is converged when no node's deflection moves by more than this."""
+TWIST_TOL = 1.0e-2 * np.pi / 180.0
+"""rad (0.01°): the same for the twist."""
+MAX_COUPLING_ITERATIONS = 30
+
+
+@njit(cache=True, error_model="numpy")
+def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data,
+                      q: np.ndarray, v: np.ndarray, x: Work, qdd: np.ndarray) -> None:  # fmt: skip
+    """The beam chassis' step of a run after :func:`accelerations` at (q, v), converged with
+    the dynamics at this state. The deformation D and the dynamics form an algebraic loop:
+    the mount loads and the roll feedback's couple (``bw.couple``) change the bodies'
+    accelerations, hence the joints' and d'Alembert loads the solve F takes. So when the
+    error estimate re-solves, D_{k+1} = D_k + ω_k (F(D_k) − D_k) with the dynamics
+    re-evaluated on each D_{k+1}, until no node moves by more than :data:`DEFLECTION_TOL`
+    and :data:`TWIST_TOL`, ω being Aitken's (Irons–Tuck) factor, which damps the loop's
+    alternating mode; and the dynamics are re-evaluated too while the couple they used
+    differs from the one of the loads collected on them by more than the frame's
+    ``moment_tol`` (a couple lagged by a step gives a first-order error: 0.5 % of the
+    tractor's lateral acceleration peak in the 60 km/h lane change at 4 ms). ``qdd`` is left
+    as the accelerations of the last evaluation; ``bw.counts`` counts steps, re-solves and
+    re-evaluations."""
+    bw = x.beam
+    if ba.body.shape[0] == 0:
+        return
+    bw.counts[0] += 1
+    used = bw.couple.copy()
+    solved = beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw,
+                       False)  # fmt: skip
+    if solved:
+        bw.counts[1] += 1
+    deformation, previous, residual = bw.deformation, bw.previous, bw.residual
+    omega = min(1.0, max(0.1, bw.omega[0]))
+    for k in range(MAX_COUPLING_ITERATIONS):
+        worst, num, den = 0.0, 0.0, 0.0
+        for i in range(used.shape[0]):
+            if ba.frame_of[i] >= 0:
+                worst = max(worst, abs(bw.couple[i] - used[i]) / ba.tol[ba.frame_of[i], 1])
+        if solved:
+            for n in range(deformation.shape[0]):
+                for c in range(3):
+                    r = (deformation[n, c] - previous[n, c]) / (TWIST_TOL if c == DPHI
+                                                                else DEFLECTION_TOL)  # fmt: skip
+                    worst = max(worst, abs(r))
+                    dr = r - residual[n, c]
+                    num += residual[n, c] * dr
+                    den += dr * dr
+                    residual[n, c] = r
+        if worst <= 1.0:
+            break  # F(D_k) kept: within the tolerances of D_k, on which qdd was evaluated
+        if solved:
+            if k > 0 and den > 0.0:
+                omega = min(1.0, max(0.1, -omega * num / den))
+            for n in range(deformation.shape[0]):
+                for c in range(3):
+                    deformation[n, c] = previous[n, c] + omega * (deformation[n, c]
+                                                                  - previous[n, c])  # fmt: skip
+            move_mounts(ba, ea.st_pa, bw)
+        used[:] = bw.couple
+        accelerations(m, ea, d, q, v, x, qdd)
+        beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw, solved)
+        bw.counts[2] += 1
+    bw.omega[0] = omega
 
 
 @njit(cache=True, error_model="numpy")

@@ -14,8 +14,8 @@ the wheels' spin (brakes, the tyres' low-speed damper), are made trapezoidal
 
 Each step: the driver reads the tractor's front-axle centre (position, heading, forward
 speed) from the last evaluated kinematics (one step old) → actuators → joint accelerations
-→ beam chassis (error estimate, re-solve) → record (q and the velocity at t) → v, q →
-tyre deflections, levelling → stops. Status codes:
+→ beam chassis (error estimate; a re-solve converged with the dynamics) → record (q and the
+velocity at t) → v, q → tyre deflections, levelling → stops. Status codes:
 :data:`RUNNING` (the call's steps done), :data:`STOPPED` (a stop condition of the
 manoeuvre), :data:`DIVERGED` (a state not finite, or beyond :data:`RUNAWAY` m/s),
 :data:`LIFTED` (every tyre of a unit off the ground: rollover).
@@ -29,7 +29,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from truckdyn.assemble.beam_frame import DPHI, DW, BeamArrays, beam_step
+from truckdyn.assemble.beam_frame import DPHI, DW, BeamArrays
 from truckdyn.assemble.elements import (
     ST_C,
     ST_F,
@@ -40,7 +40,7 @@ from truckdyn.assemble.elements import (
     TY_RE,
     ElementArrays,
 )
-from truckdyn.assemble.kernel import Work, accelerations, advance
+from truckdyn.assemble.kernel import Work, accelerations, advance, coupled_beam_step
 from truckdyn.driver.kernel import DriverArrays, driver_step, stop_reached
 from truckdyn.multibody.dynamics import body_point, body_point_acceleration, kinematics
 from truckdyn.multibody.model import Data, ModelArrays
@@ -187,10 +187,9 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         x.fext[:, :] += pr.wrench
         _implicit_spin_dampers(m, ea, ia, x, d, qdd, dt)
         accelerations(m, ea, d, q, ve, x, qdd)
+        coupled_beam_step(m, ea, ba, d, q, ve, x, qdd)
         if step % every == 0:
             _record(rec, step // every, t, q, ve, cmd, istate, x, d, pr, ba)
-        beam_step(m, ba, ea, d, q, ve, qdd, x.strut_points, x.strut_force,
-                  d.fext, x.beam, False)
         for u in range(pr.n_units):
             lifted[u] = 1.0
         for k in range(x.tyres.shape[0]):

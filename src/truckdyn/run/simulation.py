@@ -364,7 +364,8 @@ class Run:
                        solver=solver | {
                            "output_every": every,
                            "chassis": {u.name: u.chassis.kind for u in vm.units},
-                           "beam_steps": int(counts[0]), "beam_resolves": int(counts[1])})
+                           "beam_steps": int(counts[0]), "beam_resolves": int(counts[1]),
+                           "beam_iterations": int(counts[2])})
         return _result(vm, self.rec, kept, self.sensors, info)
 
 
