@@ -21,11 +21,11 @@ Measured at a quarter of the rate (halved / steady − 1, a_y 0.1 / 0.2 / 0.3 g)
 front end +0.72 / +0.38 / +0.01 %, the supports' mean (the frame body) +0.04 / −0.19 /
 −0.33 %, rear end +0.91 / +0.53 / +0.04 %, twist front − rear +0.19 / −0.19 / −0.14 %
 (0.7623 against 0.7608°), the tractor +1.27 / +0.68 / +0.19 %; SRT (shipped left ramp)
-0.3818 g, steady 0.3820 g. Flatbed (a_y 0.1 / 0.2 g; its SRT is 0.31 g): front +0.66 /
+0.3854 g, steady 0.3848 g. Flatbed (a_y 0.1 / 0.2 g; its SRT is 0.31 g): front +0.66 /
 +0.24 %, supports −0.03 / −0.25 %, rear −0.95 / −1.54 %, twist −2.59 / −2.99 % (at the
 shipped rate −9.7 / −6.1 %, at an eighth −1.6 / −2.6 %: 2–2.5 % of its 2–5° twist is not
 the rate and is left open — the ramp shares the tridem's lateral forces by the axles' slip,
-the steady model by their loads); SRT 0.321 g, steady 0.314 g. The tolerances are those
+the steady model by their loads); SRT 0.319 g, steady 0.315 g. The tolerances are those
 gaps with a margin of the rate's remainder; before the beam had one roll physics, the twist
 was 25–34 % apart and the rear-end roll 9–10 %. Angles in rad.
 """
