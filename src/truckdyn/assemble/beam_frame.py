@@ -120,7 +120,10 @@ class BeamWork(NamedTuple):
     frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies);
     ``residual`` (nn, 3) the last coupling iteration's deformation change, scaled by the
     tolerances, and ``omega`` (1,) its relaxation factor (kept from step to step);
-    ``counts`` (3): steps, re-solves, coupling iterations of a run."""
+    ``counts`` (3): steps, re-solves, coupling iterations of a run; ``last`` (nn, 3) and
+    ``couple_last`` (nb) the deformation and couple of the step before, ``predicted`` (1)
+    1 when this step's deformation was extrapolated from them
+    (:func:`truckdyn.assemble.kernel.predict_beam`)."""
 
     deformation: np.ndarray
     solved: np.ndarray
@@ -139,6 +142,9 @@ class BeamWork(NamedTuple):
     couple: np.ndarray
     residual: np.ndarray
     omega: np.ndarray
+    last: np.ndarray
+    couple_last: np.ndarray
+    predicted: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
@@ -149,7 +155,8 @@ def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
                     np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
                     np.zeros((nm, 2)), np.zeros((nn, 3)), np.zeros(nv), np.zeros((nm, nm)),
                     np.zeros((kept, 6, 6)), np.zeros((kept, 6)), np.zeros(kept),
-                    np.zeros((nn, 3)), np.ones(1))
+                    np.zeros((nn, 3)), np.ones(1), np.zeros((nn, 3)), np.zeros(kept),
+                    np.zeros(1))
 
 
 @njit(cache=True, inline="always")

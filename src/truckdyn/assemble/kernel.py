@@ -122,6 +122,38 @@ MAX_COUPLING_ITERATIONS = 30
 
 
 @njit(cache=True, error_model="numpy")
+def predict_beam(ba: BeamArrays, ea: ElementArrays, bw: BeamWork) -> None:
+    """Before a run's step: when the deformation moved by more than the coupling's
+    tolerances (:data:`DEFLECTION_TOL`, :data:`TWIST_TOL`) over the last step, it and the
+    roll feedback's couple are extrapolated linearly from the last two steps (the predictor
+    of :func:`coupled_beam_step`, which then re-solves: a prediction is never kept unsolved).
+    Converged steps move smoothly, so the prediction is within the tolerances most of the
+    time and the step needs no re-evaluation of the dynamics; a deformation that moves less
+    is left to the error estimate."""
+    deformation, last = bw.deformation, bw.last
+    worst = 0.0
+    for n in range(deformation.shape[0]):
+        for c in range(3):
+            step = abs(deformation[n, c] - last[n, c])
+            worst = max(worst, step / (TWIST_TOL if c == DPHI else DEFLECTION_TOL))
+    predict = worst > 1.0
+    for n in range(deformation.shape[0]):
+        for c in range(3):
+            step = deformation[n, c] - last[n, c]
+            last[n, c] = deformation[n, c]
+            if predict:
+                deformation[n, c] += step
+    for i in range(bw.couple.shape[0]):
+        step = bw.couple[i] - bw.couple_last[i]
+        bw.couple_last[i] = bw.couple[i]
+        if predict:
+            bw.couple[i] += step
+    bw.predicted[0] = 1.0 if predict else 0.0
+    if predict:
+        move_mounts(ba, ea.st_pa, bw)
+
+
+@njit(cache=True, error_model="numpy")
 def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data,
                       q: np.ndarray, v: np.ndarray, x: Work, qdd: np.ndarray) -> None:  # fmt: skip
     """The beam chassis' step of a run after :func:`accelerations` at (q, v), converged with
@@ -143,7 +175,7 @@ def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data
     bw.counts[0] += 1
     used = bw.couple.copy()
     solved = beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw,
-                       False)  # fmt: skip
+                       bw.predicted[0] > 0.0)  # fmt: skip
     if solved:
         bw.counts[1] += 1
     deformation, previous, residual = bw.deformation, bw.previous, bw.residual

@@ -40,7 +40,13 @@ from truckdyn.assemble.elements import (
     TY_RE,
     ElementArrays,
 )
-from truckdyn.assemble.kernel import Work, accelerations, advance, coupled_beam_step
+from truckdyn.assemble.kernel import (
+    Work,
+    accelerations,
+    advance,
+    coupled_beam_step,
+    predict_beam,
+)
 from truckdyn.driver.kernel import DriverArrays, driver_step, stop_reached
 from truckdyn.multibody.dynamics import body_point, body_point_acceleration, kinematics
 from truckdyn.multibody.model import Data, ModelArrays
@@ -186,6 +192,7 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         apply_inputs(ia, d, q, ve, cmd, istate, dt, x.steer, x.tau, x.fext)
         x.fext[:, :] += pr.wrench
         _implicit_spin_dampers(m, ea, ia, x, d, qdd, dt)
+        predict_beam(ba, ea, x.beam)
         accelerations(m, ea, d, q, ve, x, qdd)
         coupled_beam_step(m, ea, ba, d, q, ve, x, qdd)
         if step % every == 0:

@@ -415,6 +415,8 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
     road = build_road(man.road)
     istate = new_input_state(ia, ring)
     x = copy_work(eq.work, road)
+    x.beam.last[:, :] = x.beam.deformation  # the run starts at rest: nothing to extrapolate
+    x.beam.couple_last[:] = x.beam.couple
     q, v, _ = _start(vm, eq, man.initial_speed, road)
     _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     n_steps = round(man.duration / dt)
