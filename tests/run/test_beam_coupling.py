@@ -45,10 +45,11 @@ def beam(lane_change):
 def test_the_beam_peaks_at_the_default_step_are_as_close_as_the_rigid_ones(beam, lane_change):
     """The step's own error — the integrator's, the driver reading the last step's state —
     is the rigid chassis' (largest 0.66 %, the articulation angle); the beam's is the same
-    within 20 % (0.74 %, same channel; 0.79 % over the whole manoeuvre): its coupling tolerances (0.01°, 0.1 mm, the load
-    tolerances) add nothing visible. Before the coupling was converged (a re-solve moved the
-    deformation half way, the roll feedback's couple lagged a step) the beam's error was
-    2.1 % over the whole manoeuvre, on the tractor's lateral acceleration."""
+    within 20 % (0.76 %, same channel; 0.79 % over the whole manoeuvre): its coupling
+    tolerances (0.01°, 0.1 mm, the load tolerances) add nothing visible. Before the coupling
+    was converged (a re-solve moved the deformation half way, the roll feedback's couple
+    lagged a step) the beam's error was 2.1 % over the whole manoeuvre, on the tractor's
+    lateral acceleration, and this test failed."""
     beam_error = _peak_errors(*beam).max()
     rigid_error = _peak_errors(*_runs("rigid", lane_change)).max()
     assert beam[0].info.solver["beam_resolves"] > 0
