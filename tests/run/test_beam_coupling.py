@@ -11,8 +11,13 @@ from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
 from truckdyn.describe.vehicle import shipped_vehicle
 from truckdyn.run import prepare, simulate
 
-PEAKS = ("tractor.chassis.cg.ay", "trailer.chassis.cg.ay", "tractor.chassis.cg.yaw_rate",
-         "tractor.cabin.roll_rate", "trailer.articulation")  # benchmarks/bench_run.py's
+PEAKS = (
+    "tractor.chassis.cg.ay",
+    "trailer.chassis.cg.ay",
+    "tractor.chassis.cg.yaw_rate",
+    "tractor.cabin.roll_rate",
+    "trailer.articulation",
+)  # benchmarks/bench_run.py's
 FINE = 2.5e-4  # s; the output rate (250 Hz) samples both runs at the same instants
 START = 1.5  # s, the window's start (the steering starts at 1.4 s)
 
@@ -33,8 +38,9 @@ def _window(r, channel):
 
 
 def _peak_errors(run, fine) -> np.ndarray:
-    return np.array([abs(np.abs(_window(run, c)).max() / np.abs(_window(fine, c)).max() - 1.0)
-                     for c in PEAKS])
+    return np.array(
+        [abs(np.abs(_window(run, c)).max() / np.abs(_window(fine, c)).max() - 1.0) for c in PEAKS]
+    )
 
 
 @pytest.fixture(scope="module")

@@ -42,8 +42,13 @@ from truckdyn.run import prepare, simulate
 from truckdyn.steady.model import SteadyModel, steady_state
 from truckdyn.steady.rollover import rollover_threshold
 
-FRAME = ("trailer.frame.front_roll", "trailer.chassis.cg.roll", "trailer.frame.rear_roll",
-         "trailer.frame.twist", "tractor.chassis.cg.roll")
+FRAME = (
+    "trailer.frame.front_roll",
+    "trailer.chassis.cg.roll",
+    "trailer.frame.rear_roll",
+    "trailer.frame.twist",
+    "tractor.chassis.cg.roll",
+)
 
 
 SLOWER = 4.0
@@ -55,17 +60,23 @@ def _slow_ramp(vm, sign: float):
     """The shipped ramp steer, :data:`SLOWER` times slower, to the left (``sign`` 1) or
     right."""
     man = load_manoeuvre(find_manoeuvre("ramp_steer_rollover"))
-    steering = man.driver.steering.model_copy(update={"angle_deg": [
-        [SLOWER * t, sign * a] for t, a in man.driver.steering.angle_deg]})
-    man = man.model_copy(update={"duration": SLOWER * man.duration,
-                                 "driver": man.driver.model_copy(update={"steering": steering})})
+    steering = man.driver.steering.model_copy(
+        update={"angle_deg": [[SLOWER * t, sign * a] for t, a in man.driver.steering.angle_deg]}
+    )
+    man = man.model_copy(
+        update={
+            "duration": SLOWER * man.duration,
+            "driver": man.driver.model_copy(update={"steering": steering}),
+        }
+    )
     return simulate(vm, man, output_rate_hz=20.0)
 
 
 @pytest.fixture(scope="module", params=["tractor_semitrailer_4x2", "flatbed"])
 def ramps(request):
-    c = with_chassis(load_vehicle(shipped_vehicle(request.param)),
-                     {"tractor": "rigid", "trailer": "beam"})
+    c = with_chassis(
+        load_vehicle(shipped_vehicle(request.param)), {"tractor": "rigid", "trailer": "beam"}
+    )
     vm = prepare(c)
     shipped, _ = _ramp(vm, [], 1.0)
     return request.param, c, SteadyModel(c), _slow_ramp(vm, 1.0), _slow_ramp(vm, -1.0), shipped
@@ -96,19 +107,25 @@ def test_the_beam_trailer_rolls_and_twists_as_the_steady_model_says(ramps, ay_g)
     front, rear = steady.roll("trailer", [0.0, u.chassis.length])
     assert halved["trailer.frame.front_roll"] == pytest.approx(front, rel=0.02)
     assert halved["trailer.chassis.cg.roll"] == pytest.approx(
-        np.mean(steady.roll("trailer", supports)), rel=0.02)
+        np.mean(steady.roll("trailer", supports)), rel=0.02
+    )
     assert halved["trailer.frame.rear_roll"] == pytest.approx(rear, rel=0.02)
-    assert halved["trailer.frame.twist"] == pytest.approx(steady.unit("trailer").twist,
-                                                          rel=TWIST_TOL[name])
+    assert halved["trailer.frame.twist"] == pytest.approx(
+        steady.unit("trailer").twist, rel=TWIST_TOL[name]
+    )
     assert halved["tractor.chassis.cg.roll"] == pytest.approx(
-        steady.roll("tractor", [3.0])[0], rel=0.02)
+        steady.roll("tractor", [3.0])[0], rel=0.02
+    )
 
 
 def test_the_beam_trailer_srt_of_the_ramp_steer_matches_the_steady_model(ramps):
     """Within 0.01 g (the lumped and rigid chassis' bound)."""
     _, c, model, _, _, left = ramps
-    ltr = load_transfer_ratio([left[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
-                              [left[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES])
+    ltr = load_transfer_ratio(
+        [left[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
+        [left[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
+    )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(left), ltr)
-    assert dynamic == pytest.approx(rollover_threshold(c, tilt_table=False, model=model).srt_g,
-                                    abs=0.01)
+    assert dynamic == pytest.approx(
+        rollover_threshold(c, tilt_table=False, model=model).srt_g, abs=0.01
+    )

@@ -150,13 +150,28 @@ class BeamWork(NamedTuple):
 def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
     nn, nm = ba.s.shape[0], ba.mount_kind.shape[0]
     kept = nb if ba.body.shape[0] > 0 else 0
-    return BeamWork(np.zeros((nn, 3)), np.full((nn, 5), np.inf), np.zeros((nn, 5)),
-                    np.zeros((ns, 3)), np.zeros(3, dtype=np.int64),
-                    np.zeros(ba.body.shape[0]), np.zeros(nv), np.zeros((nm, nm)),
-                    np.zeros((nm, 2)), np.zeros((nn, 3)), np.zeros(nv), np.zeros((nm, nm)),
-                    np.zeros((kept, 6, 6)), np.zeros((kept, 6)), np.zeros(kept),
-                    np.zeros((nn, 3)), np.ones(1), np.zeros((nn, 3)), np.zeros(kept),
-                    np.zeros(1))
+    return BeamWork(
+        np.zeros((nn, 3)),
+        np.full((nn, 5), np.inf),
+        np.zeros((nn, 5)),
+        np.zeros((ns, 3)),
+        np.zeros(3, dtype=np.int64),
+        np.zeros(ba.body.shape[0]),
+        np.zeros(nv),
+        np.zeros((nm, nm)),
+        np.zeros((nm, 2)),
+        np.zeros((nn, 3)),
+        np.zeros(nv),
+        np.zeros((nm, nm)),
+        np.zeros((kept, 6, 6)),
+        np.zeros((kept, 6)),
+        np.zeros(kept),
+        np.zeros((nn, 3)),
+        np.ones(1),
+        np.zeros((nn, 3)),
+        np.zeros(kept),
+        np.zeros(1),
+    )
 
 
 @njit(cache=True, inline="always")
@@ -205,10 +220,22 @@ def _add_load(ba: BeamArrays, d: Data, f: int, loads: np.ndarray, deformation: n
     gx = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
     gy = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
     gz = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-    return _add_local(ba, f, loads, deformation, 1.0, lx, ly, lz, gx, gy, gz,
-               R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz,
-               R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz,
-               R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+    return _add_local(
+        ba,
+        f,
+        loads,
+        deformation,
+        1.0,
+        lx,
+        ly,
+        lz,
+        gx,
+        gy,
+        gz,
+        R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz,
+        R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz,
+        R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz,
+    )
 
 
 @njit(cache=True, inline="always")
@@ -263,8 +290,22 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, st_pa: np.ndarray,
             gy = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
             gz = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
             ly, lz = st_pa[e, 1] + bw.mount[e, 0], st_pa[e, 2] + bw.mount[e, 1] - ba.z_na[f]
-            _add_local(ba, f, loads, bw.deformation, 0.0, st_pa[e, 0], ly, lz,
-                       R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz, gy, gz, 0.0, 0.0, 0.0)
+            _add_local(
+                ba,
+                f,
+                loads,
+                bw.deformation,
+                0.0,
+                st_pa[e, 0],
+                ly,
+                lz,
+                R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz,
+                gy,
+                gz,
+                0.0,
+                0.0,
+                0.0,
+            )
             rx = strut_points[e, 0] - d.r[i, 0]
             ry = strut_points[e, 1] - d.r[i, 1]
             rz = strut_points[e, 2] - d.r[i, 2]
@@ -275,9 +316,22 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, st_pa: np.ndarray,
         for body, sign in ((m.bu_a[e], -1.0), (m.bu_b[e], 1.0)):
             if body >= 0 and ba.frame_of[body] >= 0:
                 px, py, pz, fx, fy, fz, _ = bushing_force(m, d, e)
-                bw.couple[body] += _add_load(ba, d, ba.frame_of[body], loads, bw.deformation,
-                                             px, py, pz, sign * fx, sign * fy, sign * fz, 0.0,
-                                             0.0, 0.0)
+                bw.couple[body] += _add_load(
+                    ba,
+                    d,
+                    ba.frame_of[body],
+                    loads,
+                    bw.deformation,
+                    px,
+                    py,
+                    pz,
+                    sign * fx,
+                    sign * fy,
+                    sign * fz,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
     for c in range(m.parent.shape[0]):
         for f, sign in ((ba.body_frame[c], -1.0), (ba.frame_of[c] if m.parent[c] >= 0 else -1,
                                                     1.0)):  # fmt: skip
@@ -288,12 +342,13 @@ def collect_loads(m: ModelArrays, ba: BeamArrays, d: Data, st_pa: np.ndarray,
             n0 = sign * d.pa[c, 3] - (ry * F2 - rz * F1)
             n1 = sign * d.pa[c, 4] - (rz * F0 - rx * F2)
             n2 = sign * d.pa[c, 5] - (rx * F1 - ry * F0)
-            bw.couple[ba.body[f]] += _add_load(ba, d, f, loads, bw.deformation, rx, ry, rz,
-                                               F0, F1, F2, n0, n1, n2)
+            bw.couple[ba.body[f]] += _add_load(
+                ba, d, f, loads, bw.deformation, rx, ry, rz, F0, F1, F2, n0, n1, n2
+            )
     for f in range(ba.body.shape[0]):
         i = ba.body[f]
         R = d.R[i]
-        al = (R[0, 0] * d.acc[i, 3] + R[1, 0] * d.acc[i, 4] + R[2, 0] * d.acc[i, 5])
+        al = R[0, 0] * d.acc[i, 3] + R[1, 0] * d.acc[i, 4] + R[2, 0] * d.acc[i, 5]
         # a rigid body's point acceleration is affine in the point: at the neutral axis it
         # is g0 + x·g1 (frame axes) with x = c − s
         g0 = _frame_acceleration(d, i, R, 0.0, ba.z_na[f])
@@ -419,7 +474,8 @@ def move_mounts(ba: BeamArrays, st_pa: np.ndarray, bw: BeamWork) -> None:
     for k in range(ba.jt_dof.shape[0]):
         f = ba.jt_frame[k]
         bw.joint_twist[ba.jt_dof[k]] += ba.jt_sign[k] * _value_at(
-            ba.s, ba.ptr[f], ba.ptr[f + 1], DPHI, bw.deformation, ba.jt_station[k])
+            ba.s, ba.ptr[f], ba.ptr[f + 1], DPHI, bw.deformation, ba.jt_station[k]
+        )
     for e in range(st_pa.shape[0]):
         f = ba.strut_frame[e]
         if f < 0:
@@ -578,7 +634,6 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
     return True
 
 
-
 # ------------------------------------------------------------------------------ building
 
 
@@ -596,8 +651,10 @@ def _segment_nodes(unit) -> np.ndarray:
     if isinstance(seg, int):
         return np.linspace(0.0, c.length, seg + 1)
     if abs(sum(seg) - c.length) > 1e-9 * c.length:
-        raise SpecError(f"{unit.name}.chassis.beam.segments: the lengths add up to "
-                        f"{sum(seg):g} m, not the chassis length {c.length:g} m")
+        raise SpecError(
+            f"{unit.name}.chassis.beam.segments: the lengths add up to "
+            f"{sum(seg):g} m, not the chassis length {c.length:g} m"
+        )
     return np.concatenate([[0.0], np.cumsum(seg)])
 
 
@@ -613,8 +670,11 @@ def _frame_rotations(model, frames: list[int], c: list[float]) -> dict[str, np.n
 
     def x_rotations(i: int, axis: np.ndarray) -> list[tuple[int, float]]:
         cols = range(ma.iv[i + 1] - ma.iv[i])
-        return [(int(ma.iv[i]) + k, float(d.S[i, 3:6, k] @ axis)) for k in cols
-                if abs(abs(d.S[i, 3:6, k] @ axis) - 1.0) < 1e-9]
+        return [
+            (int(ma.iv[i]) + k, float(d.S[i, 3:6, k] @ axis))
+            for k in cols
+            if abs(abs(d.S[i, 3:6, k] @ axis) - 1.0) < 1e-9
+        ]
 
     rows = []
     for i in range(ma.parent.shape[0]):
@@ -625,13 +685,14 @@ def _frame_rotations(model, frames: list[int], c: list[float]) -> dict[str, np.n
             if b in index:
                 f = index[b]
                 station = c[f] - float(d.R[b][:, 0] @ (d.r[i] - d.r[b]))
-                rows += [(dof, f, station, sign * cos)
-                         for dof, cos in x_rotations(i, d.R[b][:, 0])]
+                rows += [(dof, f, station, sign * cos) for dof, cos in x_rotations(i, d.R[b][:, 0])]
     cols = list(zip(*rows, strict=True)) if rows else [(), (), (), ()]
-    return {"jt_dof": np.array(cols[0], dtype=np.int64),
-            "jt_frame": np.array(cols[1], dtype=np.int64),
-            "jt_station": np.array(cols[2], dtype=float),
-            "jt_sign": np.array(cols[3], dtype=float)}
+    return {
+        "jt_dof": np.array(cols[0], dtype=np.int64),
+        "jt_frame": np.array(cols[1], dtype=np.int64),
+        "jt_station": np.array(cols[2], dtype=float),
+        "jt_sign": np.array(cols[3], dtype=float),
+    }
 
 
 def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> BeamArrays:
@@ -651,14 +712,18 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
         body.append(model.body_index(name))
         cs.append(vb.unit_x[u.name] - origin[0])
         zna.append(u.chassis.neutral_axis_height - origin[2])
-        supports = sorted(([towed[u.name].x_towed] if u.name in towed else [])
-                          + [float(np.mean([u.axles[k].x for k in group]))
-                             for group in axle_supports(u)])
+        supports = sorted(
+            ([towed[u.name].x_towed] if u.name in towed else [])
+            + [float(np.mean([u.axles[k].x for k in group])) for group in axle_supports(u)]
+        )
         refs.append((supports[0], supports[-1]))
         s = frame_nodes(u, (supports[0], supports[-1]))
         mids = 0.5 * (s[:-1] + s[1:])
-        for key, prop in (("eiv", u.chassis.EI_vertical), ("eil", u.chassis.EI_lateral),
-                          ("gj", u.chassis.GJ)):
+        for key, prop in (
+            ("eiv", u.chassis.EI_vertical),
+            ("eil", u.chassis.EI_lateral),
+            ("gj", u.chassis.GJ),
+        ):
             cols[key].extend([*(1.0 / Piecewise.of(prop).at(mids)), 0.0])
         lump = np.zeros((len(s), 4))
         parts = frame_bodies(u) + [Body(-b.mass, b.at, b.inertia) for b in removed[u.name]]
@@ -680,12 +745,20 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
     parent = model.arrays.parent
     rotations = _frame_rotations(model, body, cs)
     lashed = {int(model.arrays.iv[model.joint_index(j)]) for j, *_ in vb.lash}
-    sprung = [k for k, dof in enumerate(rotations["jt_dof"])
-              if model.arrays.stiffness[dof] > 0.0 or int(dof) in lashed]
-    mounts = [[(STRUT_MOUNT, e, st.rate0) for e, st in enumerate(vb.struts)
-               if st.a == b and st.axis in (1, 2) and st.rate0 > 0.0]
-              + [(JOINT_MOUNT, k, 0.0) for k in sprung if rotations["jt_frame"][k] == f]
-              for f, b in enumerate(body)]
+    sprung = [
+        k
+        for k, dof in enumerate(rotations["jt_dof"])
+        if model.arrays.stiffness[dof] > 0.0 or int(dof) in lashed
+    ]
+    mounts = [
+        [
+            (STRUT_MOUNT, e, st.rate0)
+            for e, st in enumerate(vb.struts)
+            if st.a == b and st.axis in (1, 2) and st.rate0 > 0.0
+        ]
+        + [(JOINT_MOUNT, k, 0.0) for k in sprung if rotations["jt_frame"][k] == f]
+        for f, b in enumerate(body)
+    ]
     flat = [x for members in mounts for x in members]
 
     def placed(f: int, kind: int, ref: int) -> tuple[float, tuple[float, float, float]]:
@@ -698,8 +771,10 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
     where = [placed(f, kind, ref) for f, members in enumerate(mounts) for kind, ref, _ in members]
     frame_of_mount = [f for f, members in enumerate(mounts) for _ in members]
     nodes = np.array(cols["s"])
-    located = [_locate(nodes, ptr[f], ptr[f + 1], station)
-               for f, (station, _) in zip(frame_of_mount, where, strict=True)]
+    located = [
+        _locate(nodes, ptr[f], ptr[f + 1], station)
+        for f, (station, _) in zip(frame_of_mount, where, strict=True)
+    ]
 
     def arr(values, dtype=np.float64, shape=(-1,)):
         return np.ascontiguousarray(np.array(values, dtype=dtype).reshape(shape))
@@ -725,7 +800,7 @@ def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> B
     bw = new_beam_work(ba, len(vb.struts), model.nb, model.nv)
     for f, members in enumerate(mounts):
         lo, n = int(ba.mount_ptr[f]), len(members)
-        block = ba.g[ba.g_ptr[f]:ba.g_ptr[f + 1]].reshape(n, n)
+        block = ba.g[ba.g_ptr[f] : ba.g_ptr[f + 1]].reshape(n, n)
         for j in range(n):
             bw.loads[:, :] = 0.0
             _mount_load(ba, lo + j, 1.0, bw.loads)

@@ -70,10 +70,21 @@ class Work(NamedTuple):
 
 def new_work(nb: int, nv: int, ns: int, nt: int, ba: BeamArrays, road: RoadArrays) -> Work:
     """A zeroed :class:`Work` for a vehicle of these sizes on ``road``."""
-    return Work(np.zeros(ns), np.zeros((nt, 2)), np.zeros(nt), np.zeros(nv), np.zeros((nb, 6)),
-                np.zeros((ns, N_STRUT_OUT)), np.zeros((ns, 3)), np.zeros((ns, 3)),
-                np.zeros((nt, N_TYRE_OUT)), np.zeros((2, N_OUT)), np.zeros(ns),
-                new_beam_work(ba, ns, nb, nv), road)
+    return Work(
+        np.zeros(ns),
+        np.zeros((nt, 2)),
+        np.zeros(nt),
+        np.zeros(nv),
+        np.zeros((nb, 6)),
+        np.zeros((ns, N_STRUT_OUT)),
+        np.zeros((ns, 3)),
+        np.zeros((ns, 3)),
+        np.zeros((nt, N_TYRE_OUT)),
+        np.zeros((2, N_OUT)),
+        np.zeros(ns),
+        new_beam_work(ba, ns, nb, nv),
+        road,
+    )
 
 
 def copy_work(x: Work, road: RoadArrays | None = None) -> Work:
@@ -99,8 +110,7 @@ def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v:
     strut_forces(ea, d, x.level, x.beam.mount, d.fext, x.struts, x.strut_points, x.strut_force)
     for e in range(x.active.shape[0]):
         x.level[e] -= x.active[e]
-    tyre_forces(ea, d, x.road, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0],
-                x.scratch[1])
+    tyre_forces(ea, d, x.road, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0], x.scratch[1])
     apply_feedback(d, x.beam, d.fext)
 
 
@@ -233,8 +243,18 @@ def relax_tyres(m: ModelArrays, ea: ElementArrays, x: Work, dt: float, qdd: np.n
     for t in range(ea.ty_body.shape[0]):
         o = x.tyres[t]
         vsx = o[TY_VSX] - o[TY_RE] * dt * qdd[m.iv[ea.ty_body[t]]]
-        relax(ea.ty_params[t], x.tyre_state[t], o[TY_SIGMA_X], o[TY_SIGMA_Y], o[TY_VX], vsx,
-              o[TY_VSY], dt, o[TY_SLIP_LIMIT_X], o[TY_SLIP_LIMIT_Y])
+        relax(
+            ea.ty_params[t],
+            x.tyre_state[t],
+            o[TY_SIGMA_X],
+            o[TY_SIGMA_Y],
+            o[TY_VX],
+            vsx,
+            o[TY_VSY],
+            dt,
+            o[TY_SLIP_LIMIT_X],
+            o[TY_SLIP_LIMIT_Y],
+        )
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -54,8 +54,23 @@ from truckdyn.multibody.model import Data, ModelArrays
 from .inputs import BRAKE_DAMPING, S_RATIO, InputArrays, apply_inputs
 
 RUNNING, STOPPED, DIVERGED, LIFTED = 0, 1, 2, 3
-SENSOR_COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "roll_rate", "pitch_rate", "yaw_rate",
-                  "roll", "pitch", "yaw", "ax", "ay", "az")
+SENSOR_COLUMNS = (
+    "x",
+    "y",
+    "z",
+    "vx",
+    "vy",
+    "vz",
+    "roll_rate",
+    "pitch_rate",
+    "yaw_rate",
+    "roll",
+    "pitch",
+    "yaw",
+    "ax",
+    "ay",
+    "az",
+)
 """A sensor's recorded values: world position [m], velocity and angular velocity in the
 body's axes [m/s, rad/s], ZYX attitude [rad], accelerometer (gravity included) [m/s²]."""
 RUNAWAY = 1.0e3

@@ -66,8 +66,12 @@ DEFAULT_DT = 4e-3
 of a 0.1 ms run's (``benchmarks/bench_run.py``); the stiff low-speed dampers on the wheels'
 spin are trapezoidal (:func:`truckdyn.run.loop.run_steps`), so braking to a stop and pulling
 away agree with a 0.25 ms run too."""
-STATUS = {loop.RUNNING: "success", loop.STOPPED: "success", loop.DIVERGED: "diverged",
-          loop.LIFTED: "rollover"}
+STATUS = {
+    loop.RUNNING: "success",
+    loop.STOPPED: "success",
+    loop.DIVERGED: "diverged",
+    loop.LIFTED: "rollover",
+}
 
 
 @dataclass(frozen=True)
@@ -117,8 +121,10 @@ def wheelbase(unit, steer_axle) -> float:
     Ackermann wheelbase: a tandem's centre); a unit steered on every axle has none."""
     fixed = [a.x for a in unit.axles if a.steering is None]
     if not fixed:
-        raise SpecError(f"{unit.name}: every axle is steered; Ackermann steering needs an "
-                        "unsteered axle for its wheelbase")
+        raise SpecError(
+            f"{unit.name}: every axle is steered; Ackermann steering needs an "
+            "unsteered axle for its wheelbase"
+        )
     return abs(sum(fixed) / len(fixed) - steer_axle.x)
 
 
@@ -150,8 +156,13 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
             lag.append((round(spec.brake.dead_time / dt), spec.brake.time_constant))
     motor = next((u for u in vm.combination.units if u.driveline is not None), None)
     drive_iv, drive_iq, drive_axle, engine, crank = [], [], [], [-1, 0], [0, 0]
-    speed, throttle, torque, ratios, drive = np.array([0.0, 1.0]), np.array([0.0, 1.0]), \
-        np.zeros((2, 2)), np.array([1.0]), np.array([1.0, 0.0, 1.0, 0.0])
+    speed, throttle, torque, ratios, drive = (
+        np.array([0.0, 1.0]),
+        np.array([0.0, 1.0]),
+        np.zeros((2, 2)),
+        np.array([1.0]),
+        np.array([1.0, 0.0, 1.0, 0.0]),
+    )
     if motor is not None:
         dl = motor.driveline
         for name in dl.driven_axles:
@@ -163,13 +174,17 @@ def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
         j = m.joint_index(f"{motor.name}.crank")
         crank = [m.arrays.iq[j], m.arrays.iv[j]]
         info = _unit(vm, motor.name)
-        engine = [m.body_index(f"{motor.name}.engine"),
-                  m.body_index(info.chassis.body_at(dl.mount[0]))]
+        engine = [
+            m.body_index(f"{motor.name}.engine"),
+            m.body_index(info.chassis.body_at(dl.mount[0])),
+        ]
         speed, throttle = np.array(dl.torque.speed), np.array(dl.torque.throttle)
         torque = np.array(dl.torque.torque, dtype=float)
         if dl.gearbox.kind != "gears":
-            raise SpecError(f"{vm.combination.source}: {motor.name}.driveline.gearbox: kind "
-                            f"{dl.gearbox.kind} is not modelled in a run yet (give kind: gears)")
+            raise SpecError(
+                f"{vm.combination.source}: {motor.name}.driveline.gearbox: kind "
+                f"{dl.gearbox.kind} is not modelled in a run yet (give kind: gears)"
+            )
         ratios, shift = np.array(dl.gearbox.ratios), dl.gearbox.shift_time
         drive = np.array([dl.final_drive, shift, dl.shaft_stiffness, dl.shaft_damping])
     aero_body, aero = [], []
@@ -212,8 +227,7 @@ def _sensors(vm: VehicleModel) -> list[_Sensor]:
         body = info.chassis.body_at(cg[0])
         out.append(_Sensor(f"{u.name}.chassis.cg", body, vm.local(body, u.name, *cg)))
         if u.cabin is not None:
-            out.append(_Sensor(f"{u.name}.cabin.front_centre", f"{u.name}.cabin",
-                               np.zeros(3)))
+            out.append(_Sensor(f"{u.name}.cabin.front_centre", f"{u.name}.cabin", np.zeros(3)))
         for a in u.axles:
             body = f"{u.name}.{a.name}"
             out.append(_Sensor(body, body, vm.local(body, u.name, a.x, 0.0, a.z)))
@@ -234,12 +248,12 @@ def _start(vm: VehicleModel, eq, speed: float, road) -> tuple[np.ndarray, np.nda
     if slope_x or slope_y or z0:
         pitch, roll = -math.atan(slope_x), math.atan(slope_y)
         turn = Rotation.from_euler("xy", [roll, pitch])  # roll about x, then pitch about y
-        p = q[root.start:root.start + 3]
-        q[root.start:root.start + 3] = turn.apply(p) + np.array([0.0, 0.0, z0])
-        w, x, y, z = q[root.start + 3:root.stop]
+        p = q[root.start : root.start + 3]
+        q[root.start : root.start + 3] = turn.apply(p) + np.array([0.0, 0.0, z0])
+        w, x, y, z = q[root.start + 3 : root.stop]
         turned = turn * Rotation.from_quat([x, y, z, w])
         x, y, z, w = turned.as_quat()
-        q[root.start + 3:root.stop] = w, x, y, z
+        q[root.start + 3 : root.stop] = w, x, y, z
     v[m.v_slice(m.joint_names[0]).start] = speed
     for a in vm.axles:
         for side, tyres in (("left", a.left), ("right", a.right)):  # free rolling: no slip
@@ -263,20 +277,26 @@ def _engage(vm: VehicleModel, ia: InputArrays, drv, dstate: np.ndarray, istate: 
         v[ia.crank[1]] = ia.map_speed[0]
         return
     if gear < 0:
-        fits = [g for g, r in enumerate(ia.ratios, 1)
-                if wheel * r * ia.drive[0] <= 0.85 * ia.map_speed[-1]]
+        fits = [
+            g
+            for g, r in enumerate(ia.ratios, 1)
+            if wheel * r * ia.drive[0] <= 0.85 * ia.map_speed[-1]
+        ]
         gear = fits[0] if fits else len(ia.ratios)
     gear = max(1, min(gear, len(ia.ratios)))
     istate[S_GEAR] = gear
-    v[ia.crank[1]] = min(max(ia.map_speed[0], wheel * ia.ratios[gear - 1] * ia.drive[0]),
-                         ia.map_speed[-1])
+    v[ia.crank[1]] = min(
+        max(ia.map_speed[0], wheel * ia.ratios[gear - 1] * ia.drive[0]), ia.map_speed[-1]
+    )
 
 
 def _hash(vm: VehicleModel, man: Manoeuvre) -> dict[str, str]:
     """Content hashes of the resolved inputs (includes and tyre files followed)."""
     vehicle = vm.input_hashes()
-    return {"vehicle": vehicle["vehicle"],
-            "manoeuvre": hashlib.sha256(man.model_dump_json().encode()).hexdigest()} | vehicle
+    return {
+        "vehicle": vehicle["vehicle"],
+        "manoeuvre": hashlib.sha256(man.model_dump_json().encode()).hexdigest(),
+    } | vehicle
 
 
 def _given(**texts: str) -> dict[str, str]:
@@ -284,14 +304,17 @@ def _given(**texts: str) -> dict[str, str]:
     return {k: v for k, v in texts.items() if v}
 
 
-def controller_rate(man: Manoeuvre, controller: Controller | None,
-                    rate_hz: float | None = None) -> float:
+def controller_rate(
+    man: Manoeuvre, controller: Controller | None, rate_hz: float | None = None
+) -> float:
     """How often [Hz] ``controller`` is called: ``rate_hz``, else the manoeuvre's
     ``controller_rate_hz``, else 100 Hz. A manoeuvre's ``controller_rate_hz`` with no
     controller to call is a :class:`SpecError` (it would change nothing)."""
     if controller is None and man.controller_rate_hz is not None:
-        raise SpecError(f"manoeuvre {man.name}: controller_rate_hz: sets how often a Python "
-                        f"controller passed to simulate is called, and this run has none")
+        raise SpecError(
+            f"manoeuvre {man.name}: controller_rate_hz: sets how often a Python "
+            f"controller passed to simulate is called, and this run has none"
+        )
     return rate_hz or man.controller_rate_hz or 100.0
 
 
@@ -327,17 +350,42 @@ class Run:
         """``n`` steps of ``dt`` (default the run's) from step ``step0`` (time step0·dt),
         recording the steps that ``every`` divides: (status, last step, lifted unit)."""
         m = self.vm.model
-        return loop.run_steps(m.arrays, self.vm.elements, self.vm.beams, self.ia, self.d,
-                              self.drv, self.dstate, self.istate, self.limits, self.pr, self.q,
-                              self.v, self.x, self.qdd, self.cmd, step0, n,
-                              self.dt if dt is None else dt,
-                              self.every if every is None else every, self.rec)
+        return loop.run_steps(
+            m.arrays,
+            self.vm.elements,
+            self.vm.beams,
+            self.ia,
+            self.d,
+            self.drv,
+            self.dstate,
+            self.istate,
+            self.limits,
+            self.pr,
+            self.q,
+            self.v,
+            self.x,
+            self.qdd,
+            self.cmd,
+            step0,
+            n,
+            self.dt if dt is None else dt,
+            self.every if every is None else every,
+            self.rec,
+        )
 
     def state(self) -> list[np.ndarray]:
         """The arrays a step changes (q, v, the last accelerations, commands, driver and
         actuator states, the force elements' and the beam chassis')."""
-        return [self.q, self.v, self.qdd, self.cmd, self.dstate, self.istate,
-                *self.x[:-2], *self.x.beam]
+        return [
+            self.q,
+            self.v,
+            self.qdd,
+            self.cmd,
+            self.dstate,
+            self.istate,
+            *self.x[:-2],
+            *self.x.beam,
+        ]
 
     def finish(self, status: int, step: int, lifted: int, solver: dict) -> Result:
         """The :class:`Result` of the samples up to ``step`` (the next step not taken), with
@@ -350,22 +398,33 @@ class Run:
             loop.RUNNING: f"reached the end, {man.duration:g} s",
             loop.STOPPED: f"stop condition of the manoeuvre reached at {step * dt:.3f} s",
             loop.DIVERGED: f"the state diverged at {step * dt:.3f} s (not finite or beyond "
-                           f"{loop.RUNAWAY:g} m/s); the samples up to then are kept",
-            loop.LIFTED: (f"every tyre of {vm.combination.units[lifted].name} left the ground "
-                          f"at {step * dt:.3f} s (rollover); the samples up to then are kept")
-            if lifted >= 0 else "",
+            f"{loop.RUNAWAY:g} m/s); the samples up to then are kept",
+            loop.LIFTED: (
+                f"every tyre of {vm.combination.units[lifted].name} left the ground "
+                f"at {step * dt:.3f} s (rollover); the samples up to then are kept"
+            )
+            if lifted >= 0
+            else "",
         }[status]
-        info = RunInfo(status=STATUS[status], message=message, inputs=_hash(vm, man),
-                       names=_given(vehicle=vm.combination.name, manoeuvre=man.name,
-                                    road=man.road.name),
-                       descriptions=_given(vehicle=vm.combination.description,
-                                           manoeuvre=man.description,
-                                           road=man.road.description),
-                       solver=solver | {
-                           "output_every": every,
-                           "chassis": {u.name: u.chassis.kind for u in vm.units},
-                           "beam_steps": int(counts[0]), "beam_resolves": int(counts[1]),
-                           "beam_iterations": int(counts[2])})
+        info = RunInfo(
+            status=STATUS[status],
+            message=message,
+            inputs=_hash(vm, man),
+            names=_given(vehicle=vm.combination.name, manoeuvre=man.name, road=man.road.name),
+            descriptions=_given(
+                vehicle=vm.combination.description,
+                manoeuvre=man.description,
+                road=man.road.description,
+            ),
+            solver=solver
+            | {
+                "output_every": every,
+                "chassis": {u.name: u.chassis.kind for u in vm.units},
+                "beam_steps": int(counts[0]),
+                "beam_resolves": int(counts[1]),
+                "beam_iterations": int(counts[2]),
+            },
+        )
         return _result(vm, self.rec, kept, self.sensors, info)
 
 
@@ -379,8 +438,10 @@ def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
     if box is not None and box.kind == "gears" and man.driver.gear != "auto":
         for i, (_, gear) in enumerate(man.driver.gear):
             if gear > len(box.ratios):
-                problems.append(f"driver.gear[{i}]: gear {gear:g} is above the top gear "
-                                f"{len(box.ratios)} of {c.source}")
+                problems.append(
+                    f"driver.gear[{i}]: gear {gear:g} is above the top gear "
+                    f"{len(box.ratios)} of {c.source}"
+                )
     path = getattr(man.driver.steering, "path", None)
     if path is not None and path.kind == "pbs_turn_90":
         steer = next((a for a in first.axles if a.steering is not None), first.axles[0])
@@ -389,7 +450,8 @@ def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
             problems.append(
                 f"driver.steering.path.outer_wheel_radius: {path.outer_wheel_radius:g} m is not "
                 f"above {tightest:.3f} m, the tightest the outer steer wheel of {first.name} can "
-                "run (hypot(wheelbase, half the steer track))")
+                "run (hypot(wheelbase, half the steer track))"
+            )
     if problems:
         raise SpecError("\n".join(f"{man.source}: {p}" for p in problems))
 
@@ -438,15 +500,39 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
         override=np.zeros(5), mask=np.zeros(5), wrench=np.zeros((m.nb, 6)),
     )  # fmt: skip
     nf = vm.beams.body.shape[0]
-    rec = loop.Record(np.zeros(rows), np.zeros((rows, m.nq)), np.zeros((rows, m.nv)),
-                      np.zeros((rows, 5)), np.zeros((rows, 3)),
-                      np.zeros((rows, len(vm.tyre_names), 3)),
-                      np.zeros((rows, len(vm.strut_names), 2)),
-                      np.zeros((rows, len(sensors), len(loop.SENSOR_COLUMNS))),
-                      np.zeros((rows, nf, 3)))
-    return Run(vm, man, dt, every, n_steps, ia, drv, dstate, istate, stop_limits(man.stop), pr,
-               q, v, x, np.zeros(m.nv), np.zeros(5), m.new_data(), rec, sensors,
-               x.beam.counts.copy())
+    rec = loop.Record(
+        np.zeros(rows),
+        np.zeros((rows, m.nq)),
+        np.zeros((rows, m.nv)),
+        np.zeros((rows, 5)),
+        np.zeros((rows, 3)),
+        np.zeros((rows, len(vm.tyre_names), 3)),
+        np.zeros((rows, len(vm.strut_names), 2)),
+        np.zeros((rows, len(sensors), len(loop.SENSOR_COLUMNS))),
+        np.zeros((rows, nf, 3)),
+    )
+    return Run(
+        vm,
+        man,
+        dt,
+        every,
+        n_steps,
+        ia,
+        drv,
+        dstate,
+        istate,
+        stop_limits(man.stop),
+        pr,
+        q,
+        v,
+        x,
+        np.zeros(m.nv),
+        np.zeros(5),
+        m.new_data(),
+        rec,
+        sensors,
+        x.beam.counts.copy(),
+    )
 
 
 def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | Path | Manoeuvre,
@@ -464,8 +550,13 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
     crate = controller_rate(man, controller, controller_rate_hz)
     run = start_run(vm, man, dt, output_rate_hz)
     dt, n_steps = run.dt, run.n_steps
-    chunk = (max(1, round(1.0 / (crate * dt))) if controller
-             else max(run.every, round(1.0 / dt)) if progress else n_steps + 1)
+    chunk = (
+        max(1, round(1.0 / (crate * dt)))
+        if controller
+        else max(run.every, round(1.0 / dt))
+        if progress
+        else n_steps + 1
+    )
     step, status, lifted = 0, loop.RUNNING, -1
     while step < n_steps + 1 and status == loop.RUNNING:
         if controller is not None:
@@ -485,15 +576,16 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
     loads = ("strut_forces", "body_wrenches")
     unknown = set(wanted) - set(keys) - set(loads)
     if unknown:
-        raise ValueError(f"controller returned unknown key(s) {sorted(unknown)}; "
-                         f"known: {', '.join((*keys, *loads))}")
+        raise ValueError(
+            f"controller returned unknown key(s) {sorted(unknown)}; "
+            f"known: {', '.join((*keys, *loads))}"
+        )
     for k, key in enumerate(keys):
         if key in wanted:
             pr.override[k], pr.mask[k] = float(wanted[key]), 1.0
     for name, force in (wanted.get("strut_forces") or {}).items():
         if name not in vm.strut_names:
-            raise ValueError(f"controller: no strut {name!r}; struts: "
-                             f"{', '.join(vm.strut_names)}")
+            raise ValueError(f"controller: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
         x.active[vm.strut_names.index(name)] = float(force)
     names = vm.model.body_names
     for name, wrench in (wanted.get("body_wrenches") or {}).items():
@@ -501,8 +593,10 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
             raise ValueError(f"controller: no body {name!r}; bodies: {', '.join(names)}")
         w = np.asarray(wrench, dtype=float)
         if w.shape != (6,) or not np.all(np.isfinite(w)):
-            raise ValueError(f"controller: body_wrenches[{name!r}]: expected 6 finite numbers "
-                             f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}")
+            raise ValueError(
+                f"controller: body_wrenches[{name!r}]: expected 6 finite numbers "
+                f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}"
+            )
         pr.wrench[names.index(name)] = w
 
 
@@ -542,14 +636,22 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         total = {}
         for side, tyres in (("left", a.left), ("right", a.right)):
             for c, name in enumerate(("fx", "fy", "fz")):
-                put(f"{a.unit}.{a.axle}.{side}.{name}", rec.tyres[:n, list(tyres), c].sum(axis=1),
-                    "N")
+                put(
+                    f"{a.unit}.{a.axle}.{side}.{name}",
+                    rec.tyres[:n, list(tyres), c].sum(axis=1),
+                    "N",
+                )
             total[side] = ch[f"{a.unit}.{a.axle}.{side}.fz"]
             k = vm.strut_names.index(f"{a.unit}.{a.axle}.{side}.spring")
             put(f"{a.unit}.{a.axle}.{side}.suspension", rec.struts[:n, k, 0], "m")
         load = total["left"] + total["right"]
-        put(f"{a.unit}.{a.axle}.ltr", np.divide(total["right"] - total["left"], load,
-                                                out=np.zeros_like(load), where=load > 0), "1")
+        put(
+            f"{a.unit}.{a.axle}.ltr",
+            np.divide(
+                total["right"] - total["left"], load, out=np.zeros_like(load), where=load > 0
+            ),
+            "1",
+        )
     for k, name in enumerate(vm.strut_names):
         parts = name.split(".")
         if parts[1] == "cabin" and len(parts) == 3:
@@ -557,15 +659,21 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
     for u in vm.combination.units:
         if u.cabin is not None:
             sl = m.q_slice(f"{u.name}.cabin")
-            w, x, y, z = rec.q[:n, sl.start + 3:sl.stop].T
+            w, x, y, z = rec.q[:n, sl.start + 3 : sl.stop].T
             w = np.where(w * w + x * x + y * y + z * z > 0.0, w, 1.0)  # rows never recorded
-            yaw, pitch, roll = (Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_euler(
-                "ZYX").T if n else np.zeros((3, 0)))
+            yaw, pitch, roll = (
+                Rotation.from_quat(np.stack([x, y, z, w], axis=1)).as_euler("ZYX").T
+                if n
+                else np.zeros((3, 0))
+            )
             for name, angle in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
                 put(f"{u.name}.cabin.{name}", angle, "rad")
     for cp in vm.combination.couplings:
-        joint = {"fifth_wheel": f"{cp.towed}.kingpin", "drawbar": f"{cp.towed}.drawbar_eye",
-                 "turntable": _unit(vm, cp.towed).chassis.names[0]}[cp.kind]
+        joint = {
+            "fifth_wheel": f"{cp.towed}.kingpin",
+            "drawbar": f"{cp.towed}.drawbar_eye",
+            "turntable": _unit(vm, cp.towed).chassis.names[0],
+        }[cp.kind]
         sl = m.q_slice(joint)
         put(f"{cp.towed}.articulation", rec.q[:n, sl.stop - 1], "rad")
     for c, name in enumerate(("steering_wheel_angle", "throttle", "brake", "gear", "clutch")):

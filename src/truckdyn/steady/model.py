@@ -141,8 +141,9 @@ def _suspension_law(axle: Axle, preload: float) -> Law:
     return _spring_law(axle.suspension.spring, axle.suspension.bump_stops, preload)
 
 
-def _spring_law(spring, stops, preload: float, *, spring_part: float = 1.0,
-                stop_part: float = 1.0) -> Law:
+def _spring_law(
+    spring, stops, preload: float, *, spring_part: float = 1.0, stop_part: float = 1.0
+) -> Law:
     """``preload`` (N) plus a spec spring law (linear or table, N against compression m) plus
     its bump stops: the force of an axle's or a cabin corner's spring. ``spring_part`` and
     ``stop_part`` scale the two (a load-sharing group's spring: its members' springs on
@@ -156,8 +157,13 @@ def _spring_law(spring, stops, preload: float, *, spring_part: float = 1.0,
         f = spring.rate * d
     else:
         f, _ = np.array([kernel.spring_force(table[:, 0], table[:, 1], v) for v in d]).T
-    f = preload + spring_part * f + stop_part * stops.rate * (np.maximum(d - stops.bump, 0.0)
-                                    + np.minimum(d + stops.rebound, 0.0))
+    f = (
+        preload
+        + spring_part * f
+        + stop_part
+        * stops.rate
+        * (np.maximum(d - stops.bump, 0.0) + np.minimum(d + stops.rebound, 0.0))
+    )
     return Law(d, f)
 
 
@@ -181,8 +187,7 @@ def _lash_law(stiffness: float, lash: float) -> Law:
     h = lash
     if h == 0.0:
         return Law(np.array([-1.0, 1.0]), np.array([-stiffness, stiffness]))
-    return Law(np.array([-h - 1.0, -h, h, h + 1.0]),
-               np.array([-stiffness, 0.0, 0.0, stiffness]))
+    return Law(np.array([-h - 1.0, -h, h, h + 1.0]), np.array([-stiffness, 0.0, 0.0, stiffness]))
 
 
 # ------------------------------------------------------------------- suspended modules
@@ -236,8 +241,15 @@ def _mount_points(part, front, rear):
 
 def _module(name: str, part, springs: list[MountSpring], roll_stiffness: float = 0.0) -> Module:
     mx, _, mz = part.mount
-    return Module(name, mx, mz, part.mass, (-part.cg[0], part.cg[1], part.cg[2]),
-                  tuple(springs), roll_stiffness)
+    return Module(
+        name,
+        mx,
+        mz,
+        part.mass,
+        (-part.cg[0], part.cg[1], part.cg[2]),
+        tuple(springs),
+        roll_stiffness,
+    )
 
 
 def modules(unit: Unit) -> list[Module]:
@@ -252,11 +264,16 @@ def modules(unit: Unit) -> list[Module]:
     if cab is not None:
         springs = []
         for corner, at, load in _mount_points(cab, cab.front, cab.rear):
-            springs.append(MountSpring(at, 2, preload=load,
-                                       law=_spring_law(corner.spring, corner.bump_stops, load)))
+            springs.append(
+                MountSpring(
+                    at, 2, preload=load, law=_spring_law(corner.spring, corner.bump_stops, load)
+                )
+            )
             if corner is cab.front:
-                springs += [MountSpring(at, 1, rate=cab.front_pivots.lateral),
-                            MountSpring(at, 0, rate=cab.front_pivots.longitudinal)]
+                springs += [
+                    MountSpring(at, 1, rate=cab.front_pivots.lateral),
+                    MountSpring(at, 0, rate=cab.front_pivots.longitudinal),
+                ]
             elif cab.rear_lateral.rate > 0.0:
                 springs.append(MountSpring(at, 1, rate=cab.rear_lateral.rate))
         out.append(_module("cabin", cab, springs, cab.roll_stiffness))
@@ -264,9 +281,11 @@ def modules(unit: Unit) -> list[Module]:
     if dl is not None:
         springs = []
         for pair, at, load in _mount_points(dl, dl.front_mounts, dl.rear_mounts):
-            springs += [MountSpring(at, 0, rate=pair.longitudinal),
-                        MountSpring(at, 1, rate=pair.lateral),
-                        MountSpring(at, 2, rate=pair.vertical, preload=load)]
+            springs += [
+                MountSpring(at, 0, rate=pair.longitudinal),
+                MountSpring(at, 1, rate=pair.lateral),
+                MountSpring(at, 2, rate=pair.vertical, preload=load),
+            ]
         out.append(_module("driveline", dl, springs))
     return out
 
@@ -277,9 +296,11 @@ def _point_rows(at: tuple[float, float, float], first: int, n: int) -> np.ndarra
     about the mount point, δ = u + θ × at."""
     X, y, z = at
     out = np.zeros((3, n))
-    out[:, first:first + 6] = [[1.0, 0.0, 0.0, 0.0, z, -y],
-                               [0.0, 1.0, 0.0, -z, 0.0, X],
-                               [0.0, 0.0, 1.0, y, -X, 0.0]]
+    out[:, first : first + 6] = [
+        [1.0, 0.0, 0.0, 0.0, z, -y],
+        [0.0, 1.0, 0.0, -z, 0.0, X],
+        [0.0, 0.0, 1.0, y, -X, 0.0],
+    ]
     return out
 
 
@@ -328,14 +349,16 @@ def lateral_shares(c: Combination) -> tuple[list[np.ndarray], np.ndarray]:
         cols.append(col)
     matrix = np.array(cols).T
     if len(cols) != n_eq or np.linalg.matrix_rank(matrix) < n_eq:
-        raise SpecError(f"{c.source}: the lateral load shares of the steady turn are not "
-                        f"determined ({len(cols)} axle groups and couplings for {n_eq} "
-                        "balance equations): group the axles that share load")
+        raise SpecError(
+            f"{c.source}: the lateral load shares of the steady turn are not "
+            f"determined ({len(cols)} axle groups and couplings for {n_eq} "
+            "balance equations): group the axles that share load"
+        )
     sol = np.linalg.solve(matrix, rhs)
     per_axle = [np.zeros(len(u.axles)) for u in c.units]
     for s, (i, group) in enumerate(supports):
         per_axle[i][group] = sol[s] / len(group)
-    return per_axle, sol[len(supports):]
+    return per_axle, sol[len(supports) :]
 
 
 # --------------------------------------------------------------------------- chassis
@@ -347,8 +370,15 @@ class _Chassis:
     ``K_geo`` roll feedback at G) and generalized loads (``F_grav`` at G, ``F_lat`` per m/s²
     of a_y with gravity G, ``F_lat_g`` the part of it the roll feedback adds)."""
 
-    def __init__(self, unit: Unit, mounts: np.ndarray, grav: list[Item], lat: list[Item],
-                 mount_preload: np.ndarray, start: int):
+    def __init__(
+        self,
+        unit: Unit,
+        mounts: np.ndarray,
+        grav: list[Item],
+        lat: list[Item],
+        mount_preload: np.ndarray,
+        start: int,
+    ):
         self.unit = unit
         self.mounts = mounts
         self.start = start
@@ -361,7 +391,7 @@ class _Chassis:
     def embed(self, local: np.ndarray) -> np.ndarray:
         """A row over this chassis's DOFs as a row over the model's q."""
         out = np.zeros(self.n_total)
-        out[self.start:self.start + self.n] = local
+        out[self.start : self.start + self.n] = local
         return out
 
 
@@ -410,7 +440,7 @@ class _Bodies(_Chassis):
         return r
 
     def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
-        qc = q[self.start:self.start + self.n]
+        qc = q[self.start : self.start + self.n]
         w = qc[0] + qc[1] * (stations - self.x_ref)
         roll = qc[2 + np.searchsorted(self.splits, stations, side="right")]
         return {"vertical": w, "roll": roll}
@@ -430,11 +460,14 @@ class _Beam(_Chassis):
     def __init__(self, unit, mounts, grav, lat, mount_preload, start, pivots=()):
         super().__init__(unit, mounts, grav, lat, mount_preload, start)
         if len(mounts) < 2:
-            raise SpecError(f"unit {unit.name}: a beam chassis needs axles or couplings at two "
-                            "stations at least")
+            raise SpecError(
+                f"unit {unit.name}: a beam chassis needs axles or couplings at two "
+                "stations at least"
+            )
         self.n = 2 * len(mounts)
-        fb = [(it.x, -(it.z - self.z_na) * it.fz) for it in grav
-              if (it.z - self.z_na) * it.fz != 0.0]
+        fb = [
+            (it.x, -(it.z - self.z_na) * it.fz) for it in grav if (it.z - self.z_na) * it.fz != 0.0
+        ]
         self.fb_x = np.array([x for x, _ in fb])
         self.fb_k = np.array([k for _, k in fb])  # N m/rad at G
         fixed = self._chassis(np.zeros(self.n))
@@ -442,8 +475,7 @@ class _Beam(_Chassis):
         self.fb_twist = np.zeros((n_fb, n_fb))  # A[i, j]: φ(x_i) of a unit couple at x_j
         self.fb_reactions = np.zeros((self.n, n_fb))
         for j, x in enumerate(self.fb_x):
-            d = fixed.solve([PointLoad(float(x), mx=1.0)], roll_feedback=False,
-                            stations=self.fb_x)
+            d = fixed.solve([PointLoad(float(x), mx=1.0)], roll_feedback=False, stations=self.fb_x)
             self.fb_twist[:, j] = d.twist
             self.fb_reactions[:, j] = self._reaction_vector(d)
         self.pivot = np.zeros(self.n)  # what the roll centres carry: W (h − z_na) at G
@@ -470,11 +502,21 @@ class _Beam(_Chassis):
 
     def _chassis(self, u: np.ndarray) -> BeamChassis:
         c = self.unit.chassis
-        supports = [Support.of(x, kz="rigid", ky="rigid", k_roll="rigid", base_z=u[2 * m],
-                               base_roll=u[2 * m + 1]) for m, x in enumerate(self.mounts)]
+        supports = [
+            Support.of(
+                x, kz="rigid", ky="rigid", k_roll="rigid", base_z=u[2 * m], base_roll=u[2 * m + 1]
+            )
+            for m, x in enumerate(self.mounts)
+        ]
         return BeamChassis.from_properties(
-            c.length, c.beam.segments, c.EI_vertical, c.EI_lateral, c.GJ, supports,
-            neutral_axis_height=c.neutral_axis_height)
+            c.length,
+            c.beam.segments,
+            c.EI_vertical,
+            c.EI_lateral,
+            c.GJ,
+            supports,
+            neutral_axis_height=c.neutral_axis_height,
+        )
 
     def loads(self, gravity: float, lateral: float) -> list:
         out = []
@@ -488,8 +530,11 @@ class _Beam(_Chassis):
 
     def _feedback(self, u, gravity: float, lateral: float):
         """The solve without feedback and the feedback couples c [N m] at ``fb_x``."""
-        d = self._chassis(u).solve(self.loads(gravity, lateral), roll_feedback=False,
-                                   stations=self.fb_x if self.fb_x.size else None)
+        d = self._chassis(u).solve(
+            self.loads(gravity, lateral),
+            roll_feedback=False,
+            stations=self.fb_x if self.fb_x.size else None,
+        )
         if not gravity or self.fb_x.size == 0:
             return d, np.zeros(self.fb_x.size)
         k = gravity * self.fb_k
@@ -523,11 +568,12 @@ class _Beam(_Chassis):
         return r
 
     def fields(self, q: np.ndarray, stations: np.ndarray, gv: float, ay: float) -> dict:
-        u = q[self.start:self.start + self.n]
+        u = q[self.start : self.start + self.n]
         _, c = self._feedback(u, gv / G, ay)
         couples = [PointLoad(float(x), mx=float(v)) for x, v in zip(self.fb_x, c, strict=True)]
-        d = self._chassis(u).solve(self.loads(gv / G, ay) + couples, roll_feedback=False,
-                                   stations=stations)
+        d = self._chassis(u).solve(
+            self.loads(gv / G, ay) + couples, roll_feedback=False, stations=stations
+        )
         return {"vertical": d.vertical_deflection, "roll": d.twist}
 
 
@@ -608,9 +654,14 @@ class SteadyModel:
                 sa = static_axles[(u.name, a.name)]
                 m = int(np.argmin(np.abs(mounts - a.x)))
                 pre[m] += sa.fz_left + sa.fz_right - a.unsprung_mass * G
-            pivots = [(a.x, a.suspension.roll_centre_height,
-                       2.0 * static_axles[(u.name, a.name)].fz_left - a.unsprung_mass * G)
-                      for a in u.axles]
+            pivots = [
+                (
+                    a.x,
+                    a.suspension.roll_centre_height,
+                    2.0 * static_axles[(u.name, a.name)].fz_left - a.unsprung_mass * G,
+                )
+                for a in u.axles
+            ]
             kind = _Beam if u.chassis.kind == "beam" else _Bodies
             ch = kind(u, mounts, grav[i], lat[i], pre, start, pivots)
             self.chassis.append(ch)
@@ -619,8 +670,9 @@ class SteadyModel:
         self.axles: list[AxleRef] = []
         self.elements: list[Element] = []
         n_axle = sum(len(u.axles) for u in c.units)
-        self.modules = [(i, m) for i, u in enumerate(c.units) for m in modules(u)
-                        if suspended_modules]
+        self.modules = [
+            (i, m) for i, u in enumerate(c.units) for m in modules(u) if suspended_modules
+        ]
         self.n = start + 2 * n_axle + 6 * len(self.modules)
         n = self.n
         for ch in self.chassis:
@@ -653,8 +705,12 @@ class SteadyModel:
                 ys = [0.5 * a.track, -0.5 * a.track]
                 if a.tyres == "twin":
                     d = 0.5 * a.twin_spacing
-                    ys = [0.5 * a.track + d, 0.5 * a.track - d,
-                          -0.5 * a.track + d, -0.5 * a.track - d]
+                    ys = [
+                        0.5 * a.track + d,
+                        0.5 * a.track - d,
+                        -0.5 * a.track + d,
+                        -0.5 * a.track - d,
+                    ]
                 per_tyre = sa.fz_left / (len(ys) // 2)
                 for y in ys:
                     e = np.zeros(n)
@@ -667,16 +723,19 @@ class SteadyModel:
                 preload = sa.fz_left - 0.5 * a.unsprung_mass * G
                 sp = a.suspension
                 group = group_of.get(a.name) if sp.levelling is not None else None
-                for side, y in (("left", 0.5 * sp.spring_spacing),
-                                ("right", -0.5 * sp.spring_spacing)):
+                for side, y in (
+                    ("left", 0.5 * sp.spring_spacing),
+                    ("right", -0.5 * sp.spring_spacing),
+                ):
                     e = -(w_row + y * phi_row)
                     e[zd] += 1.0
                     e[rd] += y
                     if group is None:
                         self.elements.append(Element(e, _suspension_law(a, preload)))
                         continue
-                    self.elements.append(Element(e, _spring_law(
-                        sp.spring, sp.bump_stops, preload, spring_part=0.0)))
+                    self.elements.append(
+                        Element(e, _spring_law(sp.spring, sp.bump_stops, preload, spring_part=0.0))
+                    )
                     shared.setdefault((i, group, side), []).append((e, a))
                 # anti-roll stiffness between chassis and axle roll
                 e = phi_row.copy()
@@ -686,12 +745,15 @@ class SteadyModel:
                 h = a.suspension.roll_centre_height
                 F_grav[zd] += -a.unsprung_mass * G
                 F_lat[rd] += (self.lat_axles[i][k] - a.unsprung_mass) * h + a.unsprung_mass * a.z
-                K_geo[rd, rd] -= (2.0 * sa.fz_left - a.unsprung_mass * G) * h \
-                    + a.unsprung_mass * G * a.z
+                K_geo[rd, rd] -= (
+                    2.0 * sa.fz_left - a.unsprung_mass * G
+                ) * h + a.unsprung_mass * G * a.z
                 self.axles.append(ref)
         for members in shared.values():  # each member's spring law on the mean compression
-            laws = [_spring_law(a.suspension.spring, a.suspension.bump_stops, 0.0,
-                                stop_part=0.0) for _, a in members]
+            laws = [
+                _spring_law(a.suspension.spring, a.suspension.bump_stops, 0.0, stop_part=0.0)
+                for _, a in members
+            ]
             d = np.unique(np.concatenate([w.comp for w in laws]))
             f = np.array([sum(w(x)[0] for w in laws) for x in d])
             rows = np.array([e for e, _ in members])
@@ -708,8 +770,9 @@ class SteadyModel:
                 K_el += PENALTY * np.outer(ds, ds)
                 K_el += PENALTY * np.outer(dphi, dphi)
             elif cp.kind == "fifth_wheel":
-                self.elements.append(Element(dphi, _lash_law(cp.roll_stiffness,
-                                                             math.radians(cp.lash_deg))))
+                self.elements.append(
+                    Element(dphi, _lash_law(cp.roll_stiffness, math.radians(cp.lash_deg)))
+                )
             elif cp.roll_stiffness is not None:
                 K_el += cp.roll_stiffness * np.outer(dphi, dphi)
         # suspended modules: 6 DOFs each after the axles' (displacement and small rotation
@@ -765,16 +828,21 @@ class SteadyModel:
         out = np.array([e.law(d) for e, d in zip(self.elements, delta, strict=True)])
         return out[:, 0], out[:, 1]
 
-    def solve(self, ay: float, gv: float = G, q0: np.ndarray | None = None,
-              max_iter: int = 300) -> np.ndarray:
+    def solve(
+        self, ay: float, gv: float = G, q0: np.ndarray | None = None, max_iter: int = 300
+    ) -> np.ndarray:
         """The stable equilibrium at lateral acceleration ``ay`` (m/s²) and vertical gravity
         ``gv`` (m/s²), by Newton's method from ``q0`` (None: the static state, which is
         returned as it is at a_y = 0); :class:`SteadyStateError` if there is none
         (rollover) or the iteration does not settle."""
         K, F = self.system(ay, gv)
         tol = 1e-9 * self.weight
-        if q0 is None and ay == 0.0 and gv == G and np.max(np.abs(F - self.A.T @ self.forces(
-                np.zeros(self.n))[0])) <= tol:
+        if (
+            q0 is None
+            and ay == 0.0
+            and gv == G
+            and np.max(np.abs(F - self.A.T @ self.forces(np.zeros(self.n))[0])) <= tol
+        ):
             # the design state itself (a top-heavy unit in coupling lash may hold it only
             # as an unstable equilibrium, leaning either way at the slightest a_y)
             return np.zeros(self.n)
@@ -797,7 +865,8 @@ class SteadyModel:
                 break
         raise SteadyStateError(
             f"no stable equilibrium at a_y = {ay / G:.4f} g (g_z = {gv:.3f} m/s²): "
-            "the combination rolls over (its roll stiffness is exhausted)")
+            "the combination rolls over (its roll stiffness is exhausted)"
+        )
 
     def energy(self, q: np.ndarray, ay: float, gv: float = G) -> float:
         """Total potential (J) whose minimum is the stable equilibrium: −r is its gradient."""
@@ -895,8 +964,9 @@ def _sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float,
         if q * (x1 - x0) > 0.0:
             n_frame += 1
             e = _pieces(x0, x1, cuts)
-            out += [(a, b, q * (b - a), 0.0, c.neutral_axis_height)
-                    for a, b in itertools.pairwise(e)]
+            out += [
+                (a, b, q * (b - a), 0.0, c.neutral_axis_height) for a, b in itertools.pairwise(e)
+            ]
     items = [i.name for i in (*u.masses, *u.payload) if i.mass > 0.0]
     for k, b in enumerate(bodies(u)[n_frame:]):
         if not b.sprung:
@@ -907,8 +977,16 @@ def _sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float,
             out.append((x, x, b.mass, y, z))
             continue
         e = _pieces(x - half, x + half, cuts)
-        out += [(min(max(a, 0.0), c.length), min(max(bb, 0.0), c.length),
-                 b.mass * (bb - a) / (2 * half), y, z) for a, bb in itertools.pairwise(e)]
+        out += [
+            (
+                min(max(a, 0.0), c.length),
+                min(max(bb, 0.0), c.length),
+                b.mass * (bb - a) / (2 * half),
+                y,
+                z,
+            )
+            for a, bb in itertools.pairwise(e)
+        ]
     return out
 
 
@@ -969,8 +1047,7 @@ class SteadyResult:
         for u in self.units:
             if u.name == name:
                 return u
-        raise KeyError(f"unknown unit {name!r}; units are: "
-                       f"{', '.join(u.name for u in self.units)}")
+        raise KeyError(f"unknown unit {name!r}; units are: {', '.join(u.name for u in self.units)}")
 
     def roll(self, unit: str, stations) -> np.ndarray:
         """Roll (rad) of ``unit``'s chassis at ``stations`` (m from its front end)."""
@@ -990,11 +1067,25 @@ class SteadyResult:
         """The JSON form of ``truckdyn steady``."""
         return {
             "ay_g": self.ay / G,
-            "units": [{"name": u.name, "stations": u.stations.tolist(),
-                       "roll_deg": np.degrees(u.roll).tolist(),
-                       "twist_deg": math.degrees(u.twist)} for u in self.units],
-            "axles": [{"unit": a.unit, "axle": a.axle, "fz_left": a.fz_left,
-                       "fz_right": a.fz_right, "ltr": a.ltr} for a in self.axles],
+            "units": [
+                {
+                    "name": u.name,
+                    "stations": u.stations.tolist(),
+                    "roll_deg": np.degrees(u.roll).tolist(),
+                    "twist_deg": math.degrees(u.twist),
+                }
+                for u in self.units
+            ],
+            "axles": [
+                {
+                    "unit": a.unit,
+                    "axle": a.axle,
+                    "fz_left": a.fz_left,
+                    "fz_right": a.fz_right,
+                    "ltr": a.ltr,
+                }
+                for a in self.axles
+            ],
         }
 
 
@@ -1004,34 +1095,57 @@ def stations_of(unit: Unit, step: float = 0.5) -> np.ndarray:
     return np.linspace(0.0, unit.chassis.length, n)
 
 
-def result_of(model: SteadyModel, q: np.ndarray, ay: float, gv: float = G,
-              fields: bool = True) -> SteadyResult:
+def result_of(
+    model: SteadyModel, q: np.ndarray, ay: float, gv: float = G, fields: bool = True
+) -> SteadyResult:
     """The equilibrium ``q`` in engineering terms (``fields``: roll along every chassis)."""
     f, _ = model.forces(q)
     axles = []
     for ref in model.axles:
         ft = f[ref.tyres]
         u = model.combination.units[ref.unit]
-        axles.append(AxleResult(u.name, ref.axle.name, float(ft[ref.tyre_y > 0].sum()),
-                                float(ft[ref.tyre_y < 0].sum())))
+        axles.append(
+            AxleResult(
+                u.name,
+                ref.axle.name,
+                float(ft[ref.tyre_y > 0].sum()),
+                float(ft[ref.tyre_y < 0].sum()),
+            )
+        )
     units = []
     for i, (u, ch) in enumerate(zip(model.combination.units, model.chassis, strict=True)):
         st = stations_of(u) if fields else np.array([0.0, u.chassis.length])
         fl = ch.fields(q, st, gv, ay)
         refs = [r for r in model.axles if r.unit == i]
         xs = np.array([r.axle.x for r in refs])
-        units.append(UnitResult(
-            u.name, u.chassis.kind, st, np.asarray(fl["roll"], float),
-            np.asarray(fl["vertical"], float), xs,
-            np.asarray(ch.fields(q, xs, gv, ay)["roll"], float),
-            np.array([q[r.roll_dof] for r in refs]),
-            {mod.name: q[r0:r0 + 6].copy() for (j, mod), r0
-             in zip(model.modules, model.module_dofs, strict=True) if j == i}))
+        units.append(
+            UnitResult(
+                u.name,
+                u.chassis.kind,
+                st,
+                np.asarray(fl["roll"], float),
+                np.asarray(fl["vertical"], float),
+                xs,
+                np.asarray(ch.fields(q, xs, gv, ay)["roll"], float),
+                np.array([q[r.roll_dof] for r in refs]),
+                {
+                    mod.name: q[r0 : r0 + 6].copy()
+                    for (j, mod), r0 in zip(model.modules, model.module_dofs, strict=True)
+                    if j == i
+                },
+            )
+        )
     return SteadyResult(ay, gv, units, axles, q, model)
 
 
-def steady_state(c: Combination, ay: float | None = None, *, radius: float | None = None,
-                 speed: float | None = None, model: SteadyModel | None = None) -> SteadyResult:
+def steady_state(
+    c: Combination,
+    ay: float | None = None,
+    *,
+    radius: float | None = None,
+    speed: float | None = None,
+    model: SteadyModel | None = None,
+) -> SteadyResult:
     """Equilibrium of ``c`` in a steady turn at lateral acceleration ``ay`` (m/s², positive
     left), or at ``speed`` (m/s) on ``radius`` (m, positive left): a_y = v²/R."""
     if (ay is None) == (radius is None or speed is None):
