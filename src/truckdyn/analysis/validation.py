@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from truckdyn.analysis.offtracking import circle_radius, offtracking_radius
+from truckdyn.analysis.single_track import SingleTrack, measured, steady_turns
 from truckdyn.assemble.statics import mass_properties
 from truckdyn.constants import G
 from truckdyn.describe.manoeuvre import Manoeuvre
@@ -179,8 +180,40 @@ def circle_checks(chassis: str = "rigid") -> list[Check]:
     ]
 
 
+def single_track_checks() -> list[Check]:
+    """The reference 4x2 (rigid chassis) turning left and right at 20 m/s on a 2° steering
+    wheel (R ≈ 2 500 m, 0.016 g), halved: steer angle and articulation against the linear
+    single-track model with its first-order tyre and load terms."""
+    vm = prepare(REFERENCE, "rigid")
+    ratio = vm.combination.units[0].axles[0].steering.ratio
+    v, rho, delta, gamma = measured(steady_turns(vm), ratio)
+    d_model, g_model = SingleTrack(vm).solve(v, rho)
+    why = (
+        "the model's left-out second-order terms (load transfer on C, the curves' "
+        "non-linearity) are about 0.1 % at 0.016 g"
+    )
+    return [
+        Check(
+            "linear single-track, steer angle (rigid)",
+            "δ of the linear model",
+            d_model,
+            delta,
+            0.01,
+            why,
+        ),
+        Check(
+            "linear single-track, articulation (rigid)",
+            "Γ of the linear model",
+            g_model,
+            gamma,
+            0.01,
+            why,
+        ),
+    ]
+
+
 def closed_form_checks() -> list[Check]:
-    return rigid_srt_checks() + circle_checks()
+    return rigid_srt_checks() + circle_checks() + single_track_checks()
 
 
 # ------------------------------------------------------------------- the seed's cases
