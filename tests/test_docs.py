@@ -48,11 +48,13 @@ def test_relative_links_resolve(page):
 
 
 def test_nothing_points_outside_the_repository():
-    """No file of the product or its tests reads or cites the reference folder beside it."""
-    pattern = re.compile(
-        r"\.\./shared|shared/docs|shared/data|\b(?:MODEL|DESIGN|TYRES|"
-        r"STANDARDS|VEHICLE-DATA(?:-SOURCES)?)\.md"
-    )
+    """No file of the product or its tests reads or cites a folder beside the repository (any
+    sibling of the clone, as a path ``../NAME/`` or ``NAME/docs``, ``NAME/data``), nor the
+    reference documents the project was written from by their file names."""
+    siblings = [p.name for p in REPO.parent.iterdir() if p.is_dir() and p != REPO]
+    paths = [rf"\.\./{re.escape(n)}/|\b{re.escape(n)}/(?:docs|data)/" for n in siblings]
+    documents = r"\b(?:MODEL|DESIGN|TYRES|STANDARDS|VEHICLE-DATA(?:-SOURCES)?)\.md"
+    pattern = re.compile("|".join([*paths, documents]))
     tracked = subprocess.run(
         ["git", "ls-files"], cwd=REPO, capture_output=True, text=True, check=True
     ).stdout.split()
