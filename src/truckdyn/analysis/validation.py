@@ -475,10 +475,9 @@ def rollover_case(kinds: tuple[str, ...]) -> Case:
         "real tractor semi-trailers: the trailer rolls over first and takes the tractor "
         "with it; the static rollover threshold of the steady model",
     )
+    reference = load_vehicle(REFERENCE)
     for k in kinds:
-        c = with_chassis(
-            load_vehicle(REFERENCE), {u.name: k for u in load_vehicle(REFERENCE).units}
-        )
+        c = with_chassis(reference, {u.name: k for u in reference.units})
         r = simulate(prepare(c), "ramp_steer_rollover", output_rate_hz=20.0)
         ay = (
             (r["trailer.chassis.cg.ay"] - G * np.sin(r["trailer.chassis.cg.roll"]))
