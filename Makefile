@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test validate lint bench clean clean-cache
+.PHONY: demo test test-slow validate lint bench clean clean-cache
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,6 +17,11 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+# The long cases `make test` leaves out (marked slow); CI runs them after `make test`.
+# pytest's status 5 means no test is marked slow: nothing to run is not a failure.
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow || test $$? -eq 5
 
 validate: $(STAMP)
 	$(BIN)/truckdyn validate --out docs
