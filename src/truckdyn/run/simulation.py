@@ -24,7 +24,8 @@ on its mounts, relative to the chassis); ``UNIT.articulation`` (yaw about the co
 ψ_UNIT − ψ_towing: negative in a steady left turn);
 ``driver.{steering_wheel_angle,throttle,brake,gear,clutch}``; ``UNIT.engine.{speed,torque}``,
 ``UNIT.gearbox.gear``; ``UNIT.frame.{twist,front_roll,rear_roll,deflection}`` (beam
-chassis: twist front − rear end, the roll of each end, the largest vertical deflection).
+chassis: twist front − rear end, the roll of each end, the largest vertical deflection;
+lumped: the first and last body's roll and their difference, no deflection).
 """
 
 from __future__ import annotations
@@ -690,4 +691,21 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         put(f"{u.name}.frame.front_roll", ch[f"{u.name}.chassis.cg.roll"] + front, "rad")
         put(f"{u.name}.frame.rear_roll", ch[f"{u.name}.chassis.cg.roll"] + rear, "rad")
         put(f"{u.name}.frame.deflection", rec.beam[:n, f, 2], "m")
+    for u in vm.combination.units:
+        if u.chassis.kind == "lumped":
+            front, rear = _lumped_end_rolls(vm, rec, n, u, ch[f"{u.name}.chassis.cg.roll"])
+            put(f"{u.name}.frame.twist", front - rear, "rad")
+            put(f"{u.name}.frame.front_roll", front, "rad")
+            put(f"{u.name}.frame.rear_roll", rear, "rad")
     return Result(rec.t[:n], ch, units, info)
+
+
+def _lumped_end_rolls(vm: VehicleModel, rec: loop.Record, n: int, u, cg_roll: np.ndarray):
+    """Roll [rad] of a lumped chassis' first and last body (each its span's mean section):
+    the CG sensor's body's roll less or plus the torsion joints' angles between (each joint
+    turns its rear body about the front one's x axis, so the ZYX rolls add exactly)."""
+    info = _unit(vm, u.name).chassis
+    names = info.names
+    k = names.index(info.body_at(mass_properties(u).cg[0]))
+    angle = [rec.q[:n, vm.model.q_slice(name).start] for name in names[1:]]
+    return cg_roll - sum(angle[:k], np.zeros(n)), cg_roll + sum(angle[k:], np.zeros(n))
