@@ -32,7 +32,9 @@ def _equal(c, n: int):
     lumped = u.chassis.lumped.model_copy(update={"split_stations": splits})
     chassis = u.chassis.model_copy(update={"kind": "lumped", "lumped": lumped})
     out = c.model_copy(
-        update={"units": [u.model_copy(update={"chassis": chassis}) if x is u else x for x in c.units]}
+        update={
+            "units": [u.model_copy(update={"chassis": chassis}) if x is u else x for x in c.units]
+        }
     )
     out._source = c._source
     return out

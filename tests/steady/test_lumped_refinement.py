@@ -10,10 +10,11 @@ roll feedback acts at the centres of pieces of :data:`truckdyn.steady.model.PIEC
 (0.5 m shipped, an O(PIECE²) error of 0.03 % on the 4x2 and 0.2–0.6 % on the flatbed at
 0.2 g), refined here to 0.125 m.
 
-Measured (4x2, tractor rigid, 0.2 g; roll error at kingpin / axle 1 / 2 / 3, twist error):
-6 spans +2.36 / +0.49 / +0.27 / +0.60 %, −37.5 %; 18 spans +0.22 / +0.01 / −0.01 / +0.04 %,
-−3.9 %; 54 spans ≤ 0.03 %, −0.5 %. Equal spans (3, 6, 12) converge at first order and
-not monotonically (twist +144 / −48 / +29 %): a mount's offset from its span's centre.
+Measured (tractor rigid, 0.2 g; largest roll error at the kingpin and axles, twist error):
+4x2 6 / 18 / 54 spans 2.39 / 0.25 / 0.026 %, 37.4 / 3.8 / 0.39 % (orders 2.05–2.08);
+flatbed 16.1 / 1.79 / 0.11 %, 20.3 / 2.6 / 0.44 % (orders 1.6–2.55). Equal spans (3, 6,
+12) converge at first order and not monotonically (4x2 twist 145 / 48 / 30 %): a mount's
+offset from its span's centre (scripts/lumped_refinement.py).
 """
 
 import numpy as np
@@ -56,11 +57,10 @@ def errors(request):
 
 def test_the_lumped_trailer_converges_to_the_beam_at_second_order(errors):
     """Each refinement (spans cut in three) divides the roll and twist errors by 3^p with
-    p between 1.5 and 3 (second order: 9; first order, 3, fails); the finest is within 0.2 % (roll) and 1 %
-    (twist, whose end rolls are the end spans' centres')."""
+    p between 1.5 and 3 (second order: 9; first order, 3, fails); the finest is within
+    0.2 % (roll) and 1 % (twist, whose end rolls are the end spans' centres')."""
     _, e = errors
     order = np.log(e[:-1] / e[1:]) / np.log(3.0)
-    print(errors[0], 100 * e, order)
     assert np.all(order > 1.5) and np.all(order < 3.0), order
     assert e[-1, 0] < 0.002 and e[-1, 1] < 0.01, e[-1]
 

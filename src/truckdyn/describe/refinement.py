@@ -14,6 +14,8 @@ mounts stay centred and the lumped chassis converges at second order.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 from truckdyn.describe.files import SpecError
@@ -30,7 +32,9 @@ def mount_stations(c: Combination, unit: str) -> list[float]:
     return sorted(out)
 
 
-def centred_splits(length: float, centres: list[float], span: float, refine: int = 1) -> list[float]:
+def centred_splits(
+    length: float, centres: list[float], span: float, refine: int = 1
+) -> list[float]:
     """Split stations [m] of a chassis of ``length`` with each of ``centres`` at the centre
     of its span: a centre's span is ``span`` long unless its neighbours or an end are
     closer (then it reaches half way to them), the stretches between are cut into equal
@@ -56,7 +60,7 @@ def centred_splits(length: float, centres: list[float], span: float, refine: int
         if hi > lo:
             faces.append(hi)
         at = hi
-    fine = [float(x) for a, b in zip(faces[:-1], faces[1:], strict=True)
+    fine = [float(x) for a, b in itertools.pairwise(faces)
             for x in np.linspace(a, b, refine + 1)[1:]]  # fmt: skip
     return [x for x in fine if 1e-9 * length < x < length * (1.0 - 1e-9)]
 
