@@ -178,6 +178,11 @@ def test_lumped_chassis_rolls_of_the_ramp_steer_match_the_steady_model(lumped_ra
     steady = steady_state(c, ay[i], model=model)
     # the trailer CG (6.80 m) is on the middle body
     assert r["trailer.chassis.cg.roll"][i] == pytest.approx(rolls[i, 3], abs=1e-12)
+    # the lumped frame channels: the first and last body's roll from the joints' angles
+    for unit, first, last in (("tractor", 0, 1), ("trailer", 2, 4)):
+        assert r[f"{unit}.frame.front_roll"][i] == pytest.approx(rolls[i, first], abs=1e-12)
+        assert r[f"{unit}.frame.rear_roll"][i] == pytest.approx(rolls[i, last], abs=1e-12)
+        assert r[f"{unit}.frame.twist"][i] == pytest.approx(rolls[i, first] - rolls[i, last])
     for j, body in enumerate(LUMPED_BODIES):
         expected = steady.roll(body.split(".")[0], [_station(c, body)])[0]
         tol = {"tractor.frame_1": 0.06, "tractor.frame_2": 0.05, "trailer.frame_2": 0.06}.get(
