@@ -39,6 +39,40 @@ chassis_app = typer.Typer(
     ),
     no_args_is_help=True,
 )
+
+
+@app.callback()
+def _allow(
+    ctx: typer.Context,
+    allow: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--allow",
+            metavar="CHECK",
+            help="turn a named plausibility check off (repeatable; docs/file-formats.md, "
+            "Plausibility, lists the names)",
+        ),
+    ] = None,
+) -> None:
+    """Turns the ``--allow`` checks off for the command, with a warning for each."""
+    if not allow:
+        return
+    from truckdyn.describe.plausible import allowing
+
+    try:
+        context = allowing(allow)
+        context.__enter__()
+    except ValueError as err:
+        _fail(str(err), 2)
+    ctx.call_on_close(lambda: context.__exit__(None, None, None))
+    for name in allow:
+        typer.echo(
+            f"warning: plausibility check {name!r} is off (--allow): values it refuses are "
+            "accepted, and may fail deep inside the solvers",
+            err=True,
+        )
+
+
 app.add_typer(chassis_app, name="chassis")
 app.add_typer(vehicle_app, name="vehicle")
 app.add_typer(tyre_app, name="tyre")
@@ -96,13 +130,16 @@ def _summary(name: str, description: str, d) -> str:
 
 
 def _solve_case(case: Path, stations: list[float] | None):
+    from truckdyn.chassis.beam import check_carried
     from truckdyn.chassis.case import load_case
     from truckdyn.chassis.values import BeamInputError, BeamSolveError
     from truckdyn.describe.files import SpecError
 
     try:
         chassis, loads, options = load_case(case)
-        return chassis.solve(loads, stations=stations, **options)
+        d = chassis.solve(loads, stations=stations, **options)
+        check_carried(chassis, d)
+        return d
     except SpecError as err:
         _fail(str(err), 2)
     except BeamInputError as err:
@@ -139,7 +176,14 @@ def chassis_solve(
 ) -> None:
     """Solve a chassis case: deflections, twist, moments and support reactions."""
     from truckdyn.describe.chassis_case import read_case
+    from truckdyn.io.files import OutputError, check_writable
 
+    try:
+        for out in (json_out, plot):
+            if out is not None:
+                check_writable(out)
+    except OutputError as err:
+        _fail(str(err), 2)
     d = _solve_case(case, _parse_stations(stations))
     spec = read_case(case)
     typer.echo(_summary(spec.name or case.name, spec.description, d))
@@ -231,14 +275,16 @@ def _terminate(signum, frame) -> None:
 
 
 def main() -> None:
-    """The ``truckdyn`` command: bad output paths print one line and exit with 2; an
-    unexpected failure prints one line with where its traceback was logged, and exits
-    with 1 (never a raw traceback)."""
+    """The ``truckdyn`` command: bad output paths print one line and exit with 2; a solve
+    that fails for a physical reason (:class:`~truckdyn.describe.files.SolveError`) prints
+    it and exits with 1; an unexpected failure prints one line with where its traceback was
+    logged, and exits with 1 (never a raw traceback)."""
     import signal
     import tempfile
     import time
     import traceback
 
+    from truckdyn.describe.files import SolveError
     from truckdyn.io.files import OutputError
 
     signal.signal(signal.SIGTERM, _terminate)
@@ -247,6 +293,10 @@ def main() -> None:
     except OutputError as err:
         typer.echo(f"error: {err}", err=True)
         raise SystemExit(2) from None
+    except SolveError as err:
+        for line in str(err).splitlines():
+            typer.echo(f"error: {line}", err=True)
+        raise SystemExit(1) from None
     except Exception as err:
         log = Path(tempfile.gettempdir()) / f"truckdyn-error-{time.strftime('%Y%m%d-%H%M%S')}.log"
         log.write_text(traceback.format_exc(), encoding="utf-8")

@@ -59,7 +59,7 @@ def test_the_double_lane_change_turns_and_comes_back(rigid):
 def test_a_rollover_stops_the_run_and_keeps_its_samples(rigid):
     r = simulate(rigid, find_manoeuvre("ramp_steer_rollover"))
     assert r.info.status == "rollover"
-    assert "left the ground" in r.info.message
+    assert "rolled over" in r.info.message and "CG past its tyres" in r.info.message
     t = r["time"]
     assert (
         np.all(np.diff(t) > 0)
@@ -226,6 +226,7 @@ def test_parked_on_a_ten_percent_grade_with_the_brakes_it_does_not_creep(rigid):
     )
     r = simulate(rigid, man)
     assert r.info.status == "success"
+    assert all(np.all(np.isfinite(r[c])) for c in r.channels)
     for axle in ("tractor.steer", "tractor.drive", "trailer.axle3"):  # the wheels stay put
         x = r[f"{axle}.x"]
         # m over the last 30 s; before, the air springs re-level on the slope and the braked

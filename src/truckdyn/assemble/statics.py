@@ -14,6 +14,7 @@ statically indeterminate (group the axles). Loads are symmetric left/right.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -21,6 +22,7 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
+from truckdyn.describe.plausible import MAX_STATIC_SAG, allowed
 from truckdyn.describe.vehicle import Combination, Coupling, Unit
 from truckdyn.tables import Piecewise
 
@@ -261,11 +263,49 @@ def static_axle_loads(c: Combination) -> StaticLoads:
             + "; move mass or axles"
         )
     loads.sort(key=lambda t: t[:2])
+    _springs_carry(c, [a for *_, a in loads])
     return StaticLoads(
         tuple(a for *_, a in loads),
         tuple(0.0 if j is None else float(solution[j]) for j in force_columns),
         float(rhs[0::2].sum()),
     )
+
+
+def spring_rate(law) -> float:
+    """N/m, a suspension spring law's rate at the design position (a table's slope there,
+    its end slope beyond it)."""
+    if law.kind == "linear":
+        return law.rate
+    c, f = np.array(law.table, dtype=float).T
+    k = int(np.clip(np.searchsorted(c, 0.0, side="right") - 1, 0, len(c) - 2))
+    return float((f[k + 1] - f[k]) / (c[k + 1] - c[k]))
+
+
+def _springs_carry(c: Combination, loads: list[AxleLoad]) -> None:
+    """A :class:`SpecError` naming the file and the axles whose springs cannot carry their
+    static load: one that sags more than :data:`MAX_STATIC_SAG` from its free length under
+    it (load over rate at the design position; check ``suspension_load``)."""
+    if allowed("suspension_load"):
+        return
+    by_axle = {(a.unit, a.axle): a for a in loads}
+    problems = []
+    for i, u in enumerate(c.units):
+        for j, a in enumerate(u.axles):
+            carried = by_axle[(u.name, a.name)].fz_left - 0.5 * a.unsprung_mass * G
+            rate = spring_rate(a.suspension.spring)
+            sag = carried / rate if rate > 0.0 else math.inf
+            if sag > MAX_STATIC_SAG:
+                hz = math.sqrt(G / sag) / (2 * math.pi)
+                problems.append(
+                    f"{c.source}: units[{i}].axles[{j}].suspension.spring ({u.name}.{a.name}): "
+                    f"a spring of {rate:g} N/m carries its static load of {carried:.0f} N per "
+                    f"side by sagging {sag:.3g} m from its free length (the sprung mass would "
+                    f"bounce at {hz:.2g} Hz); a suspension that carries its load sags at most "
+                    f"{MAX_STATIC_SAG:g} m (0.5 Hz): stiffen the spring (check "
+                    "suspension_load, docs/file-formats.md, Plausibility)"
+                )
+    if problems:
+        raise SpecError("\n".join(problems))
 
 
 def _why_not(c: Combination, unknowns: int, equations: int) -> str:

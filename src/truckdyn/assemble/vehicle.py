@@ -16,7 +16,7 @@ import numpy as np
 
 from truckdyn.assemble.statics import StaticLoads, static_axle_loads
 from truckdyn.constants import G
-from truckdyn.describe.files import SpecError
+from truckdyn.describe.files import SolveError, SpecError
 from truckdyn.describe.vehicle import Combination, load_vehicle
 from truckdyn.multibody import Model, modes, static_equilibrium
 from truckdyn.multibody.model import Data
@@ -146,7 +146,10 @@ class VehicleModel:
         zero, qdd = np.zeros(self.dof), np.zeros(self.dof)
         mount = system.work.beam.mount
         for _ in range(max_rounds):
-            eq = static_equilibrium(self.model, q, tol=tol, system=system)
+            try:
+                eq = static_equilibrium(self.model, q, tol=tol, system=system)
+            except RuntimeError as err:
+                raise SolveError(f"{self.combination.source}: {err}") from None
             q = eq.q
             system.accelerations(q, zero, np.empty(self.dof))
             before = mount.copy()
@@ -154,7 +157,7 @@ class VehicleModel:
             if np.abs(mount - before).max(initial=0.0) < 1e-9:
                 system.accelerations(q, zero, np.empty(self.dof))
                 return Equilibrium(q, system.work, eq.max_acceleration, eq.iterations)
-        raise RuntimeError(
+        raise SolveError(
             f"{self.combination.source}: the beam chassis' deformation does not settle at "
             f"rest after {max_rounds} rounds (mounts still move "
             f"{np.abs(mount - before).max():.3g} m); check EI and GJ"

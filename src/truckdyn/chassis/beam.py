@@ -475,6 +475,36 @@ class BeamChassis:
         )
 
 
+def check_carried(chassis: BeamChassis, d: Deformation) -> None:
+    """A :class:`BeamSolveError` naming each support whose spring cannot carry its share of
+    the load: the reaction lies beyond the forces its law spans (a table's last row, a
+    linear spring's ±1 m or ±1 rad), so the solution extrapolates it to a compression no
+    spring has (springs too weak for the load). The roll spring of a support at an angle ψ
+    is not checked (its moment is split between torsion and bending)."""
+    problems = []
+    for i, (s, r) in enumerate(zip(chassis.supports, d.support_reactions, strict=True)):
+        for name, spring, force, unit in (("kz", s.kz, r.fz, "m"), ("ky", s.ky, r.fy, "m"),
+                                          ("k_roll", s.k_roll if s.psi == 0.0 else None,
+                                           r.mx, "rad")):  # fmt: skip
+            if spring is None or spring.rigid:
+                continue
+            c, f = np.array(spring.compression), np.array(spring.force)
+            end = -1 if force > f[-1] else 0 if force < f[0] else None
+            if end is None:
+                continue
+            k = end - 1 if end == -1 else 1
+            slope = (f[end] - f[k]) / (c[end] - c[k])
+            reach = c[end] + (force - f[end]) / slope if slope > 0.0 else math.inf
+            problems.append(
+                f"supports[{i}] (x = {s.x:g} m) {name}: its spring gives {f[end]:.4g} at the "
+                f"end of its law ({c[end]:g} {unit}) and the load needs {force:.4g}, which "
+                f"the law reaches only at a compression of {reach:.4g} {unit}: the spring is "
+                "too weak for the load (extend its table to the bump stop, or stiffen it)"
+            )
+    if problems:
+        raise BeamSolveError("\n".join(problems))
+
+
 def solve(chassis: BeamChassis, loads: Sequence[Load] = (), **options) -> Deformation:
     """Solve ``chassis`` under ``loads``; see :meth:`BeamChassis.solve` for the options."""
     return chassis.solve(loads, **options)

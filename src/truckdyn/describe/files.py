@@ -65,6 +65,12 @@ class SpecError(ValueError):
     """A spec file that cannot be used: the message says file, key path and reason."""
 
 
+class SolveError(RuntimeError):
+    """A valid input whose solve fails for a physical reason (no static equilibrium, a run
+    that cannot start): the message names the file and the reason. The command line prints
+    it in one line and exits with 1."""
+
+
 class StrictModel(BaseModel):
     """Base of every spec: unknown keys are errors, numbers must be finite, no coercion
     of strings into numbers."""

@@ -20,7 +20,7 @@ from pydantic import Field, PrivateAttr, model_validator
 
 from truckdyn.describe.driver import Driver
 from truckdyn.describe.files import SchemaVersion, SpecError
-from truckdyn.describe.plausible import MAX_SAMPLES, plausible
+from truckdyn.describe.plausible import MAX_SAMPLES, allowed, plausible
 from truckdyn.describe.road import NonNegative, Number, Positive, Road
 from truckdyn.describe.tree import Spec, validate_tree
 
@@ -67,7 +67,7 @@ class Manoeuvre(Spec):
     @model_validator(mode="after")
     def _samples_fit(self) -> Manoeuvre:
         samples = self.duration * (self.output_rate_hz or DEFAULT_OUTPUT_HZ)
-        if samples > MAX_SAMPLES:
+        if samples > MAX_SAMPLES and not allowed("samples"):
             raise ValueError(
                 f"duration × output_rate_hz is {samples:.3g} samples, above the {MAX_SAMPLES:g} "
                 "a run may record (docs/file-formats.md, Plausibility): shorten the run or "

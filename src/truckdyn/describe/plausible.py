@@ -1,10 +1,15 @@
 """Plausibility bounds of spec values: generous enough for any real heavy vehicle, tight
 enough that nothing absurd reaches the solvers (a 1e30 kg mass, a 1e9 m road, a run of 1e9
 samples). Each bound is documented in docs/file-formats.md (Plausibility) with why it is
-generous; a value outside is a validation error naming the file, the key and the bound."""
+generous; a value outside is a validation error naming the file, the key and the bound.
+
+A user who really needs an odd value turns a named check off (:func:`allowing`, the command
+line's ``--allow NAME``): the names are the keys of :data:`BOUNDS` and of :data:`CHECKS`."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from typing import Annotated, NamedTuple
 
 from pydantic import AfterValidator
@@ -63,12 +68,59 @@ OVERHANG = 5.0
 #: the slack allowed on the triangle inequality of principal moments of inertia (a flat
 #: plate meets it with equality; rounding in the file must not fail it)
 TRIANGLE_SLACK = 1e-6
+#: the most a suspension spring may sag from its free length under its static load (load
+#: over rate at the design position): the sprung mass then bounces at √(g / sag) / 2π =
+#: 0.5 Hz; truck suspensions are 1–3 Hz (air springs 1–1.5 Hz, 0.1–0.25 m of sag)
+MAX_STATIC_SAG = 1.0
+
+CHECKS: dict[str, str] = {
+    "samples": "a run records at most MAX_SAMPLES samples (duration × output rate)",
+    "road_points": "a random road has at most MAX_ROAD_POINTS points (length / spacing)",
+    "triangle": "principal moments of inertia satisfy the triangle inequality",
+    "suspension_load": "a suspension spring carries its static load with at most "
+    "MAX_STATIC_SAG of sag",
+    "dead_time": "a brake's dead time is shorter than the run",
+}
+"""The named checks that are not a single range of :data:`BOUNDS` and can be turned off."""
+
+_allowed: set[str] = set()
+
+
+def check_names() -> list[str]:
+    """Every check that :func:`allowing` can turn off: the bounds and :data:`CHECKS`."""
+    return [*BOUNDS, *CHECKS]
+
+
+def allowed(name: str) -> bool:
+    """Whether the named check is turned off (:func:`allowing`)."""
+    return name in _allowed
+
+
+@contextmanager
+def allowing(names: Iterable[str]) -> Iterator[None]:
+    """Within the block the named checks are off (values they would refuse are accepted);
+    a ValueError for a name that is not a check."""
+    names = set(names)
+    unknown = sorted(names - set(check_names()))
+    if unknown:
+        raise ValueError(
+            f"--allow: no plausibility check {', '.join(map(repr, unknown))}; the checks are "
+            f"{', '.join(check_names())} (docs/file-formats.md, Plausibility)"
+        )
+    before = set(_allowed)
+    _allowed.update(names)
+    try:
+        yield
+    finally:
+        _allowed.clear()
+        _allowed.update(before)
 
 
 def out_of_bounds(value: float, name: str) -> str | None:
-    """Why ``value`` is implausible as a ``name`` (a key of :data:`BOUNDS`), else None."""
+    """Why ``value`` is implausible as a ``name`` (a key of :data:`BOUNDS`), else None (also
+    when the check is turned off)."""
     b = BOUNDS[name]
-    if b.low <= value <= b.high:
+    if b.low <= value <= b.high or name in _allowed:
         return None
     unit = f" {b.unit}" if b.unit and b.unit != "-" else ""
     return (
@@ -111,7 +163,7 @@ def table_in(rows: list[list[float]], x: str | None, y: str | None) -> None:
 def triangle(inertia: list[float]) -> list[float]:
     """``inertia``; a ValueError unless the principal moments [ixx, iyy, izz] satisfy the triangle
     inequality (each at most the sum of the other two), as every rigid body's do."""
-    for k in range(3):
+    for k in range(3 if "triangle" not in _allowed else 0):
         others = sum(inertia) - inertia[k]
         if inertia[k] > others * (1 + TRIANGLE_SLACK):
             axis = "xyz"[k]

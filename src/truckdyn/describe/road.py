@@ -23,7 +23,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
 from truckdyn.describe.files import SchemaVersion, finite_number, pairs_table
-from truckdyn.describe.plausible import MAX_ROAD_POINTS, plausible, table_in
+from truckdyn.describe.plausible import MAX_ROAD_POINTS, allowed, plausible, table_in
 from truckdyn.describe.tree import Spec, kinds, validate_tree
 
 Number = float  # strict: an int is taken, a bool or a string is not
@@ -155,7 +155,7 @@ class ISO8608Profile(Spec):
                 f"spacing {self.spacing:g} m cannot carry n_max {n_max:g} "
                 f"cycles/m (at most 1 / (2 n_max) = {0.5 / n_max:g} m)"
             )
-        if self.length / self.spacing > MAX_ROAD_POINTS:
+        if self.length / self.spacing > MAX_ROAD_POINTS and not allowed("road_points"):
             raise ValueError(
                 f"length / spacing is {self.length / self.spacing:.3g} points, above "
                 f"the {MAX_ROAD_POINTS:g} a road may have (docs/file-formats.md, "

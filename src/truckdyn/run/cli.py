@@ -43,7 +43,7 @@ def run(
 
     from rich.progress import Progress
 
-    from truckdyn.describe.files import SpecError
+    from truckdyn.describe.files import SolveError, SpecError
     from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
     from truckdyn.describe.vehicle import find_vehicle
     from truckdyn.io.files import OutputError, check_writable
@@ -79,9 +79,14 @@ def run(
             measurement = read_measurement(measured)
         except ComparisonError as err:
             _fail(err)
-    with Progress(transient=True) as bar:
-        task = bar.add_task(f"{man.name}", total=man.duration)
-        result = simulate(vm, man, dt=dt, progress=lambda t: bar.update(task, completed=t))
+    try:
+        with Progress(transient=True) as bar:
+            task = bar.add_task(f"{man.name}", total=man.duration)
+            result = simulate(vm, man, dt=dt, progress=lambda t: bar.update(task, completed=t))
+    except SpecError as err:  # the manoeuvre asks what the vehicle cannot do
+        _fail(err)
+    except SolveError as err:  # no static equilibrium to start from
+        _fail(err, 1)
     result.write_parquet(output)
     typer.echo(f"{result.info.status}: {result.info.message}")
     typer.echo(f"wrote {output} ({len(result.channels)} channels, {result['time'].size} samples)")

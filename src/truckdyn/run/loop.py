@@ -18,7 +18,9 @@ speed) from the last evaluated kinematics (one step old) → actuators → joint
 velocity at t) → v, q → tyre deflections, levelling → stops. Status codes:
 :data:`RUNNING` (the call's steps done), :data:`STOPPED` (a stop condition of the
 manoeuvre), :data:`DIVERGED` (a state not finite, or beyond :data:`RUNAWAY` m/s),
-:data:`LIFTED` (every tyre of a unit off the ground: rollover).
+:data:`LIFTED` (a unit rolled past its tipping point: rollover, :func:`_rolled_over`),
+:data:`AIRBORNE` (every tyre of a unit off the ground for longer than a wheel hop or a
+drop lasts, :data:`AIRBORNE_TIME`).
 """
 
 from __future__ import annotations
@@ -37,6 +39,8 @@ from truckdyn.assemble.elements import (
     TY_FX,
     TY_FY,
     TY_FZ,
+    TY_PX,
+    TY_PY,
     TY_RE,
     ElementArrays,
 )
@@ -53,7 +57,7 @@ from truckdyn.multibody.model import Data, ModelArrays
 
 from .inputs import BRAKE_DAMPING, S_RATIO, InputArrays, apply_inputs
 
-RUNNING, STOPPED, DIVERGED, LIFTED = 0, 1, 2, 3
+RUNNING, STOPPED, DIVERGED, LIFTED, AIRBORNE = 0, 1, 2, 3, 4
 SENSOR_COLUMNS = (
     "x",
     "y",
@@ -75,6 +79,13 @@ SENSOR_COLUMNS = (
 body's axes [m/s, rad/s], ZYX attitude [rad], accelerometer (gravity included) [m/s²]."""
 RUNAWAY = 1.0e3
 """m/s (or rad/s): a velocity beyond this is a diverged run."""
+AIRBORNE_TIME = 1.0
+"""s: the longest every tyre of a unit may be off the ground before the run ends. A wheel
+hop (the axle bouncing on its springs, the tyre off the road) lasts at most half the axle's
+period on its springs, π√(m_u / 2k_s): 0.08 s for 800 kg on two 300 kN/m springs, 0.13 s
+for a 400 kg dolly axle on two 120 kN/m air springs; a unit thrown up by a 10 cm bump
+(v_z ≲ √(2 g 0.1) = 1.4 m/s) flies 2v_z/g ≤ 0.29 s, one driven off a 0.5 m ledge falls
+for √(2·0.5/g) = 0.32 s. One second off the ground is a fall of 4.9 m: no road event."""
 
 
 class Probes(NamedTuple):
@@ -82,7 +93,8 @@ class Probes(NamedTuple):
     sensor records its position only), the reference of the driver (front axle body, heading
     body), the tyres' unit, and what a controller sets: ``override`` (5,) driver commands where
     ``mask`` is 1, ``wrench`` (nb, 6) external loads [N, N m] at the bodies' origins, world
-    axes, force first."""
+    axes, force first; each unit's CG sensor and how long it has been off the ground (the
+    rollover check's, :func:`_rolled_over`)."""
 
     sensor_body: np.ndarray  # int64[nsens]
     sensor_point: np.ndarray  # float64[nsens, 3]
@@ -93,6 +105,8 @@ class Probes(NamedTuple):
     override: np.ndarray  # float64[5]
     mask: np.ndarray  # float64[5]
     wrench: np.ndarray  # float64[nb, 6]: a controller's loads on the bodies (see simulation)
+    unit_sensor: np.ndarray  # int64[n_units]: the sensor at each unit's CG
+    airborne: np.ndarray  # float64[n_units]: how long every tyre of the unit has been off [s]
 
 
 class Record(NamedTuple):
@@ -176,6 +190,40 @@ def _implicit_spin_dampers(m: ModelArrays, ea: ElementArrays, ia: InputArrays, x
         x.tau[a] += arm[a] * qdd[a]
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _rolled_over(pr: Probes, x: Work, d: Data, dt: float) -> tuple:
+    """(:data:`LIFTED`, unit) for a unit past its static tipping point and still rolling
+    over it: the vertical through its CG passes outside the lateral extent (across its
+    heading, horizontal) of its tyres' contact points, and it rolls further outward;
+    (:data:`AIRBORNE`, unit) for a unit with every tyre off the ground for longer than
+    :data:`AIRBORNE_TIME`; else (:data:`RUNNING`, -1). Unloaded tyres alone (a wheel hop, a
+    dolly over a bump, a lifted inner wheel) are neither. A coupled unit's support is wider
+    than its own tyres' (the coupling), so a towed unit is called over late rather than
+    early. Counts each unit's time off the ground in ``pr.airborne``."""
+    for u in range(pr.n_units):
+        s = pr.unit_sensor[u]
+        i = pr.sensor_body[s]
+        R = d.R[i]
+        cx, cy, _, _, _, _ = body_point(d, i, pr.sensor_point[s, 0], pr.sensor_point[s, 1],
+                                        pr.sensor_point[s, 2])  # fmt: skip
+        yaw = math.atan2(R[1, 0], R[0, 0])
+        left_x, left_y = -math.sin(yaw), math.cos(yaw)  # horizontal, to the unit's left
+        lo, hi, grounded = math.inf, -math.inf, False
+        for k in range(x.tyres.shape[0]):
+            if pr.tyre_unit[k] == u:
+                lat = left_x * x.tyres[k, TY_PX] + left_y * x.tyres[k, TY_PY]
+                lo, hi = min(lo, lat), max(hi, lat)
+                grounded = grounded or x.tyres[k, TY_FZ] > 0.0
+        cg = left_x * cx + left_y * cy
+        roll_rate = R[0, 0] * d.vel[i, 3] + R[1, 0] * d.vel[i, 4] + R[2, 0] * d.vel[i, 5]
+        if (cg < lo and roll_rate > 0.0) or (cg > hi and roll_rate < 0.0):
+            return LIFTED, u  # over its right (left) tyres, rolling right (left) side down
+        pr.airborne[u] = 0.0 if grounded else pr.airborne[u] + dt
+        if pr.airborne[u] > AIRBORNE_TIME:
+            return AIRBORNE, u
+    return RUNNING, -1
+
+
 @njit(cache=True, error_model="numpy")
 def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays, d: Data,
               drv: DriverArrays, dstate: np.ndarray, istate: np.ndarray, limits: np.ndarray,
@@ -183,9 +231,9 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
               cmd: np.ndarray, step0: int, n_steps: int, dt: float, every: int,
               rec: Record) -> tuple:  # fmt: skip
     """Advances the run from step ``step0`` by ``n_steps`` steps (see the module docstring);
-    returns (status, the last step recorded or done, the unit that lifted off or -1)."""
+    returns (status, the last step recorded or done, the unit that rolled over or flew, or
+    -1)."""
     fa, frame = pr.reference[0], pr.reference[1]
-    lifted = np.zeros(pr.n_units)
     ve = v.copy()
     kinematics(m, d, q, v)
     for step in range(step0, step0 + n_steps):
@@ -212,14 +260,9 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         coupled_beam_step(m, ea, ba, d, q, ve, x, qdd)
         if step % every == 0:
             _record(rec, step // every, t, q, ve, cmd, istate, x, d, pr, ba)
-        for u in range(pr.n_units):
-            lifted[u] = 1.0
-        for k in range(x.tyres.shape[0]):
-            if x.tyres[k, TY_FZ] > 0.0:
-                lifted[pr.tyre_unit[k]] = 0.0
-        for u in range(pr.n_units):
-            if lifted[u] == 1.0:
-                return LIFTED, step, u
+        status, unit = _rolled_over(pr, x, d, dt)
+        if status != RUNNING:
+            return status, step, unit
         advance(m, ea, q, v, x, qdd, dt)
         for a in range(v.shape[0]):
             if not (abs(v[a]) < RUNAWAY):

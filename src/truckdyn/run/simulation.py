@@ -9,8 +9,9 @@ manoeuvre's road. A ``controller`` (a Python function) is called every
 the driver's until changed), ``strut_forces`` (``{strut name: N}``, added to those struts:
 an active suspension) and ``body_wrenches`` (``{body name: (fx, fy, fz, mx, my, mz)}`` [N,
 N m] at the body's origin, world axes: a payload change, a push, a gust), each held until
-changed. A run that diverges or rolls over stops, and keeps every sample up
-to that point; its ``info.status`` and ``info.message`` say why.
+changed. A run that diverges, rolls over (a unit past its tipping point) or flies (every
+tyre of a unit off the ground longer than a wheel hop or a drop lasts) stops, and keeps
+every sample up to that point; its ``info.status`` and ``info.message`` say why.
 
 Channels (SI, body axes of the part they belong to unless said; see README for the list):
 ``UNIT.chassis.cg.{x,y,z}`` and the axle centres' ``UNIT.AXLE.{x,y}`` (world),
@@ -49,6 +50,7 @@ from truckdyn.describe.manoeuvre import (
     load_manoeuvre,
     stop_limits,
 )
+from truckdyn.describe.plausible import allowed
 from truckdyn.describe.vehicle import Combination, load_vehicle, with_chassis
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.driver.kernel import DriverArrays
@@ -71,6 +73,7 @@ STATUS = {
     loop.STOPPED: "success",
     loop.DIVERGED: "diverged",
     loop.LIFTED: "rollover",
+    loop.AIRBORNE: "airborne",
 }
 
 
@@ -385,6 +388,7 @@ class Run:
             self.istate,
             *self.x[:-2],
             *self.x.beam,
+            self.pr.airborne,
         ]
 
     def finish(self, status: int, step: int, lifted: int, solver: dict) -> Result:
@@ -394,17 +398,17 @@ class Run:
         rows = self.n_steps // every + 1
         kept = min(rows, (step - 1) // every + 1) if step > 0 else 1
         counts = self.x.beam.counts - self.counts0
+        unit = vm.combination.units[lifted].name if lifted >= 0 else ""
         message = {
             loop.RUNNING: f"reached the end, {man.duration:g} s",
             loop.STOPPED: f"stop condition of the manoeuvre reached at {step * dt:.3f} s",
             loop.DIVERGED: f"the state diverged at {step * dt:.3f} s (not finite or beyond "
             f"{loop.RUNAWAY:g} m/s); the samples up to then are kept",
-            loop.LIFTED: (
-                f"every tyre of {vm.combination.units[lifted].name} left the ground "
-                f"at {step * dt:.3f} s (rollover); the samples up to then are kept"
-            )
-            if lifted >= 0
-            else "",
+            loop.LIFTED: f"{unit} rolled over at {step * dt:.3f} s (its CG past its tyres, "
+            "still rolling); the samples up to then are kept",
+            loop.AIRBORNE: f"every tyre of {unit} was off the ground for more than "
+            f"{loop.AIRBORNE_TIME:g} s (longer than a wheel hop or a drop lasts) at "
+            f"{step * dt:.3f} s; the samples up to then are kept",
         }[status]
         info = RunInfo(
             status=STATUS[status],
@@ -431,7 +435,8 @@ class Run:
 def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
     """A :class:`SpecError` naming the manoeuvre file and key where the manoeuvre asks what
     the vehicle cannot do: a gear above its gearbox's top gear, a PBS turn tighter than its
-    steer axle can run."""
+    steer axle can run; and the vehicle file and key of a brake whose dead time is not
+    shorter than a run that brakes."""
     first = c.units[0]
     problems = []
     box = first.driveline.gearbox if first.driveline is not None else None
@@ -452,8 +457,21 @@ def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
                 f"above {tightest:.3f} m, the tightest the outer steer wheel of {first.name} can "
                 "run (hypot(wheelbase, half the steer track))"
             )
-    if problems:
-        raise SpecError("\n".join(f"{man.source}: {p}" for p in problems))
+    pedals = man.driver.pedals
+    brakes = pedals.kind == "speed_controller" or any(b for _, b in pedals.brake)
+    late = [
+        f"{c.source}: units[{i}].axles[{j}].brake.dead_time ({u.name}.{a.name}): "
+        f"{a.brake.dead_time:g} s is not shorter than the run ({man.duration:g} s of "
+        f"{man.source}), which brakes: the brake would never act (check dead_time, "
+        "docs/file-formats.md, Plausibility)"
+        for i, u in enumerate(c.units)
+        for j, a in enumerate(u.axles)
+        if brakes and a.brake is not None and a.brake.dead_time >= man.duration
+    ]
+    if allowed("dead_time"):
+        late = []
+    if problems or late:
+        raise SpecError("\n".join([*(f"{man.source}: {p}" for p in problems), *late]))
 
 
 def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
@@ -498,6 +516,10 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
                            dtype=np.int64),
         tyre_unit=tyre_unit, n_units=len(vm.combination.units),
         override=np.zeros(5), mask=np.zeros(5), wrench=np.zeros((m.nb, 6)),
+        unit_sensor=np.array([next(k for k, s in enumerate(sensors)
+                                   if s.name == f"{u.name}.chassis.cg")
+                              for u in vm.combination.units], dtype=np.int64),
+        airborne=np.zeros(len(vm.combination.units)),
     )  # fmt: skip
     nf = vm.beams.body.shape[0]
     rec = loop.Record(
