@@ -52,9 +52,17 @@ def test_nothing_points_outside_the_repository():
     sibling of the clone, as a path ``../NAME/`` or ``NAME/docs``, ``NAME/data``), nor the
     reference documents the project was written from by their file names."""
     siblings = [p.name for p in REPO.parent.iterdir() if p.is_dir() and p != REPO]
-    paths = [rf"\.\./{re.escape(n)}/|\b{re.escape(n)}/(?:docs|data)/" for n in siblings]
+    paths = [rf"\b{re.escape(n)}/(?:docs|data)/" for n in siblings]
     documents = r"\b(?:MODEL|DESIGN|TYRES|STANDARDS|VEHICLE-DATA(?:-SOURCES)?)\.md"
     pattern = re.compile("|".join([*paths, documents]))
+    relative = re.compile(r"(?:\.\./)+[\w.-]+")
+
+    def outside(path, line):
+        """A ``../``-path that, read from the file's folder, leaves the repository."""
+        return any(
+            not (path.parent / target).resolve().is_relative_to(REPO.resolve())
+            for target in relative.findall(line)
+        )
     tracked = subprocess.run(
         ["git", "ls-files"], cwd=REPO, capture_output=True, text=True, check=True
     ).stdout.split()
@@ -71,7 +79,7 @@ def test_nothing_points_outside_the_repository():
         for n, line in enumerate(
             path.read_text(encoding="utf-8", errors="replace").splitlines(), 1
         ):
-            if pattern.search(line):
+            if pattern.search(line) or outside(path, line):
                 found.append(f"{name}:{n}: {line.strip()[:80]}")
     assert not found, f"{len(found)} lines point outside the repository:\n" + "\n".join(found[:40])
 
