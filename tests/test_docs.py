@@ -63,6 +63,7 @@ def test_nothing_points_outside_the_repository():
             not (path.parent / target).resolve().is_relative_to(REPO.resolve())
             for target in relative.findall(line)
         )
+
     tracked = subprocess.run(
         ["git", "ls-files"], cwd=REPO, capture_output=True, text=True, check=True
     ).stdout.split()
