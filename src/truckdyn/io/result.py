@@ -138,7 +138,9 @@ class RunInfo:
     ``inputs`` maps each input file (vehicle, manoeuvre, road …) to the SHA-256 of its bytes;
     ``names`` what ran, by name (``{"vehicle": …, "manoeuvre": …}`` for a simulation, with
     ``"road"`` when the road is named) and ``descriptions`` the same inputs' description
-    texts (those given).
+    texts (those given); ``geometry`` what a 3-D view of the run draws besides the
+    channels (the bodies of the tree, the shapes on them from the vehicle file, the beam
+    chassis' stations, the road and the course; docs/channels.md), empty when not recorded.
     """
 
     status: str = "success"
@@ -147,6 +149,7 @@ class RunInfo:
     inputs: dict[str, str] = field(default_factory=dict)
     names: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)
+    geometry: dict[str, Any] = field(default_factory=dict)
     truckdyn_version: str = field(default_factory=_version)
 
     @classmethod
@@ -181,6 +184,7 @@ class RunInfo:
             "inputs",
             "names",
             "descriptions",
+            "geometry",
             "truckdyn_version",
         }
         return cls(**{k: data[k] for k in keys if k in data})

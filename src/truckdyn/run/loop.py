@@ -108,6 +108,8 @@ class Record(NamedTuple):
     sensors: np.ndarray  # (n, nsens, 15): SENSOR_COLUMNS
     beam: np.ndarray  # (n, nf, 3) twist at the front and rear ends [rad] (about the
     #                   floating frame), largest vertical deflection [m]
+    deformation: np.ndarray  # (n, nn, 3) every beam node's vertical and lateral deflection
+    #                          [m] and twist [rad] (DW, DV, DPHI)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -150,6 +152,7 @@ def _record(rec: Record, row: int, t: float, q, v, cmd, istate, x: Work, d: Data
             if abs(x.beam.deformation[n, DW]) > abs(w):
                 w = x.beam.deformation[n, DW]
         rec.beam[row, f, 2] = w
+    rec.deformation[row] = x.beam.deformation
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -32,7 +32,7 @@ from __future__ import annotations
 import hashlib
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -57,7 +57,7 @@ from truckdyn.multibody import forward_kinematics
 from truckdyn.multibody.model import Data
 from truckdyn.road import build_road, road_point
 
-from . import loop
+from . import loop, scene
 from .inputs import GEAR, S_GEAR, InputArrays, new_input_state
 
 Controller = Callable[["ControlView"], dict | None]
@@ -425,7 +425,7 @@ class Run:
                 "beam_iterations": int(counts[2]),
             },
         )
-        return _result(vm, self.rec, kept, self.sensors, info)
+        return _result(vm, man, self.rec, kept, self.sensors, info)
 
 
 def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
@@ -510,6 +510,7 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
         np.zeros((rows, len(vm.strut_names), 2)),
         np.zeros((rows, len(sensors), len(loop.SENSOR_COLUMNS))),
         np.zeros((rows, nf, 3)),
+        np.zeros((rows, vm.beams.s.size, 3)),
     )
     return Run(
         vm,
@@ -600,8 +601,8 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
         pr.wrench[names.index(name)] = w
 
 
-def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
-            info: RunInfo) -> Result:  # fmt: skip
+def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
+            sensors: list[_Sensor], info: RunInfo) -> Result:  # fmt: skip
     m = vm.model
     ch: dict[str, np.ndarray] = {}
     units: dict[str, str] = {}
@@ -690,4 +691,16 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         put(f"{u.name}.frame.front_roll", ch[f"{u.name}.chassis.cg.roll"] + front, "rad")
         put(f"{u.name}.frame.rear_roll", ch[f"{u.name}.chassis.cg.roll"] + rear, "rad")
         put(f"{u.name}.frame.deflection", rec.beam[:n, f, 2], "m")
+    for unit, f, stations in scene.beam_stations(vm):
+        values = scene.station_values(vm, f, stations, rec.deformation[:n])
+        for k in range(stations.size):
+            for c, name in enumerate(scene.STATION):
+                put(f"{unit}.frame.station{k}.{name}", values[:, k, c], "rad" if c == 2 else "m")
+    poses = scene.body_poses(vm, rec.q[:n])
+    for b, body in enumerate(m.body_names):
+        for c, name in enumerate(scene.POSE):
+            put(f"{body}.pose.{name}", poses[:, b, c], "m" if c < 3 else "1")
+    xs = [ch[f"{a.unit}.{a.axle}.x"] for a in vm.axles]
+    x_range = (float(min(x.min() for x in xs)), float(max(x.max() for x in xs)))
+    info = replace(info, geometry=scene.geometry(vm, man, x_range))
     return Result(rec.t[:n], ch, units, info)
