@@ -31,6 +31,7 @@ LAYERS = {
     "steady": 5,  # steady turning and rollover threshold
     "run": 5,  # the time simulation
     "analysis": 6,  # look: filters, metrics, comparison, figures, PBS
+    "view": 6,  # look: the animated 3-D view (HTML, three.js) and its video
 }
 TOP = 99
 

@@ -20,6 +20,7 @@ from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
 from truckdyn.steady.cli import srt, steady, steady_compare
 from truckdyn.tyres.cli import tyre_app
+from truckdyn.view.cli import view
 
 app = typer.Typer(
     help=(
@@ -51,6 +52,7 @@ app.command("steady")(steady)
 app.command("srt")(srt)
 app.command("steady-compare")(steady_compare)
 app.command("validate")(validate)
+app.command("view")(view)
 
 
 def _fail(message: str, code: int) -> None:
@@ -176,7 +178,8 @@ def demo(
     out: Annotated[Path, typer.Option(help="folder for the results")] = Path("results/demo"),
 ) -> None:
     """Run the flagship cases: the flatbed semi-trailer chassis in a 0.2 g turn, then the
-    60 km/h double lane change of tractor_semitrailer_4x2 with beam chassis."""
+    60 km/h double lane change of tractor_semitrailer_4x2 with beam chassis, with its
+    figures and its animated 3-D view (HTML)."""
     _flatbed_case(out)
     from truckdyn.describe.manoeuvre import find_manoeuvre
     from truckdyn.describe.vehicle import shipped_vehicle
@@ -203,6 +206,10 @@ def demo(
     typer.echo(f"wrote {path}")
     for fig in figures(result, out / "double_lane_change_60kmh"):
         typer.echo(f"wrote {fig}")
+    from truckdyn.view import write_view
+
+    page = write_view(result, out / "double_lane_change_60kmh.html")
+    typer.echo(f"wrote {page} (the animated 3-D view: open it in a browser)")
 
 
 def _flatbed_case(out: Path) -> None:

@@ -44,6 +44,17 @@ _SEGMENT = r"[a-z][a-z0-9_]*"
 _NAME = re.compile(rf"^{_SEGMENT}(?:\.{_SEGMENT})+$")
 
 
+POSE = ("x", "y", "z", "qw", "qx", "qy", "qz")
+"""The quantities of a body's pose channels ``BODY.pose.Q``: world position of the body's
+origin [m], its rotation body → world as a unit quaternion (w first; the sign kept continuous
+from sample to sample)."""
+STATION = ("w", "v", "twist")
+"""The quantities of a beam chassis station ``UNIT.frame.stationK.Q``: vertical and lateral
+deflection [m], twist [rad], relative to the floating frame."""
+GEOMETRY_FORMAT = 1
+"""The version of ``RunInfo.geometry`` (what a view draws)."""
+
+
 class ResultError(ValueError):
     """A result that cannot be built or a results file that cannot be read."""
 

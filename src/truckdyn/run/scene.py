@@ -24,16 +24,11 @@ from truckdyn.assemble import VehicleModel
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.driver import path_of
 from truckdyn.driver.paths import iso3888_1_lanes, iso3888_2_lanes
+from truckdyn.io.result import GEOMETRY_FORMAT
 from truckdyn.multibody.dynamics import kinematics
 from truckdyn.road import build_road, road_point
 from truckdyn.tyres.params import P
 
-GEOMETRY_FORMAT = 1
-POSE = ("x", "y", "z", "qw", "qx", "qy", "qz")
-"""A pose channel's quantities: world position of the body's origin [m], its rotation body →
-world as a unit quaternion (w first; the sign kept continuous from sample to sample)."""
-STATION = ("w", "v", "twist")
-"""A beam station's quantities: vertical, lateral deflection [m], twist [rad]."""
 STATION_SPACING = 1.0
 """m, the largest spacing of the recorded beam stations (evenly spaced, both ends included)."""
 CAB_WIDTH = 2.45
@@ -49,7 +44,8 @@ CONE_SPACING = 3.0
 
 
 def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
-    """(n, nb, 7) the poses (:data:`POSE`) of every body for the rows of ``q`` (n, nq)."""
+    """(n, nb, 7) the poses (:data:`truckdyn.io.result.POSE`) of every body for the rows of
+    ``q`` (n, nq)."""
     m = vm.model
     d, v = m.new_data(), np.zeros(m.nv)
     n = q.shape[0]
@@ -78,8 +74,9 @@ def beam_stations(vm: VehicleModel) -> list[tuple[str, int, np.ndarray]]:
 
 def station_values(vm: VehicleModel, f: int, stations: np.ndarray,
                    deformation: np.ndarray) -> np.ndarray:  # fmt: skip
-    """(n, len(stations), 3) the deformation (:data:`STATION`) of frame ``f`` at the stations,
-    linear between its nodes, from the recorded nodal deformation (n, nn, 3)."""
+    """(n, len(stations), 3) the deformation (:data:`truckdyn.io.result.STATION`) of frame
+    ``f`` at the stations, linear between its nodes, from the recorded nodal deformation
+    (n, nn, 3)."""
     ba = vm.beams
     nodes = ba.s[ba.ptr[f] : ba.ptr[f + 1]]
     values = deformation[:, ba.ptr[f] : ba.ptr[f + 1]]

@@ -52,7 +52,7 @@ from truckdyn.describe.manoeuvre import (
 from truckdyn.describe.vehicle import Combination, load_vehicle, with_chassis
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.driver.kernel import DriverArrays
-from truckdyn.io.result import Result, RunInfo
+from truckdyn.io.result import POSE, STATION, Result, RunInfo
 from truckdyn.multibody import forward_kinematics
 from truckdyn.multibody.model import Data
 from truckdyn.road import build_road, road_point
@@ -694,11 +694,11 @@ def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
     for unit, f, stations in scene.beam_stations(vm):
         values = scene.station_values(vm, f, stations, rec.deformation[:n])
         for k in range(stations.size):
-            for c, name in enumerate(scene.STATION):
+            for c, name in enumerate(STATION):
                 put(f"{unit}.frame.station{k}.{name}", values[:, k, c], "rad" if c == 2 else "m")
     poses = scene.body_poses(vm, rec.q[:n])
     for b, body in enumerate(m.body_names):
-        for c, name in enumerate(scene.POSE):
+        for c, name in enumerate(POSE):
             put(f"{body}.pose.{name}", poses[:, b, c], "m" if c < 3 else "1")
     xs = [ch[f"{a.unit}.{a.axle}.x"] for a in vm.axles]
     x_range = (float(min(x.min() for x in xs)), float(max(x.max() for x in xs)))
