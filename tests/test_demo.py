@@ -15,5 +15,6 @@ def test_the_demo_writes_its_results_and_figures(tmp_path):
         "double_lane_change_60kmh.parquet",
         "double_lane_change_60kmh/lateral.png",
         "double_lane_change_60kmh/trajectory.png",
+        "double_lane_change_60kmh.html",
     ):
         assert (tmp_path / name).stat().st_size > 0, name

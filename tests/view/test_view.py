@@ -113,7 +113,7 @@ def test_the_browser_draws_the_run_offline_and_the_vehicle_moves(run, tmp_path):
         b.evaluate("truckdynScene.seek(2.5)")
         second = b.screenshot()
         x1 = b.evaluate("truckdynScene.worldPosition('tractor.frame')")[0]
-        for name in ("chase", "rear", "side"):
+        for name in ("chase", "side", "rear"):
             b.evaluate(f"truckdynScene.setCamera('{name}'); truckdynScene.setExaggeration(5)")
         (SHOTS / "t0.5.png").write_bytes(first)
         (SHOTS / "t2.5.png").write_bytes(second)

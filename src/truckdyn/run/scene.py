@@ -45,9 +45,11 @@ CONE_SPACING = 3.0
 
 def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
     """(n, nb, 7) the poses (:data:`truckdyn.io.result.POSE`) of every body for the rows of
-    ``q`` (n, nq)."""
+    ``q`` (n, nq); a row never recorded (all zero: a run stopped before its first step) is
+    drawn at the design pose."""
     m = vm.model
     d, v = m.new_data(), np.zeros(m.nv)
+    q = np.where(q.any(axis=1, keepdims=True), q, m.rest_q()[None, :])
     n = q.shape[0]
     position = np.empty((n, m.nb, 3))
     turn = np.empty((n, m.nb, 3, 3))
