@@ -11,9 +11,10 @@ the key was written in and its key path.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 from pydantic import Field, PrivateAttr, model_validator
@@ -76,11 +77,13 @@ class Manoeuvre(Spec):
         return self
 
 
-def load_manoeuvre(name_or_path: str | Path) -> Manoeuvre:
+def load_manoeuvre(name_or_path: str | Path, edits: Mapping[str, Any] | None = None) -> Manoeuvre:
     """Read and validate a manoeuvre file (a path, or a shipped manoeuvre's name) with its
-    includes; a :class:`SpecError` names the file and key of every problem."""
+    includes; ``edits`` ``{key path: value}`` replace values before validation
+    (:mod:`truckdyn.describe.keypaths`). A :class:`SpecError` names the file and key of every
+    problem."""
     path = find_manoeuvre(name_or_path)
-    man = validate_tree(Manoeuvre, path)
+    man = validate_tree(Manoeuvre, path, edits)
     man._source = path
     return man
 

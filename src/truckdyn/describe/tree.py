@@ -6,6 +6,7 @@ tree that remembers the file each key was written in, and validation errors turn
 from __future__ import annotations
 
 import difflib
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Annotated, Any, TypeVar, Union, get_args
 
@@ -19,6 +20,7 @@ from truckdyn.describe.files import (
     key_path,
     read_yaml,
 )
+from truckdyn.describe.keypaths import KeyPathError, assign_all
 
 SCHEMA_VERSION = 1
 
@@ -222,21 +224,29 @@ def problems(err: ValidationError, data: Any) -> list[tuple[tuple, str]]:
 S = TypeVar("S", bound=Spec)
 
 
-def read_tree(model: type[S], path: Path) -> tuple[S, Sources]:
+def read_tree(
+    model: type[S], path: Path, edits: Mapping[str, Any] | None = None
+) -> tuple[S, Sources]:
     """Read ``path`` with its ``include:`` files and validate it as ``model``; errors name the
-    file each key was written in and its key path. The :class:`Sources` name the files of
-    later checks' problems too."""
+    file each key was written in and its key path. ``edits`` (``{key path: value}``,
+    :mod:`truckdyn.describe.keypaths`) replace values of the tree before it is validated. The
+    :class:`Sources` name the files of later checks' problems too."""
     data = read_yaml(path)
     if not isinstance(data, dict):
         raise SpecError(f"{path}: expected a mapping of keys at the top level")
     sources = Sources(path)
     data = sources.resolve(data, path, (), (), (path.resolve(),))
+    if edits:
+        try:
+            data = assign_all(data, edits)
+        except KeyPathError as err:
+            raise KeyPathError(f"{path}: {err}") from None
     try:
         return model.model_validate(data), sources
     except ValidationError as err:
         raise sources.error(problems(err, data)) from None
 
 
-def validate_tree(model: type[S], path: Path) -> S:
+def validate_tree(model: type[S], path: Path, edits: Mapping[str, Any] | None = None) -> S:
     """:func:`read_tree` without its sources."""
-    return read_tree(model, path)[0]
+    return read_tree(model, path, edits)[0]

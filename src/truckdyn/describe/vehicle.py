@@ -19,9 +19,10 @@ written in and its key path.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import (
     AfterValidator,
@@ -677,12 +678,13 @@ def _with_kind(unit: Unit, kind: str) -> Unit:
     return unit.model_copy(update={"chassis": unit.chassis.model_copy(update={"kind": kind})})
 
 
-def load_vehicle(name_or_path: str | Path) -> Combination:
+def load_vehicle(name_or_path: str | Path, edits: Mapping[str, Any] | None = None) -> Combination:
     """Read a vehicle file (a path, or a shipped vehicle's name) with its includes, validate
-    it and check its topology; tyre references are resolved to files. Errors are a
-    :class:`SpecError` naming file and key."""
+    it and check its topology; tyre references are resolved to files. ``edits`` ``{key path:
+    value}`` replace values before validation (``{"units[trailer].chassis.GJ": 2e6}``,
+    :mod:`truckdyn.describe.keypaths`). Errors are a :class:`SpecError` naming file and key."""
     path = find_vehicle(name_or_path)
-    combination, sources = read_tree(Combination, path)
+    combination, sources = read_tree(Combination, path, edits)
     found = list(_topology(combination)) + list(_tyres(combination, sources))
     if found:
         raise sources.error(found)
