@@ -31,6 +31,7 @@ LAYERS = {
     "steady": 5,  # steady turning and rollover threshold
     "run": 5,  # the time simulation
     "analysis": 6,  # look: filters, metrics, comparison, figures, PBS
+    "study": 7,  # many runs on a Dask cluster: sweeps, Monte Carlo, their summary
 }
 TOP = 99
 

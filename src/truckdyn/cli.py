@@ -19,6 +19,7 @@ from truckdyn.assemble.cli import schema, vehicle_app
 from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
 from truckdyn.steady.cli import srt, steady, steady_compare
+from truckdyn.study.cli import study, study_plot
 from truckdyn.tyres.cli import tyre_app
 
 app = typer.Typer(
@@ -51,6 +52,8 @@ app.command("steady")(steady)
 app.command("srt")(srt)
 app.command("steady-compare")(steady_compare)
 app.command("validate")(validate)
+app.command("study")(study)
+app.command("study-plot")(study_plot)
 
 
 def _fail(message: str, code: int) -> None:

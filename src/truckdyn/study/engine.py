@@ -16,14 +16,14 @@ from __future__ import annotations
 
 import asyncio
 import json
+import logging
 import math
 import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from truckdyn.describe.manoeuvre import load_manoeuvre
 from truckdyn.describe.study import Study, load_study
@@ -39,6 +39,9 @@ from truckdyn.study.runs import (
     run_specs,
     write_run,
 )
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 SUMMARY = "summary.parquet"
 RECORD = "study.json"  # the study's name, file and run ids, for resume and study-plot
@@ -120,6 +123,7 @@ def _client(scheduler: str | None, workers: int | None):
         threads_per_worker=1,
         processes=True,
         dashboard_address=None,
+        silence_logs=logging.ERROR,  # not the workers' shutdown notes
     )
     return Client(cluster), cluster
 
@@ -209,6 +213,8 @@ def _lost(spec: RunSpec, error: BaseException, folder: Path) -> dict:
 def summary(folder: str | Path, specs: list[RunSpec]) -> pd.DataFrame:
     """The table of ``specs``' run files in ``folder``, in their order: the runs not there
     are missing from it."""
+    import pandas as pd
+
     folder = Path(folder)
     rows = []
     for s in specs:

@@ -13,8 +13,6 @@ import itertools
 import math
 
 import numpy as np
-from scipy import stats
-from scipy.stats import qmc
 
 from truckdyn.describe.study import Parameter, Study
 
@@ -30,9 +28,11 @@ def values(p: Parameter) -> list:
 
 def inverse_cdf(p: Parameter, u: np.ndarray) -> list:
     """The values of a parameter's distribution at the probabilities ``u`` (0 < u < 1)."""
+    from scipy import stats
+
     d = p.distribution
     if d.kind == "choice":
-        return [d.values[min(int(math.floor(x * len(d.values))), len(d.values) - 1)] for x in u]
+        return [d.values[min(math.floor(x * len(d.values)), len(d.values) - 1)] for x in u]
     dist = {
         "uniform": lambda: stats.uniform(d.low, d.high - d.low),
         "normal": lambda: stats.norm(d.mean, d.std),
@@ -45,6 +45,8 @@ def inverse_cdf(p: Parameter, u: np.ndarray) -> list:
 
 def unit_draws(study: Study, dims: int) -> np.ndarray:
     """(draws, dims) points in the unit cube from the study's seed."""
+    from scipy.stats import qmc
+
     s = study.sampling
     rng = np.random.Generator(np.random.PCG64(s.seed))
     if s.kind == "latin_hypercube":
