@@ -67,6 +67,7 @@ def test_schema_writes_editor_schemas(tmp_path):
             "vehicle-cabin",
             "vehicle-driveline",
             "chassis-case",
+            "study",
         )
     )
     vehicle = json.loads((tmp_path / "vehicle.schema.json").read_text())
@@ -78,6 +79,9 @@ def test_schema_writes_editor_schemas(tmp_path):
     assert part["required"] == ["schema_version"] and "anyOf" not in part
     case = json.loads((tmp_path / "chassis-case.schema.json").read_text())
     assert "supports" in case["required"]
+    study = json.loads((tmp_path / "study.schema.json").read_text())
+    assert study["properties"]["schema_version"]["const"] == 1
+    assert study["$defs"]["Parameter"]["additionalProperties"] is False
 
 
 # ------------------------------------------------------------- random damage

@@ -172,8 +172,9 @@ def editor_schema(model: type[BaseModel], part: bool = False) -> dict[str, Any]:
 
 def write_schemas(out: Path) -> list[Path]:
     """Write the JSON Schemas of vehicle files, of the part files they include (unit, axle,
-    cabin, drive-line) and of chassis case files."""
+    cabin, drive-line), of chassis case files and of study files."""
     from truckdyn.describe.chassis_case import ChassisCase
+    from truckdyn.describe.study import Study
     from truckdyn.describe.vehicle import Axle, Cabin, Combination, Driveline, Unit
 
     out.mkdir(parents=True, exist_ok=True)
@@ -183,6 +184,7 @@ def write_schemas(out: Path) -> list[Path]:
     case = ChassisCase.model_json_schema()
     case["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schemas["chassis-case"] = case
+    schemas["study"] = editor_schema(Study)
     written = []
     for stem, schema in schemas.items():
         path = out / f"{stem}.schema.json"
@@ -194,6 +196,7 @@ def write_schemas(out: Path) -> list[Path]:
 def schema(
     out: Annotated[Path, typer.Option(help="folder for the schema files")] = Path("schemas"),
 ) -> None:
-    """Write the JSON Schemas of vehicle files (and their parts) and chassis case files."""
+    """Write the JSON Schemas of vehicle files (and their parts), chassis case files and study
+    files."""
     for path in write_schemas(out):
         typer.echo(f"wrote {path}")
