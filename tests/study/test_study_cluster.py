@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 import time
 from pathlib import Path
 
@@ -172,6 +173,45 @@ def test_an_interrupted_study_resumes_with_only_the_missing_runs(client, short, 
     assert seen[0].done == len(before) + 1 and seen[-1].left == 0
 
 
+def test_a_run_that_kills_its_workers_ends_as_a_lost_row(client, short, tmp_path):
+    import truckdyn
+    from truckdyn.study.runs import run_specs
+
+    path = _study(tmp_path, short, [2.03, 2.13], [0.3])
+    victim = f"truckdyn-run-{run_specs(truckdyn.load_study(path))[1].run_id}"
+    scheduler = client.cluster.scheduler
+    kills, stop = [], threading.Event()
+
+    def kill_whoever_takes_it() -> None:  # as an out-of-memory kill would, every time
+        while not stop.is_set():
+            for address, keys in client.processing().items():
+                if victim in keys:
+                    try:
+                        pid = client.run(os.getpid, workers=[address])[address]
+                    except Exception:  # it died meanwhile
+                        continue
+                    os.kill(pid, signal.SIGKILL)
+                    kills.append(pid)
+                    time.sleep(1.0)
+            time.sleep(0.05)
+
+    killer = threading.Thread(target=kill_whoever_takes_it, daemon=True)
+    scheduler.allowed_failures = 1  # a task may see one worker die, not two
+    killer.start()
+    try:
+        table = truckdyn.run_study(path, tmp_path / "out", client=client)
+    finally:
+        stop.set()
+        killer.join()
+        scheduler.allowed_failures = 3
+    status = dict(zip(table["run_id"], table["status"], strict=True))
+    lost = victim.removeprefix("truckdyn-run-")
+    assert status.pop(lost) == "lost" and list(status.values()) == ["success"]
+    assert len(kills) == 2
+    message = table.set_index("run_id").loc[lost, "message"]
+    assert "killed the workers that took it" in message
+
+
 def test_a_diverging_or_refused_run_is_a_row(client, short, tmp_path):
     import truckdyn
 
@@ -187,6 +227,7 @@ def test_a_diverging_or_refused_run_is_a_row(client, short, tmp_path):
             # a negative stiffness is refused by the vehicle file's schema
             {"path": "couplings[0].roll_stiffness", "values": [3.55e6, 1e11, -1.0]},
         ],
+        keep_results=True,
     )
     table = truckdyn.run_study(path, tmp_path / "out", client=client)
     status = dict(zip(table["couplings[0].roll_stiffness"], table["status"], strict=True))
@@ -195,6 +236,10 @@ def test_a_diverging_or_refused_run_is_a_row(client, short, tmp_path):
     assert "diverged at" in bad.loc[1e11, "message"] and np.isnan(bad.loc[1e11, "ay_peak"])
     assert "roll_stiffness" in bad.loc[-1.0, "message"]
     assert np.isfinite(bad.loc[3.55e6, "ay_peak"])
+    kept = truckdyn.Result.read_parquet(
+        tmp_path / "out" / "results" / f"{bad.loc[3.55e6, 'run_id']}.parquet"
+    )
+    assert np.abs(kept["trailer.chassis.cg.ay"]).max() == bad.loc[3.55e6, "ay_peak"]
 
 
 def test_the_shipped_study_runs_from_the_command_line(client, tmp_path):

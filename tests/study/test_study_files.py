@@ -317,3 +317,15 @@ def test_standardised_regression_coefficients_of_a_linear_output():
     assert src["a"] == pytest.approx(3.0 * table["a"].std(ddof=0) / sy, rel=1e-9)
     assert src["b"] == pytest.approx(-0.1 * table["b"].std(ddof=0) / sy, rel=1e-9)
     assert src["a"] ** 2 + src["b"] ** 2 == pytest.approx(1.0, rel=1e-12)
+
+
+def test_a_folder_holding_another_study_is_refused_before_any_run(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / RECORD).write_text('{"name": "other", "run_ids": ["abc"]}', encoding="utf-8")
+    res = CliRunner().invoke(cli.app, ["study", str(_study(tmp_path)), "-o", str(out)])
+    assert res.exit_code == 2
+    assert "holds the runs of another study (other, 1 runs)" in res.output
+    res = CliRunner().invoke(cli.app, ["study", str(_study(tmp_path)), "-o", str(tmp_path / "new"),
+                                       "--resume"])  # fmt: skip
+    assert res.exit_code == 2 and "no study to resume here" in res.output

@@ -151,7 +151,7 @@ def run_study(
     specs = run_specs(study)
     folder.mkdir(parents=True, exist_ok=True)
     _record(folder, study, specs, resume)
-    have = done_ids(folder)
+    have = done_ids(folder) & {s.run_id for s in specs}
     todo = [s for s in specs if s.run_id not in have]
     if todo:
         own = client is None
@@ -160,7 +160,7 @@ def run_study(
         try:
             first = todo[0]
             client.register_plugin(_plugin(first.vehicle, first.chassis, first.manoeuvre))
-            _submit(client, todo, folder, len(specs) - len(todo), progress)
+            _submit(client, todo, folder, have, progress)
         finally:
             if own:
                 client.close()
@@ -169,22 +169,27 @@ def run_study(
     return write_summary(folder, specs)
 
 
-def _submit(client, todo: list[RunSpec], folder: Path, done: int, progress) -> None:
+def _submit(client, todo: list[RunSpec], folder: Path, have: set[str], progress) -> None:
+    """Run ``todo`` on ``client``'s cluster, calling ``progress`` after each; the runs
+    ``have`` are already in ``folder``."""
     from distributed import as_completed
 
     futures = {
         client.submit(execute, s, str(folder), key=f"truckdyn-run-{s.run_id}", pure=False): s
         for s in todo
     }
-    failed = sum(read_run(p)["status"] != "success" for p in (folder / RUNS).glob("*.json"))
+    done = len(have)
+    failed = sum(read_run(folder / RUNS / f"{i}.json")["status"] != "success" for i in have)
     start, finished = time.perf_counter(), 0
     try:
         for future in as_completed(futures):
             spec = futures[future]
             if future.status == "finished":
                 row = future.result()
-            else:  # the task's workers died: KilledWorker
+            elif future.status == "error":  # the task's workers died: KilledWorker
                 row = _lost(spec, future.exception(), folder)
+            else:
+                raise RuntimeError(f"run {spec.run_id}: {future.status} by the scheduler")
             finished += 1
             failed += row["status"] != "success"
             left = len(todo) - finished
