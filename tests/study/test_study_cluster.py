@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import os
 import signal
-import threading
 import time
 from pathlib import Path
 
@@ -174,35 +173,34 @@ def test_an_interrupted_study_resumes_with_only_the_missing_runs(client, short, 
 
 
 def test_a_run_that_kills_its_workers_ends_as_a_lost_row(client, short, tmp_path):
+    from distributed.diagnostics.plugin import SchedulerPlugin
+
     import truckdyn
     from truckdyn.study.runs import run_specs
 
     path = _study(tmp_path, short, [2.03, 2.13], [0.3])
     victim = f"truckdyn-run-{run_specs(truckdyn.load_study(path))[1].run_id}"
-    scheduler = client.cluster.scheduler
-    kills, stop = [], threading.Event()
+    scheduler = client.cluster.scheduler  # in this process: its plugins see every transition
+    kills = []
 
-    def kill_whoever_takes_it() -> None:  # as an out-of-memory kill would, every time
-        while not stop.is_set():
-            for address, keys in client.processing().items():
-                if victim in keys:
-                    try:
-                        pid = client.run(os.getpid, workers=[address])[address]
-                    except Exception:  # it died meanwhile
-                        continue
-                    os.kill(pid, signal.SIGKILL)
-                    kills.append(pid)
-                    time.sleep(1.0)
-            time.sleep(0.05)
+    class KillWhoeverTakesIt(SchedulerPlugin):
+        """Kill the worker the victim run is given to, as an out-of-memory kill would."""
 
-    killer = threading.Thread(target=kill_whoever_takes_it, daemon=True)
-    scheduler.allowed_failures = 1  # a task may see one worker die, not two
-    killer.start()
+        name = "kill-whoever-takes-it"
+
+        def transition(self, key, start, finish, *args, **kwargs) -> None:
+            if key == victim and finish == "processing":
+                worker = scheduler.tasks[key].processing_on
+                os.kill(worker.pid, signal.SIGKILL)
+                kills.append(worker.pid)
+
+    plugin = KillWhoeverTakesIt()
+    scheduler.allowed_failures = 1  # a run may see one worker die with it, not two
+    scheduler.add_plugin(plugin)
     try:
         table = truckdyn.run_study(path, tmp_path / "out", client=client)
     finally:
-        stop.set()
-        killer.join()
+        scheduler.remove_plugin(name=plugin.name)
         scheduler.allowed_failures = 3
     status = dict(zip(table["run_id"], table["status"], strict=True))
     lost = victim.removeprefix("truckdyn-run-")
@@ -210,6 +208,7 @@ def test_a_run_that_kills_its_workers_ends_as_a_lost_row(client, short, tmp_path
     assert len(kills) == 2
     message = table.set_index("run_id").loc[lost, "message"]
     assert "killed the workers that took it" in message
+    client.wait_for_workers(2)
 
 
 def test_a_diverging_or_refused_run_is_a_row(client, short, tmp_path):
