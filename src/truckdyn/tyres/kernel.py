@@ -141,6 +141,18 @@ def state_forces(
     above VXLOW)."""
     dpi = pressure_ratio(q, version, pressure)
     sx, sy = relaxation_lengths(q, kind, version, max(fz, 0.0), gamma, dpi)
+    return _relaxed_forces(
+        q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu, tau_low, sx, sy,
+        out, rest,
+    )  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _relaxed_forces(
+    q, kind, version, flags, state, fz, vx, vsx, vsy, gamma, pressure, mu, tau_low, sx, sy, out,
+    rest,
+):  # fmt: skip
+    """:func:`state_forces` at the relaxation lengths ``sx``, ``sy`` [m] of this load."""
     w = low_speed_weight(q, abs(vx))
     damp = tau_low * w
     kappa = (state[0] - damp * vsx) / sx
@@ -171,8 +183,8 @@ def transient_step(
         sx, sy = relaxation_lengths(q, kind[k], version[k], max(fz[k], 0.0), gamma[k], dpi)
         limit_x, limit_y = slip_limits(out[k])
         relax(q, state[k], sx, sy, vx[k], vsx[k], vsy[k], dt, limit_x, limit_y)
-        state_forces(
-            params[k],
+        _relaxed_forces(
+            q,
             kind[k],
             version[k],
             flags[k],
@@ -185,6 +197,8 @@ def transient_step(
             pressure[k],
             mu[k],
             tau_low,
+            sx,
+            sy,
             out[k],
             rest,
         )

@@ -81,28 +81,42 @@ def slip_stiffness(q, fz: float, dfz: float, dpi: float) -> float:
 
 
 @njit(cache=True, inline="always")
-def cornering_stiffness(q, fz: float, gamma: float, dpi: float) -> float:
-    """Cornering stiffness Kyα [N/rad] (4.E25; MF 5.2 is the same form without PKY5, PPY)."""
+def _kya_load(q, fz: float, gamma: float, dpi: float) -> float:
+    """The load factor sin(PKY4·atan(…)) of Kyα (4.E25): independent of γ when PKY5 = 0."""
+    fz0p = q[P.LFZO] * q[P.FNOMIN]
+    return math.sin(
+        q[P.PKY4]
+        * math.atan(
+            (fz / fz0p) / ((q[P.PKY2] + q[P.PKY5] * gamma * gamma) * (1.0 + q[P.PPY2] * dpi))
+        )
+    )
+
+
+@njit(cache=True, inline="always")
+def _kya(q, gamma: float, dpi: float, load: float) -> float:
+    """Kyα [N/rad] from its load factor ``load`` (:func:`_kya_load`)."""
     fz0p = q[P.LFZO] * q[P.FNOMIN]
     return (
         q[P.PKY1]
         * fz0p
         * (1.0 + q[P.PPY1] * dpi)
         * (1.0 - q[P.PKY3] * abs(gamma))
-        * math.sin(
-            q[P.PKY4]
-            * math.atan(
-                (fz / fz0p) / ((q[P.PKY2] + q[P.PKY5] * gamma * gamma) * (1.0 + q[P.PPY2] * dpi))
-            )
-        )
+        * load
         * q[P.LKY]
     )
 
 
 @njit(cache=True, inline="always")
-def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy):
-    """Pure lateral slip (4.E19–4.E30): Fy0, μy, Kyα, SHy, SVy, By, Cy."""
-    kya = cornering_stiffness(q, fz, gamma, dpi)
+def cornering_stiffness(q, fz: float, gamma: float, dpi: float) -> float:
+    """Cornering stiffness Kyα [N/rad] (4.E25; MF 5.2 is the same form without PKY5, PPY)."""
+    return _kya(q, gamma, dpi, _kya_load(q, fz, gamma, dpi))
+
+
+@njit(cache=True, inline="always")
+def _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy, kya_load):
+    """Pure lateral slip (4.E19–4.E30) with Kyα's load factor ``kya_load`` (at this γ):
+    Fy0, μy, Kyα, SHy, SVy, By, Cy."""
+    kya = _kya(q, gamma, dpi, kya_load)
     svyg = fz * (q[P.PVY3] + q[P.PVY4] * dfz) * gamma * q[P.LKYC] * lmuy
     shy = (q[P.PHY1] + q[P.PHY2] * dfz) * q[P.LHY]
     if v6:
@@ -183,8 +197,11 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     fx0 = dx * math.sin(_mf(bx, cx, ex, kx)) + svx
 
     # pure lateral slip
-    fy0, muy, kya, shy, svy, by, cy = _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy)
+    kya_load = _kya_load(q, fz, gamma, dpi)
+    fy0, muy, kya, shy, svy, by, cy = _lateral(q, v6, fz, dfz, dpi, alpha, gamma, lmuy, kya_load)
     dy = muy * fz
+    kyap = kya + EPS * _sgn(kya)
+    ar = alpha + shy + svy / kyap  # αr of Mz (4.E38)
 
     # combined slip
     svyk = 0.0
@@ -192,7 +209,7 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
         # friction ellipse (ADAMS FE_METHOD, as in Chrono ChPac02Tire), with
         # tan β = |sin αc|/|κc| multiplied through so that κc = 0 needs no special case
         akc = abs(kappa + shx + svx / (kxk + EPS * _sgn(kxk)))
-        asa = abs(math.sin(alpha + shy + svy / (kya + EPS * _sgn(kya))))
+        asa = abs(math.sin(ar))
         mux_act = abs(fx0 - svx) / fz
         muy_act = abs(fy0 - svy) / fz
         fx = fx0
@@ -229,8 +246,6 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     ag = abs(gamma)
     sht = q[P.QHZ1] + q[P.QHZ2] * dfz + (q[P.QHZ3] + q[P.QHZ4] * dfz) * gamma
     at = alpha + sht
-    kyap = kya + EPS * _sgn(kya)
-    ar = alpha + shy + svy / kyap
     bt = (
         (q[P.QBZ1] + q[P.QBZ2] * dfz + q[P.QBZ3] * dfz * dfz)
         * (1.0 + q[P.QBZ4] * gamma + q[P.QBZ5] * ag)
@@ -278,7 +293,11 @@ def mf_point(q, version, flags, fz_in, kappa, alpha, gamma, vx, pressure, mu, ou
     mzr = dr * _cos_atan(br * ar_eq)
     s = r0 * (q[P.SSZ1] + q[P.SSZ2] * fy / fz0 + (q[P.SSZ3] + q[P.SSZ4] * dfz) * gamma) * q[P.LS]
     if v6:
-        fy0_g0 = fy0 if gamma == 0.0 else _lateral(q, v6, fz, dfz, dpi, alpha, 0.0, lmuy)[0]
+        if gamma == 0.0:
+            fy0_g0 = fy0
+        else:
+            load_g0 = kya_load if q[P.PKY5] == 0.0 else _kya_load(q, fz, 0.0, dpi)
+            fy0_g0 = _lateral(q, v6, fz, dfz, dpi, alpha, 0.0, lmuy, load_g0)[0]
         mz = -t * gyk * fy0_g0 + mzr + s * fx
     else:
         mz = -t * (fy - svyk) + mzr + s * fx
