@@ -19,6 +19,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "truckdyn"
 
 LAYERS = {
     "constants": 0,  # physical constants
+    "lazy": 0,  # lazy package exports (PEP 562)
     "tables": 0,  # piecewise-constant properties along a chassis
     "io": 0,  # atomic files, the Result container
     "describe": 1,  # file schemas and their validation

@@ -18,20 +18,32 @@ Everything else lives in the packages (``docs/architecture.md``).
 
 from importlib import metadata
 
-from truckdyn.constants import G
-from truckdyn.describe.files import SpecError
-from truckdyn.describe.manoeuvre import load_manoeuvre, shipped_manoeuvres
-from truckdyn.describe.study import load_study, shipped_studies
-from truckdyn.describe.vehicle import load_vehicle, shipped_vehicles
-from truckdyn.io.result import Result
-from truckdyn.run.simulation import ControlView, simulate
-from truckdyn.run.simulation import prepare as build
-from truckdyn.steady.model import steady_state
-from truckdyn.steady.rollover import rollover_threshold
-from truckdyn.study.engine import run_study
+from truckdyn.lazy import lazy_exports
+
+# the curated API, imported on first use so that ``import truckdyn.cli`` (``truckdyn --help``)
+# does not load the simulator
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "G": "truckdyn.constants",
+        "SpecError": "truckdyn.describe.files",
+        "load_manoeuvre": "truckdyn.describe.manoeuvre",
+        "shipped_manoeuvres": "truckdyn.describe.manoeuvre",
+        "load_study": "truckdyn.describe.study",
+        "shipped_studies": "truckdyn.describe.study",
+        "load_vehicle": "truckdyn.describe.vehicle",
+        "shipped_vehicles": "truckdyn.describe.vehicle",
+        "Result": "truckdyn.io.result",
+        "ControlView": "truckdyn.run.simulation",
+        "simulate": "truckdyn.run.simulation",
+        "build": "truckdyn.run.simulation:prepare",
+        "steady_state": "truckdyn.steady.model",
+        "rollover_threshold": "truckdyn.steady.rollover",
+        "run_study": "truckdyn.study.engine",
+    },
+)
 
 __version__ = metadata.version("truckdyn")
-
 __all__ = [
     "ControlView",
     "G",

@@ -15,20 +15,28 @@ The kernels (:mod:`.kernel`, :mod:`.mf`, :mod:`.simple`, :mod:`.vertical`) work 
 parameter rows (:mod:`.params`); :mod:`.reference` is a slow NumPy copy used as test oracle.
 """
 
-from .model import (
-    FialaTyre,
-    LinearTyre,
-    TyreSet,
-    flags_for,
-    load_tyre,
-    radii,
-    shipped_tyre_path,
-    shipped_tyres,
-    steady_state,
-    vertical_force,
-    with_rolling_resistance,
+from truckdyn.lazy import lazy_exports
+
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "FialaTyre": "truckdyn.tyres.model",
+        "LinearTyre": "truckdyn.tyres.model",
+        "TyreSet": "truckdyn.tyres.model",
+        "flags_for": "truckdyn.tyres.model",
+        "load_tyre": "truckdyn.tyres.model",
+        "radii": "truckdyn.tyres.model",
+        "shipped_tyre_path": "truckdyn.tyres.model",
+        "shipped_tyres": "truckdyn.tyres.model",
+        "steady_state": "truckdyn.tyres.model",
+        "vertical_force": "truckdyn.tyres.model",
+        "with_rolling_resistance": "truckdyn.tyres.model",
+        "MagicFormulaTyre": "truckdyn.tyres.tir",
+        "TyreFileError": "truckdyn.tyres.tir",
+        "load_tir": "truckdyn.tyres.tir",
+        "read_tir": "truckdyn.tyres.tir",
+    },
 )
-from .tir import MagicFormulaTyre, TyreFileError, load_tir, read_tir
 
 __all__ = [
     "FialaTyre",

@@ -18,8 +18,6 @@ import typer
 
 from truckdyn.describe.files import read_text
 
-from .mf import ELLIPSE
-from .model import flags_for, load_tyre, measured_side, radii, steady_state
 from .tir import MagicFormulaTyre, TyreFileError
 
 tyre_app = typer.Typer(
@@ -42,6 +40,8 @@ def _fail(message: str) -> None:
 
 
 def _load(path: Path) -> MagicFormulaTyre:
+    from .model import load_tyre
+
     try:
         return load_tyre(path)
     except TyreFileError as err:
@@ -50,6 +50,8 @@ def _load(path: Path) -> MagicFormulaTyre:
 
 def summary(tyre: MagicFormulaTyre) -> str:
     """A human summary of a tyre file: model, dimensions, ranges and key characteristics."""
+    from .model import measured_side, radii, steady_state
+
     fz0 = tyre["FNOMIN"]
     lines = [f"tyre file: {tyre.path}"]
     fit = f"FITTYP {tyre.fittyp}" if tyre.fittyp is not None else "no FITTYP"
@@ -141,6 +143,8 @@ def characteristic_curves(
 ) -> dict:
     """Fy(α) and Mz(α) at κ = 0, Fx(κ) at α = 0 and κ sweeps at fixed α (friction
     ellipse), at each load, with the file's combined-slip method and limits."""
+    from .model import steady_state
+
     a_max = (
         min(abs(tyre["ALPMIN"]), tyre["ALPMAX"], math.radians(20.0))
         if limits
@@ -255,6 +259,9 @@ def evaluate(
 ) -> None:
     """Steady-state combined-slip forces and moments at the points of a CSV."""
     from truckdyn.io.files import write_atomic
+
+    from .mf import ELLIPSE
+    from .model import flags_for, steady_state
 
     tyre = _load(file)
     try:

@@ -5,6 +5,14 @@ opens offline), and a video of it through a headless Chromium (docs/view.md).
 (:mod:`.video`, driving the browser of :mod:`.browser`).
 """
 
-from truckdyn.view.page import ViewError, write_view
+from truckdyn.lazy import lazy_exports
+
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "ViewError": "truckdyn.view.page",
+        "write_view": "truckdyn.view.page",
+    },
+)
 
 __all__ = ["ViewError", "write_view"]
