@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 from scipy.spatial.transform import Rotation
 
 from truckdyn.assemble import VehicleModel
@@ -43,6 +44,18 @@ CONE_SPACING = 3.0
 """m, the largest spacing of the cones drawn along a lane edge."""
 
 
+@njit(cache=True, error_model="numpy")
+def _row_kinematics(m, d, q, v, position, turn) -> None:
+    """Every body's position (n, nb, 3) [m] and rotation (n, nb, 3, 3) for each row of
+    ``q`` (n, nq), through the run's own kinematics (``v`` is zero)."""
+    for k in range(q.shape[0]):
+        kinematics(m, d, q[k], v)
+        for i in range(d.r.shape[0]):
+            for c in range(3):
+                position[k, i, c] = d.origin[c] + d.r[i, c]
+        turn[k] = d.R
+
+
 def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
     """(n, nb, 7) the poses (:data:`truckdyn.io.result.POSE`) of every body for the rows of
     ``q`` (n, nq); a row never recorded (all zero: a run stopped before its first step) is
@@ -53,10 +66,7 @@ def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
     n = q.shape[0]
     position = np.empty((n, m.nb, 3))
     turn = np.empty((n, m.nb, 3, 3))
-    for k in range(n):
-        kinematics(m.arrays, d, np.ascontiguousarray(q[k]), v)
-        position[k] = d.origin + d.r
-        turn[k] = d.R
+    _row_kinematics(m.arrays, d, np.ascontiguousarray(q), v, position, turn)
     xyzw = Rotation.from_matrix(turn.reshape(-1, 3, 3)).as_quat().reshape(n, m.nb, 4)
     wxyz = np.concatenate([xyzw[..., 3:], xyzw[..., :3]], axis=-1)
     flips = np.sum(wxyz[1:] * wxyz[:-1], axis=-1) < 0.0  # q and −q are one rotation
