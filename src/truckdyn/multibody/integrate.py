@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-from scipy.integrate import solve_ivp
 
 from .dynamics import forward_dynamics_kernel
 from .joints import integrate_q, normalise_q, qdot
@@ -177,6 +176,8 @@ def simulate_reference(model: Model, q0: object, v0: object, t_eval: object, *,
     """Adaptive reference solution by :func:`scipy.integrate.solve_ivp` on the compiled
     right-hand side, reported at the times ``t_eval`` [s] (increasing, starting at 0).
     Quaternions drift off unit norm within the tolerance and are normalised on output."""
+    from scipy.integrate import solve_ivp  # 1–2 s to import: only the accuracy studies need it
+
     t = np.asarray(t_eval, dtype=np.float64)
     if t.ndim != 1 or t.size < 1 or t[0] != 0.0 or np.any(np.diff(t) <= 0.0):
         raise ValueError("t_eval must be increasing times [s] starting at 0")
