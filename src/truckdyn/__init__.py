@@ -24,8 +24,8 @@ from truckdyn.describe.vehicle import load_vehicle, shipped_vehicles
 from truckdyn.io.result import Result
 from truckdyn.run.simulation import ControlView, simulate
 from truckdyn.run.simulation import prepare as build
-from truckdyn.steady.model import steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
 
 __version__ = metadata.version("truckdyn")
 

@@ -39,8 +39,9 @@ from truckdyn.constants import G
 from truckdyn.describe.manoeuvre import find_manoeuvre, load_manoeuvre
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
-from truckdyn.steady.model import SteadyModel, steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
+from truckdyn.steady.vehicle import SteadyVehicle
 
 FRAME = (
     "trailer.frame.front_roll",
@@ -79,7 +80,7 @@ def ramps(request):
     )
     vm = prepare(c)
     shipped, _ = _ramp(vm, [], 1.0)
-    return request.param, c, SteadyModel(c), _slow_ramp(vm, 1.0), _slow_ramp(vm, -1.0), shipped
+    return request.param, c, SteadyVehicle(c), _slow_ramp(vm, 1.0), _slow_ramp(vm, -1.0), shipped
 
 
 def _halved(left, right, ay_g: float):
@@ -97,11 +98,11 @@ def _halved(left, right, ay_g: float):
 
 @pytest.mark.parametrize("ay_g", [0.1, 0.2, 0.3])
 def test_the_beam_trailer_rolls_and_twists_as_the_steady_model_says(ramps, ay_g):
-    name, c, model, left, right, _ = ramps
+    name, c, vehicle, left, right, _ = ramps
     if name == "flatbed" and ay_g > 0.25:
         pytest.skip("the flatbed's SRT is 0.31 g")
     ay, halved = _halved(left, right, ay_g)
-    steady = steady_state(c, ay, model=model)
+    steady = steady_state(c, ay, compiled=vehicle)
     u = c.unit("trailer")
     supports = [c.couplings[0].x_towed, float(np.mean([a.x for a in u.axles]))]
     front, rear = steady.roll("trailer", [0.0, u.chassis.length])
@@ -120,12 +121,12 @@ def test_the_beam_trailer_rolls_and_twists_as_the_steady_model_says(ramps, ay_g)
 
 def test_the_beam_trailer_srt_of_the_ramp_steer_matches_the_steady_model(ramps):
     """Within 0.01 g (the lumped and rigid chassis' bound)."""
-    _, c, model, _, _, left = ramps
+    _, c, vehicle, _, _, left = ramps
     ltr = load_transfer_ratio(
         [left[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
         [left[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
     )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(left), ltr)
     assert dynamic == pytest.approx(
-        rollover_threshold(c, tilt_table=False, model=model).srt_g, abs=0.01
+        rollover_threshold(c, tilt_table=False, compiled=vehicle).srt_g, abs=0.01
     )

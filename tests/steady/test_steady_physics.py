@@ -6,11 +6,12 @@ import numpy as np
 import pytest
 from steady_vehicles import CG_HEIGHT, ROLL_CENTRE, SPRUNG_MASS, TRACK, cabin
 
-from truckdyn.assemble.statics import mass_properties
+from truckdyn.assemble.statics import lumped_splits, mass_properties
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
-from truckdyn.steady.model import SteadyModel, lumped_splits, steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import equilibrium, steady_state
+from truckdyn.steady.vehicle import SteadyVehicle
 
 SPRING = 2.0e5  # N/m per side, spacing 1.0 m
 ANTI_ROLL = 4.0e5  # N m/rad per axle
@@ -68,12 +69,12 @@ def test_tilt_table_and_steady_turn_agree_to_first_order_on_shipped_vehicles(nam
 
 def test_zero_roll_at_zero_lateral_acceleration_of_a_symmetric_vehicle():
     c = load_vehicle(shipped_vehicle("truck_full_trailer"))
-    model = SteadyModel(c)
-    start = np.random.default_rng(1).normal(0.0, 0.01, model.n)  # off the static state
-    q = model.solve(0.0, q0=start)
-    from truckdyn.steady.model import result_of
+    vehicle = SteadyVehicle(c)
+    start = np.random.default_rng(1).normal(0.0, 0.01, vehicle.n)  # off the static state
+    q = equilibrium(vehicle, 0.0, q0=start)
+    from truckdyn.steady.results import result_of
 
-    r = result_of(model, q, 0.0)
+    r = result_of(vehicle, q, 0.0)
     assert max(np.max(np.abs(u.roll)) for u in r.units) < 1e-9
     assert np.max(np.abs(r.ltr())) < 1e-9
 
@@ -88,10 +89,10 @@ def test_a_right_turn_mirrors_a_left_turn():
 
 def test_tyre_loads_carry_the_weight_in_any_turn():
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
-    model = SteadyModel(c)
+    vehicle = SteadyVehicle(c)
     for ay in (0.1, 0.3, 0.36):  # bump stops and lift-off near the end (SRT 0.367 g)
-        r = steady_state(c, ay * G, model=model)
-        assert r.axle_loads().sum() == pytest.approx(model.weight, rel=1e-9)
+        r = steady_state(c, ay * G, compiled=vehicle)
+        assert r.axle_loads().sum() == pytest.approx(vehicle.weight, rel=1e-9)
 
 
 def test_radius_and_speed_give_the_same_turn():
@@ -124,8 +125,8 @@ def test_lumped_joints_follow_gj_over_the_frame_between_the_spans_midpoints():
     from truckdyn.assemble import build_vehicle
 
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
-    model = SteadyModel(c)
-    tractor, trailer = model.chassis
+    vehicle = SteadyVehicle(c)
+    tractor, trailer = vehicle.chassis
     assert list(lumped_splits(trailer.unit)) == pytest.approx([13.6 / 3, 2 * 13.6 / 3])
     k = -trailer.K_el[2, 3], -trailer.K_el[3, 4], -tractor.K_el[2, 3]
     assert k == pytest.approx((1.0e6 / (13.6 / 3), 1.0e6 / (13.6 / 3), 8.0e5 / 3.12), rel=1e-9)
@@ -148,18 +149,18 @@ def test_a_lumped_chassis_with_stiff_joints_is_the_rigid_chassis():
     )
     assert [u.chassis.kind for u in stiff.units] == ["lumped", "lumped"]
     rigid = with_chassis(stiff, {"tractor": "rigid", "trailer": "rigid"})
-    lumped_model, rigid_model = SteadyModel(stiff), SteadyModel(rigid)
+    lumped_vehicle, rigid_vehicle = SteadyVehicle(stiff), SteadyVehicle(rigid)
     for ay in (0.1, 0.3):
-        rl = steady_state(stiff, ay * G, model=lumped_model)
-        rr = steady_state(rigid, ay * G, model=rigid_model)
+        rl = steady_state(stiff, ay * G, compiled=lumped_vehicle)
+        rr = steady_state(rigid, ay * G, compiled=rigid_vehicle)
         for u in ("tractor", "trailer"):
             assert rl.roll(u, [0.5, 5.0, 6.0]) == pytest.approx(
                 rr.roll(u, [0.5, 5.0, 6.0]), rel=1e-5
             )
         assert rl.axle_loads() == pytest.approx(rr.axle_loads(), rel=1e-6)
     srt = [
-        rollover_threshold(x, tilt_table=False, model=m).srt_g
-        for x, m in ((stiff, lumped_model), (rigid, rigid_model))
+        rollover_threshold(x, tilt_table=False, compiled=m).srt_g
+        for x, m in ((stiff, lumped_vehicle), (rigid, rigid_vehicle))
     ]
     assert srt[0] == pytest.approx(srt[1], abs=2e-4)
 
@@ -168,15 +169,15 @@ def test_the_beam_solved_on_its_mounts_reproduces_the_condensed_solution():
     # the beam re-solved with its mounts at the model's displacements puts, at every mount,
     # the roll the model has there and reactions equal to the mount forces of its elements
     c = load_vehicle(shipped_vehicle("flatbed"))
-    model = SteadyModel(c)
-    r = steady_state(c, 0.3 * G, model=model)
-    beam = model.chassis[1]
+    vehicle = SteadyVehicle(c)
+    r = steady_state(c, 0.3 * G, compiled=vehicle)
+    beam = vehicle.chassis[1]
     u = r.q[beam.start : beam.start + beam.n]
     assert r.roll("trailer", beam.mounts) == pytest.approx(u[1::2], abs=1e-12)
     reactions = beam._reactions(u, gravity=1.0, lateral=0.3 * G)
-    f, _ = model.forces(r.q)
-    from_elements = model.A[:, beam.start : beam.start + beam.n].T @ -f
-    k_arb = model.K_el[beam.start : beam.start + beam.n, :] @ r.q - beam.K_el @ u
+    f, _ = vehicle.forces(r.q)
+    from_elements = vehicle.A[:, beam.start : beam.start + beam.n].T @ -f
+    k_arb = vehicle.K_el[beam.start : beam.start + beam.n, :] @ r.q - beam.K_el @ u
     roll = reactions[1::2]
     assert roll == pytest.approx((from_elements - k_arb)[1::2], rel=1e-6, abs=1.0)
 
@@ -234,7 +235,7 @@ def test_a_cabin_rolls_on_its_mounts_as_its_closed_form(truck):
     assert theta == pytest.approx(
         m * (ay + G * phi) * h / (4 * k * y**2 + k_r - m * G * h), rel=1e-3
     )
-    rigid = steady_state(c, ay, model=SteadyModel(c, suspended_modules=False)).units[0]
+    rigid = steady_state(c, ay, compiled=SteadyVehicle(c, suspended_modules=False)).units[0]
     sprung = mass_properties(c.units[0], sprung_only=True)
     k_net = ROLL_STIFFNESS - sprung.mass * G * (sprung.cg[2] - ROLL_CENTRE)
     assert phi - rigid.roll[0] == pytest.approx(m * G * h * theta / k_net, rel=1e-2)
@@ -282,7 +283,7 @@ def test_modules_on_very_stiff_mounts_are_the_rigid_ones():
     stiff_c = c.model_copy(update={"units": units})
     suspended = rollover_threshold(stiff_c, tilt_table=False).srt_g
     rigid = rollover_threshold(
-        c, tilt_table=False, model=SteadyModel(c, suspended_modules=False)
+        c, tilt_table=False, compiled=SteadyVehicle(c, suspended_modules=False)
     ).srt_g
     assert suspended == pytest.approx(rigid, abs=5e-4)
     # and on the shipped mounts the cabin's compliance lowers the threshold: on its

@@ -31,8 +31,9 @@ from truckdyn.constants import G
 from truckdyn.describe.manoeuvre import find_manoeuvre
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 from truckdyn.run import prepare, simulate
-from truckdyn.steady.model import SteadyModel, steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
+from truckdyn.steady.vehicle import SteadyVehicle
 
 TRAILER_AXLES = ("axle1", "axle2", "axle3")
 
@@ -48,7 +49,7 @@ def ramp_with(kinds: dict[str, str]):
     """The reference 4x2 with these chassis kinds, its steady model and its ramp run."""
     c = with_chassis(load_vehicle(shipped_vehicle("tractor_semitrailer_4x2")), kinds)
     r = simulate(prepare(c), find_manoeuvre("ramp_steer_rollover"), output_rate_hz=20.0)
-    return c, SteadyModel(c), r
+    return c, SteadyVehicle(c), r
 
 
 @pytest.fixture(scope="module")
@@ -61,10 +62,10 @@ def test_trailer_roll_of_the_ramp_steer_matches_the_steady_model(ramp, ay_g):
     """Within 2 % up to 0.35 g (measured: −0.4, +0.4, +0.6, +0.8 % at 0.1, 0.2, 0.3,
     0.35 g); the trailer's inner wheels lift from 0.354 g on the ramp, at 0.358 g in the
     steady model, and beyond that the roll runs away on both paths."""
-    c, model, r = ramp
+    c, vehicle, r = ramp
     ay = trailer_ay(r)
     i = int(np.argmax(ay > ay_g * G))
-    steady = steady_state(c, ay[i], model=model).roll("trailer", [5.0])[0]
+    steady = steady_state(c, ay[i], compiled=vehicle).roll("trailer", [5.0])[0]
     assert r["trailer.chassis.cg.roll"][i] == pytest.approx(steady, rel=0.02)
 
 
@@ -86,13 +87,13 @@ def test_srt_of_the_ramp_steer_matches_the_steady_model(ramp):
     """SRT within 0.01 g; and the like-for-like reading, the a_y at which the trailer's last
     inner wheels lift, within 0.005 g (measured: steady SRT 0.3594 g, its last lift-off
     0.3580 g; ramp 0.3592 g)."""
-    c, model, r = ramp
+    c, vehicle, r = ramp
     ltr = load_transfer_ratio(
         [r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
         [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
     )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(r), ltr)
-    steady = rollover_threshold(c, tilt_table=False, model=model)
+    steady = rollover_threshold(c, tilt_table=False, compiled=vehicle)
     last_lift = max(g for unit, _, g in steady.lift_off if unit == "trailer")
     assert dynamic == pytest.approx(steady.srt_g, abs=0.01)
     assert dynamic == pytest.approx(last_lift, abs=0.005)
@@ -144,7 +145,7 @@ def lumped_ramp():
     index = [vm.model.body_index(b) for b in LUMPED_BODIES]
     left, rolls = _ramp(vm, index, 1.0)
     right, rolls_right = _ramp(vm, index, -1.0)
-    return c, SteadyModel(c), left, rolls, right, rolls_right
+    return c, SteadyVehicle(c), left, rolls, right, rolls_right
 
 
 def _station(c, body: str) -> float:
@@ -168,14 +169,14 @@ def test_lumped_chassis_rolls_of_the_ramp_steer_match_the_steady_model(lumped_ra
     alone +11.8, +7.3, +7.1 % since the trailer's rolling resistance raised the drive
     torque). What is left at the tractor's front is not the propshaft torque and is not
     explained yet."""
-    c, model, r, rolls, r_right, rolls_right = lumped_ramp
+    c, vehicle, r, rolls, r_right, rolls_right = lumped_ramp
     ay, ay_right = trailer_ay(r), -trailer_ay(r_right)
     i = int(np.argmax(ay > ay_g * G))
     k = int(np.argmax(ay_right > ay[i]))
     s = (ay[i] - ay_right[k - 1]) / (ay_right[k] - ay_right[k - 1])
     mirrored = rolls_right[k - 1] + s * (rolls_right[k] - rolls_right[k - 1])
     halved = 0.5 * (rolls[i] - mirrored)
-    steady = steady_state(c, ay[i], model=model)
+    steady = steady_state(c, ay[i], compiled=vehicle)
     # the trailer CG (6.80 m) is on the middle body
     assert r["trailer.chassis.cg.roll"][i] == pytest.approx(rolls[i, 3], abs=1e-12)
     for j, body in enumerate(LUMPED_BODIES):
@@ -193,11 +194,11 @@ def test_lumped_chassis_srt_of_the_ramp_steer_matches_the_steady_model(lumped_ra
     tractor's inner drive wheel unloads and spins (open differential): the automatic
     gearbox shifted up three gears within 0.1 s there, dropping the drive torque for a
     second, and the ramp read 0.388 g, until a shift had to wait for the last one."""
-    c, model, r, *_ = lumped_ramp
+    c, vehicle, r, *_ = lumped_ramp
     ltr = load_transfer_ratio(
         [r[f"trailer.{a}.left.fz"] for a in TRAILER_AXLES],
         [r[f"trailer.{a}.right.fz"] for a in TRAILER_AXLES],
     )
     dynamic = static_rollover_threshold_from_ramp(trailer_ay(r), ltr)
-    steady = rollover_threshold(c, tilt_table=False, model=model)
+    steady = rollover_threshold(c, tilt_table=False, compiled=vehicle)
     assert dynamic == pytest.approx(steady.srt_g, abs=0.01)

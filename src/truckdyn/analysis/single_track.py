@@ -61,7 +61,7 @@ from truckdyn.constants import G
 from truckdyn.describe.manoeuvre import Manoeuvre
 from truckdyn.describe.vehicle import with_chassis
 from truckdyn.run.simulation import simulate
-from truckdyn.steady.model import steady_state as steady_turn
+from truckdyn.steady.solve import steady_state as steady_turn
 from truckdyn.tyres import load_tyre, radii, steady_state, with_rolling_resistance
 
 H = 1e-3  # rad, m/s², the central differences' step

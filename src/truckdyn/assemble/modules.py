@@ -9,7 +9,7 @@ the mounts and the compliant parts.
 
 from __future__ import annotations
 
-from truckdyn.assemble.statics import AxleLoad
+from truckdyn.assemble.statics import AxleLoad, mount_loads
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Axle, Cabin, Driveline, LinearLaw
@@ -121,15 +121,14 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                 cg=vb.world(unit, mx + cabin.cg[0], my + cabin.cg[1], mz + cabin.cg[2]),
                 inertia=cabin.inertia, unit=unit,
                 stiffness=(0.0, 0.0, 0.0, cabin.roll_stiffness, 0.0, 0.0))  # fmt: skip
-    xf, xr = cabin.front.x, cabin.rear.x
-    front_share = (xr - cabin.cg[0]) / (xr - xf)
+    front_load, rear_load = mount_loads(cabin.mass, cabin.cg[0], cabin.front.x, cabin.rear.x)
     level = cabin.levelling.time_constant if cabin.levelling else 0.0
     pivots, links = cabin.front_pivots, cabin.rear_lateral
     restraints = {"front": (("x", pivots.longitudinal, pivots.damping),
                             ("y", pivots.lateral, pivots.damping)),
                   "rear": (("y", links.rate, links.damping),)}  # fmt: skip
-    for tag, corner, share in (("front", cabin.front, front_share),
-                               ("rear", cabin.rear, 1.0 - front_share)):  # fmt: skip
+    for tag, corner, load in (("front", cabin.front, front_load),
+                              ("rear", cabin.rear, rear_load)):  # fmt: skip
         for side, sgn in (("left", 1.0), ("right", -1.0)):
             at = vb.world(unit, mx + corner.x, my + sgn * corner.y, mz + corner.z)
             vb.add_strut(
@@ -139,7 +138,7 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                 at,
                 "z",
                 -1.0,
-                preload=0.5 * share * cabin.mass * G,
+                preload=load,
                 spring=corner.spring,
                 damper=corner.damper,
                 stops=corner.bump_stops,

@@ -133,8 +133,13 @@ def item_length(item: Body) -> float:
 
 
 def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
-    """The frame's line mass on the neutral axis (one body per table row, cut again at the
-    stations ``cuts``), the equipment and the payload: the masses fixed to the chassis."""
+    """The masses fixed to the chassis: :func:`line_bodies` and :func:`item_bodies`."""
+    return line_bodies(unit, cuts) + item_bodies(unit)
+
+
+def line_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
+    """The frame's line mass on the neutral axis: one body per table row, cut again at the
+    stations ``cuts``."""
     c = unit.chassis
     line = Piecewise.of(c.mass_per_length)
     starts = sorted({*line.x_from.tolist()} | {x for x in cuts if 0.0 < x < c.length})
@@ -150,21 +155,41 @@ def frame_bodies(unit: Unit, cuts: tuple[float, ...] = ()) -> list[Body]:
                 (0.0, m * span**2 / 12, m * span**2 / 12),
             )
         )
+    return [b for b in out if b.mass > 0.0]
+
+
+def item_bodies(unit: Unit) -> list[Body]:
+    """The equipment and the payload, each a rigid body (its inertia, else its box's)."""
+    out = []
     for item in (*unit.masses, *unit.payload):
         own = item.inertia if item.inertia is not None else _box(item.mass, item.box)
         out.append(Body(item.mass, tuple(item.cg), tuple(own)))
     return [b for b in out if b.mass > 0.0]
 
 
-def bodies(unit: Unit) -> list[Body]:
-    """Every mass of a unit: :func:`frame_bodies`, cabin, drive-line, and the axles (an
-    axle's own inertia: its roll inertia in roll and yaw, its wheels' spin inertia in
-    pitch)."""
-    out = frame_bodies(unit)
+def module_bodies(unit: Unit) -> list[Body]:
+    """The cabin and the drive-line, each a rigid body at its CG (mount plus offset)."""
+    out = []
     for module in (unit.cabin, unit.driveline):
         if module is not None:
             at = tuple(p + q for p, q in zip(module.mount, module.cg, strict=True))
             out.append(Body(module.mass, at, tuple(module.inertia)))
+    return out
+
+
+def mount_loads(mass: float, cg_x: float, x_front: float, x_rear: float) -> tuple[float, float]:
+    """Static load (N) on each mount of a module's front and of its rear pair (stations
+    relative to its mount point): its weight ``mass`` (kg) at ``cg_x`` shared by the moment
+    balance, half to each side."""
+    front = (x_rear - cg_x) / (x_rear - x_front)
+    return 0.5 * front * mass * G, 0.5 * (1.0 - front) * mass * G
+
+
+def bodies(unit: Unit) -> list[Body]:
+    """Every mass of a unit: :func:`frame_bodies`, cabin, drive-line, and the axles (an
+    axle's own inertia: its roll inertia in roll and yaw, its wheels' spin inertia in
+    pitch)."""
+    out = frame_bodies(unit) + module_bodies(unit)
     for a in unit.axles:
         spin = (4 if a.tyres == "twin" else 2) * a.wheel_spin_inertia
         out.append(
@@ -212,32 +237,50 @@ def axle_supports(unit: Unit) -> list[list[int]]:
     return groups + [[i] for i in range(len(unit.axles)) if i not in grouped]
 
 
-def static_axle_loads(c: Combination) -> StaticLoads:
-    """Static axle loads of a validated combination (see the module docstring)."""
-    order = {u.name: i for i, u in enumerate(c.units)}
+def _balance(c: Combination, scale: float) -> tuple[np.ndarray, list, list]:
+    """Two balance equations per unit — force, and moment about the unit's origin — with every
+    mass times ``scale`` on the right-hand side (G: weight and pitch; 1: lateral inertia per
+    m/s² and yaw), and one column per support (an axle group acts at its mean station).
+    Returns (rhs, columns, supports as (unit index, axle indices))."""
     n_eq = 2 * len(c.units)
     columns: list[np.ndarray] = []
     rhs = np.zeros(n_eq)
     supports = []
     for i, u in enumerate(c.units):
         for b in bodies(u):
-            rhs[2 * i] += b.mass * G
-            rhs[2 * i + 1] += b.mass * G * b.at[0]
+            rhs[2 * i] += b.mass * scale
+            rhs[2 * i + 1] += b.mass * scale * b.at[0]
         for group in axle_supports(u):
             col = np.zeros(n_eq)
             col[2 * i] = 1.0
             col[2 * i + 1] = float(np.mean([u.axles[k].x for k in group]))
             columns.append(col)
-            supports.append((u, group))
+            supports.append((i, group))
+    return rhs, columns, supports
+
+
+def _coupling_force(c: Combination, cp: Coupling) -> np.ndarray:
+    """The column of a force a coupling passes: on the towed unit at its joint, and the
+    reaction on the towing unit at its own."""
+    order = {u.name: i for i, u in enumerate(c.units)}
+    a, b = order[cp.towing], order[cp.towed]
+    col = np.zeros(2 * len(c.units))
+    col[[2 * b, 2 * b + 1, 2 * a, 2 * a + 1]] = (1.0, cp.x_towed, -1.0, -cp.x_towing)
+    return col
+
+
+def static_axle_loads(c: Combination) -> StaticLoads:
+    """Static axle loads of a validated combination (see the module docstring)."""
+    order = {u.name: i for i, u in enumerate(c.units)}
+    n_eq = 2 * len(c.units)
+    rhs, columns, supports = _balance(c, G)
     force_columns = []
     for cp in c.couplings:
         a, b = order[cp.towing], order[cp.towed]
         force, moment = PASSES[cp.kind](cp)
         if force:
-            col = np.zeros(n_eq)
-            col[[2 * b, 2 * b + 1, 2 * a, 2 * a + 1]] = (1.0, cp.x_towed, -1.0, -cp.x_towing)
             force_columns.append(len(columns))
-            columns.append(col)
+            columns.append(_coupling_force(c, cp))
         else:
             force_columns.append(None)
         if moment:
@@ -249,10 +292,11 @@ def static_axle_loads(c: Combination) -> StaticLoads:
         raise SpecError(_why_not(c, len(columns), n_eq))
     solution = np.linalg.solve(matrix, rhs)
     loads = []
-    for s, (u, group) in enumerate(supports):
+    for s, (i, group) in enumerate(supports):
+        u = c.units[i]
         for k in group:
             half = 0.5 * solution[s] / len(group)
-            loads.append((order[u.name], k, AxleLoad(u.name, u.axles[k].name, half, half)))
+            loads.append((i, k, AxleLoad(u.name, u.axles[k].name, half, half)))
     lifted = [a for *_, a in loads if a.fz_left <= 0.0]
     if lifted:
         raise SpecError(
@@ -266,6 +310,36 @@ def static_axle_loads(c: Combination) -> StaticLoads:
         tuple(0.0 if j is None else float(solution[j]) for j in force_columns),
         float(rhs[0::2].sum()),
     )
+
+
+@dataclass(frozen=True)
+class LateralShares:
+    """Lateral forces (N, +y) per m/s² of steady lateral acceleration: on every axle's tyres
+    (per unit, front to rear), and each coupling's on its towed unit."""
+
+    axles: tuple[np.ndarray, ...]
+    couplings: np.ndarray
+
+
+def lateral_shares(c: Combination) -> LateralShares:
+    """How a steady lateral acceleration's inertia reaches the road: force and yaw balance
+    of each unit with its whole mass, as the vertical loads are shared (equal shares within
+    axle groups), every coupling passing a lateral force and no yaw moment."""
+    n_eq = 2 * len(c.units)
+    rhs, columns, supports = _balance(c, 1.0)
+    columns += [_coupling_force(c, cp) for cp in c.couplings]
+    matrix = np.array(columns).T
+    if len(columns) != n_eq or np.linalg.matrix_rank(matrix) < n_eq:
+        raise SpecError(
+            f"{c.source}: the lateral load shares of the steady turn are not "
+            f"determined ({len(columns)} axle groups and couplings for {n_eq} "
+            "balance equations): group the axles that share load"
+        )
+    sol = np.linalg.solve(matrix, rhs)
+    per_axle = [np.zeros(len(u.axles)) for u in c.units]
+    for s, (i, group) in enumerate(supports):
+        per_axle[i][group] = sol[s] / len(group)
+    return LateralShares(tuple(per_axle), sol[len(supports) :])
 
 
 def _why_not(c: Combination, unknowns: int, equations: int) -> str:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .cholesky import cholesky, cholesky_solve
 from .joints import (
     BOUNCE_ROLL,
     FREE,
@@ -206,38 +207,6 @@ def _wrench_at_origin(d: Data, fext: np.ndarray, i: int) -> tuple:
     return fx, fy, fz, fext[i, 3] + n[0], fext[i, 4] + n[1], fext[i, 5] + n[2]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _cholesky(A: np.ndarray, n: int) -> None:
-    """In place: the leading n×n block of the symmetric positive-definite A becomes its lower
-    Cholesky factor L (A = L Lᵀ), with 1/L_cc stored on the diagonal (no divisions in solves)."""
-    for c in range(n):
-        s = A[c, c]
-        for k in range(c):
-            s -= A[c, k] * A[c, k]
-        inv = 1.0 / np.sqrt(s)
-        A[c, c] = inv
-        for r in range(c + 1, n):
-            s = A[r, c]
-            for k in range(c):
-                s -= A[r, k] * A[c, k]
-            A[r, c] = s * inv
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def _cholesky_solve(L: np.ndarray, n: int, x: np.ndarray) -> None:
-    """In place: x ← (L Lᵀ)⁻¹ x for a factor from :func:`_cholesky`."""
-    for r in range(n):
-        s = x[r]
-        for k in range(r):
-            s -= L[r, k] * x[k]
-        x[r] = s * L[r, r]
-    for r in range(n - 1, -1, -1):
-        s = x[r]
-        for k in range(r + 1, n):
-            s -= L[k, r] * x[k]
-        x[r] = s * L[r, r]
-
-
 @njit(cache=True, inline="always")
 def _axis_acc(
     d: Data,
@@ -407,8 +376,8 @@ def aba_passes(m: ModelArrays, d: Data, tau: np.ndarray, fext: np.ndarray, qdd: 
                 x[a] = ud[i, a]
                 for b in range(a, 6):
                     L[b, a] = IA[i, a, b]
-            _cholesky(L, 6)
-            _cholesky_solve(L, 6, x)
+            cholesky(L, 6)
+            cholesky_solve(L, 6, x)
             for a in range(6):
                 ud[i, a] = x[a]
         elif n == 1:

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from scipy.optimize import brentq
 
 from truckdyn.describe.vehicle import Combination, MassItem
-from truckdyn.steady.model import steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
 
 
 @dataclass(frozen=True)

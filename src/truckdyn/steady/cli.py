@@ -65,12 +65,12 @@ def _accel(value: float, name: str) -> float:
     return value
 
 
-def _model(c: Combination):
+def _compiled(c: Combination):
     from truckdyn.describe.files import SpecError
-    from truckdyn.steady.model import SteadyModel
+    from truckdyn.steady.vehicle import SteadyVehicle
 
     try:
-        return SteadyModel(c)
+        return SteadyVehicle(c)
     except SpecError as err:
         _fail(str(err), 2)
 
@@ -112,7 +112,7 @@ def steady(
     """Solve a steady turn: roll along every chassis, twist, tyre loads and LTR per axle."""
     from truckdyn.constants import G
     from truckdyn.io.files import write_json
-    from truckdyn.steady.model import SteadyStateError, steady_state
+    from truckdyn.steady.solve import SteadyStateError, steady_state
 
     if (ay is None) == (radius is None or speed is None):
         _fail("give --ay, or --radius and --speed", 2)
@@ -126,9 +126,9 @@ def steady(
         ay = speed**2 / radius / G
     ay = _accel(ay, "--ay")
     c = _vehicle(vehicle, chassis)
-    model = _model(c)
+    compiled = _compiled(c)
     try:
-        r = steady_state(c, ay * G, model=model)
+        r = steady_state(c, ay * G, compiled=compiled)
     except SteadyStateError as err:
         _fail(str(err), 1)
     typer.echo(describe_steady(r))
@@ -147,7 +147,7 @@ def srt(vehicle: VehicleArg, json_out: JsonOpt = None, chassis: ChassisOpt = Non
     from truckdyn.steady.rollover import rollover_threshold
 
     c = _vehicle(vehicle, chassis)
-    r = rollover_threshold(c, model=_model(c))
+    r = rollover_threshold(c, compiled=_compiled(c))
     lines = [
         f"static rollover threshold {r.srt_g:.4f} g (left turn); tilt table "
         f"{r.tilt_table_deg:.2f} deg (tan = {math.tan(math.radians(r.tilt_table_deg)):.4f})",
@@ -176,7 +176,7 @@ def steady_compare(
     from truckdyn.describe.files import SpecError
     from truckdyn.io.files import write_json
     from truckdyn.steady.compare import compare_chassis, describe_comparison
-    from truckdyn.steady.model import SteadyStateError
+    from truckdyn.steady.solve import SteadyStateError
 
     ay = _accel(ay, "--ay")
     if not math.isfinite(roll_steer):

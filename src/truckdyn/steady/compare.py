@@ -15,7 +15,8 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Combination, with_chassis
-from truckdyn.steady.model import SteadyResult, steady_state
+from truckdyn.steady.results import SteadyResult
+from truckdyn.steady.solve import steady_state
 
 
 def _summary(r: SteadyResult, unit: str, sensors: np.ndarray) -> dict:

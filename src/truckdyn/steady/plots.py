@@ -14,7 +14,7 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.io.files import write_atomic
-from truckdyn.steady.model import SteadyResult
+from truckdyn.steady.results import SteadyResult
 
 
 def _save(fig, path: str | Path) -> Path:

@@ -3,10 +3,10 @@
 SRT (docs/standards.md, PBS): the steady lateral acceleration (in g) at which the combination
 loses its stable equilibrium — the roll stiffness left once the inner wheels have lifted is
 exhausted, the load transfer ratio of the unit that rolls over at 1. Every force law of the
-model (:mod:`truckdyn.steady.model`) is piecewise linear and its loads are linear in a_y, so
-the equilibrium path is piecewise linear: it is followed exactly from the static state, kink
-to kink (a wheel lifting, a bump stop or a coupling's lash taken up), until the tangent
-stiffness is no longer positive definite. An axle's lift-off is the kink at which its
+steady vehicle (:mod:`truckdyn.steady.vehicle`) is piecewise linear and its loads are linear
+in a_y, so the equilibrium path is piecewise linear: it is followed exactly from the static
+state, kink to kink (a wheel lifting, a bump stop or a coupling's lash taken up), until the
+tangent stiffness is no longer positive definite. An axle's lift-off is the kink at which its
 inner wheels (left, in the left turn) leave the ground. A small snap-through (a top-heavy
 unit taking up its coupling's lash) is followed by one Newton solve.
 
@@ -26,19 +26,14 @@ import numpy as np
 from truckdyn.chassis import kernel
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Combination
-from truckdyn.steady.model import (
-    SteadyModel,
-    SteadyResult,
-    SteadyStateError,
-    cholesky,
-    cholesky_solve,
-    result_of,
-)
+from truckdyn.steady.results import SteadyResult, result_of
+from truckdyn.steady.solve import SteadyStateError, equilibrium, positive_definite_solve
+from truckdyn.steady.vehicle import SteadyVehicle
 
 
 @dataclass
 class RampPoint:
-    """One stable equilibrium of a ramp: the ramp parameter and the model's DOFs."""
+    """One stable equilibrium of a ramp: the ramp parameter and the vehicle's DOFs."""
 
     s: float
     q: np.ndarray
@@ -54,14 +49,14 @@ class Ramp:
     points: list[RampPoint] = field(default_factory=list)
 
 
-def _inner_load(model: SteadyModel, q: np.ndarray) -> np.ndarray:
+def _inner_load(vehicle: SteadyVehicle, q: np.ndarray) -> np.ndarray:
     """Load (N) on the inner (left) wheels of every axle."""
-    f, _ = model.forces(q)
-    return np.array([f[ref.tyres][ref.tyre_y > 0].sum() for ref in model.axles])
+    f, _ = vehicle.forces(q)
+    return np.array([f[ref.tyres][ref.tyre_y > 0].sum() for ref in vehicle.axles])
 
 
 def ramp_to_rollover(
-    model: SteadyModel,
+    vehicle: SteadyVehicle,
     loads: Callable[[float], tuple[float, float]],
     step: float,
     tol: float,
@@ -69,23 +64,23 @@ def ramp_to_rollover(
 ) -> Ramp:
     """Raise the parameter s from 0 (``loads(s)`` = (a_y, g_v) in m/s²) until no stable
     equilibrium exists; bisect each lift-off and the loss to ``tol``."""
-    lifted_at = 1e-9 * model.weight
+    lifted_at = 1e-9 * vehicle.weight
 
     def solve(s: float, q0: np.ndarray) -> np.ndarray | None:
         try:
-            return model.solve(*loads(s), q0=q0)
+            return equilibrium(vehicle, *loads(s), q0=q0)
         except SteadyStateError:
             return None
 
-    s, q = 0.0, np.zeros(model.n)
-    lift: list[float | None] = [None] * len(model.axles)
+    s, q = 0.0, np.zeros(vehicle.n)
+    lift: list[float | None] = [None] * len(vehicle.axles)
     points = [RampPoint(0.0, q)]
     while step >= tol and s + step <= s_max:
         q_new = solve(s + step, q)
         if q_new is None:
             step *= 0.5
             continue
-        inner = _inner_load(model, q_new)
+        inner = _inner_load(vehicle, q_new)
         for k in np.nonzero(inner <= lifted_at)[0]:
             if lift[k] is not None:
                 continue
@@ -93,7 +88,7 @@ def ramp_to_rollover(
             while hi - lo > tol:
                 mid = 0.5 * (lo + hi)
                 q_mid = solve(mid, q_lo)
-                if q_mid is not None and _inner_load(model, q_mid)[k] > lifted_at:
+                if q_mid is not None and _inner_load(vehicle, q_mid)[k] > lifted_at:
                     lo, q_lo = mid, q_mid
                 else:
                     hi = mid
@@ -108,19 +103,18 @@ SNAP = 0.05
 branch; a larger jump (or none) is the loss of equilibrium."""
 
 
-def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) -> Ramp:
+def trace_turn(vehicle: SteadyVehicle, s_max: float = 2.0, max_kinks: int = 5000) -> Ramp:
     """Follow the steady turn's equilibrium exactly in s = a_y / g from the static state
     to the loss of stability (or ``s_max``); see the module docstring."""
-    K, F_static = model.system(0.0)
-    rhs = G * (model.system(1.0)[1] - F_static)  # the loads per unit s
-    laws = [e.law for e in model.elements]
-    A = model.A
-    q, s = np.zeros(model.n), 0.0
-    L = np.empty((model.n, model.n))
+    K, F_static = vehicle.system(0.0)
+    rhs = G * (vehicle.system(1.0)[1] - F_static)  # the loads per unit s
+    laws = [e.law for e in vehicle.elements]
+    A = vehicle.A
+    q, s = np.zeros(vehicle.n), 0.0
     delta = A @ q
     branch = np.array([kernel.spring_branch(w.comp, d) for w, d in zip(laws, delta, strict=True)])
     last = np.array([w.comp.size - 2 for w in laws])
-    lift: list[float | None] = [None] * len(model.axles)
+    lift: list[float | None] = [None] * len(vehicle.axles)
     points = [RampPoint(0.0, q)]
     for _ in range(max_kinks):
         for _fix in range(len(laws) + 1):  # at a breakpoint, take the piece ahead
@@ -131,10 +125,10 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
                 ]
             )
             J = K + A.T @ (k[:, None] * A)
-            stable = cholesky(J, L)
+            v = positive_definite_solve(J, rhs)
+            stable = v is not None
             if not stable:
                 break
-            v = cholesky_solve(L, rhs)
             rate = A @ v
             edge = [(w.comp[j], w.comp[j + 1]) for w, j in zip(laws, branch, strict=True)]
             lo = np.array([e[0] for e in edge])
@@ -147,7 +141,7 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
             branch = branch - down + up
         if not stable:
             try:
-                q_new = model.solve((s + 1e-4) * G, G, q)
+                q_new = equilibrium(vehicle, (s + 1e-4) * G, G, q)
             except SteadyStateError:
                 break
             if np.max(np.abs(q_new - q)) > SNAP:
@@ -171,7 +165,7 @@ def trace_turn(model: SteadyModel, s_max: float = 2.0, max_kinks: int = 5000) ->
             branch = branch + np.where(hit, np.sign(rate).astype(int), 0)
             branch = np.clip(branch, 0, last)
         points.append(RampPoint(s, q))
-        for i, ref in enumerate(model.axles):
+        for i, ref in enumerate(vehicle.axles):
             inner = [t for t, y in zip(ref.tyres, ref.tyre_y, strict=True) if y > 0]
             if lift[i] is None and all(branch[t] == 0 for t in inner):
                 lift[i] = s
@@ -189,13 +183,13 @@ class RolloverResult:
     lift_off: list[tuple[str, str, float | None]]
     tilt_table_deg: float | None
     ramp: Ramp
-    model: SteadyModel
+    vehicle: SteadyVehicle
 
     def results(self, n: int = 40) -> list[SteadyResult]:
         """Steady results along the turn's ramp (every kink, thinned to about ``n``)."""
         pts = self.ramp.points
         keep = [*pts[:: max(1, len(pts) // n)], pts[-1]]
-        return [result_of(self.model, p.q, p.s * G) for p in keep]
+        return [result_of(self.vehicle, p.q, p.s * G) for p in keep]
 
     def to_dict(self) -> dict:
         """The JSON form of ``truckdyn srt``."""
@@ -212,20 +206,20 @@ def rollover_threshold(
     tilt_table: bool = True,
     step_g: float = 0.02,
     tol_g: float = 2e-4,
-    model: SteadyModel | None = None,
+    compiled: SteadyVehicle | None = None,
 ) -> RolloverResult:
     """Static rollover threshold of ``c`` in a left turn, with each axle's lift-off and
     (``tilt_table``) the tilt-table angle; a_y resolved to ``tol_g`` (g), the tilt angle to
     the same in radians."""
     if not (step_g > 0.0 and tol_g > 0.0):
         raise ValueError("step_g and tol_g must be positive")
-    model = model or SteadyModel(c)
-    turn = trace_turn(model)
-    names = [(c.units[ref.unit].name, ref.axle.name) for ref in model.axles]
+    vehicle = compiled or SteadyVehicle(c)
+    turn = trace_turn(vehicle)
+    names = [(c.units[ref.unit].name, ref.axle.name) for ref in vehicle.axles]
     tilt = None
     if tilt_table:
         t = ramp_to_rollover(
-            model,
+            vehicle,
             lambda th: (G * math.sin(th), G * math.cos(th)),
             step_g,
             tol_g,
@@ -237,5 +231,5 @@ def rollover_threshold(
         [(u, a, v) for (u, a), v in zip(names, turn.lift_off, strict=True)],
         tilt,
         turn,
-        model,
+        vehicle,
     )
