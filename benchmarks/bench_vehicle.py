@@ -34,7 +34,7 @@ def run() -> dict[str, float]:
     equilibrium = min(_best(vm.equilibrium, repeats=1) for vm in models)  # time first calls
     vm = models[0]
     eq = vm.equilibrium()
-    m, ea, d, x = vm.model.arrays, vm.elements, vm.model.new_data(), eq.work
+    m, ea, d, x = vm.tree.arrays, vm.elements, vm.tree.new_data(), eq.work
     v, qdd = np.zeros(vm.dof), np.empty(vm.dof)
     n = 2000
     per_call = _best(lambda: [accelerations(m, ea, d, eq.q, v, x, qdd) for _ in range(n)]) / n

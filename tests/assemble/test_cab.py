@@ -26,7 +26,7 @@ def cab_modes(tractor):
     the cab's axes) on its mounts with everything else held at the static equilibrium:
     the cab's rows and columns of the linearised vehicle's mass and stiffness."""
     eq = tractor.equilibrium()
-    model = tractor.model
+    model = tractor.tree
     A = linearise(model, eq.q, system=tractor.system(eq.work))
     nv = model.nv
     M = mass_matrix(model, eq.q)

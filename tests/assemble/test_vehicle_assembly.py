@@ -160,7 +160,7 @@ def test_a_symmetric_vehicle_on_a_flat_road_has_no_lateral_response(parked):
     assert run.result.info.status == "success"
     lateral = [
         k
-        for k, n in enumerate(vm.model.v_names)
+        for k, n in enumerate(vm.tree.v_names)
         if n.endswith((".vy", ".wx", ".wz", ".roll_rate", ".yaw_rate"))
         or (n.endswith(".rate") and ("frame" in n or "roll" in n))
     ]

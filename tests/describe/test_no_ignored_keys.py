@@ -103,7 +103,7 @@ def _fingerprint(c: Combination) -> dict[str, np.ndarray]:
     vm = build_vehicle(c)
     ia, _ = input_arrays(vm, 4e-3)
     return (
-        _arrays(vm.model.arrays, "model")
+        _arrays(vm.tree.arrays, "tree")
         | _arrays(vm.elements, "elements")
         | _arrays(vm.beams, "beams")
         | _arrays(vm.static_loads, "loads")

@@ -70,7 +70,7 @@ def _roll(R: np.ndarray) -> float:
 def test_the_fifth_wheel_holds_the_units_together_as_they_roll_over(manoeuvre, chassis):
     vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), chassis)
     man, mu = MANOEUVRES[manoeuvre]()
-    m, c = vm.model, vm.combination
+    m, c = vm.tree, vm.combination
     cp, tractor = c.couplings[0], c.units[0]
     loads = [a for a in vm.static_loads.axles if a.unit == tractor.name]
     weight = sum(a.fz_left + a.fz_right for a in loads)
@@ -112,7 +112,7 @@ def test_the_fifth_wheel_holds_the_units_together_as_they_roll_over(manoeuvre, c
 def _front_span_moment(vm, mu: float) -> float:
     """N m, the largest torque the lumped tractor's front span can put on its torsion joint:
     its steer axle's tyres and its own masses (the module docstring)."""
-    m = vm.model
+    m = vm.tree
     tractor = vm.combination.units[0]
     steer = tractor.axles[0]
     load = next(a for a in vm.static_loads.axles if a.unit == tractor.name)

@@ -133,7 +133,7 @@ def test_lumped_joints_follow_gj_over_the_frame_between_the_spans_midpoints():
     # the time simulation's torsion joints are the same springs
     vm = build_vehicle(c)
     joints = ["trailer.frame_2", "trailer.frame_3", "tractor.frame_2"]
-    from_tree = [float(vm.model.arrays.stiffness[vm.model.v_slice(j)][0]) for j in joints]
+    from_tree = [float(vm.tree.arrays.stiffness[vm.tree.v_slice(j)][0]) for j in joints]
     assert from_tree == pytest.approx(k, rel=1e-12)
 
 

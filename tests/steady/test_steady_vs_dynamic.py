@@ -131,7 +131,7 @@ def _ramp(vm, index, sign: float):
     rolls = []
 
     def record(view):
-        k = forward_kinematics(view.vehicle.model, view.q, view.v)
+        k = forward_kinematics(view.vehicle.tree, view.q, view.v)
         rolls.append([np.arctan2(k.R[i][2, 1], k.R[i][2, 2]) for i in index])
 
     r = simulate(vm, man, output_rate_hz=20.0, controller=record, controller_rate_hz=20.0)
@@ -142,7 +142,7 @@ def _ramp(vm, index, sign: float):
 def lumped_ramp():
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     vm = prepare(c)
-    index = [vm.model.body_index(b) for b in LUMPED_BODIES]
+    index = [vm.tree.body_index(b) for b in LUMPED_BODIES]
     left, rolls = _ramp(vm, index, 1.0)
     right, rolls_right = _ramp(vm, index, -1.0)
     return c, SteadyVehicle(c), left, rolls, right, rolls_right

@@ -441,7 +441,7 @@ def straight_case(kinds: tuple[str, ...]) -> Case:
     for k in kinds:
         vm = prepare(REFERENCE, k)
         eq = vm.equilibrium()
-        lam = np.linalg.eigvals(linearise(vm.model, eq.q, None, system=vm.system(eq.work)))
+        lam = np.linalg.eigvals(linearise(vm.tree, eq.q, None, system=vm.system(eq.work)))
         diverging = lam.real[lam.real > 1e-6]
         case.statements.append(
             Statement(

@@ -9,8 +9,7 @@ the mounts and the compliant parts.
 
 from __future__ import annotations
 
-from truckdyn.assemble.statics import AxleLoad, mount_loads
-from truckdyn.constants import G
+from truckdyn.assemble.statics import AxleLoad, mount_loads, spring_loads
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.vehicle import Axle, Cabin, Driveline, LinearLaw
 from truckdyn.tyres import load_tyre, with_rolling_resistance
@@ -56,10 +55,7 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
     vb.add_body(name, chassis, "bounce_roll", rc, mass=m_beam, cg=centre,
                 inertia=(roll_beam, m_beam * 0.15**2, roll_beam), unit=unit,
                 stiffness=(0.0, s.anti_roll_stiffness))  # fmt: skip
-    sprung = {
-        "left": load.fz_left - 0.5 * axle.unsprung_mass * G,
-        "right": load.fz_right - 0.5 * axle.unsprung_mass * G,
-    }
+    sprung = dict(zip(("left", "right"), spring_loads(axle, load), strict=True))
     wheels = {}
     for side, sgn in (("left", 1.0), ("right", -1.0)):
         vb.add_strut(
@@ -223,7 +219,7 @@ def add_driveline(vb: VehicleBuilder, unit: str, dl: Driveline, chassis: str) ->
 
 def unsprung_check(axle: Axle, load: AxleLoad, unit: str) -> None:
     """The static spring load must be positive (the sprung mass rests on the springs)."""
-    if min(load.fz_left, load.fz_right) <= 0.5 * axle.unsprung_mass * G:
+    if min(spring_loads(axle, load)) <= 0.0:
         raise SpecError(
             f"{unit}.axles.{axle.name}: the static load {load.kg:.0f} kg does not exceed the "
             f"axle's unsprung mass {axle.unsprung_mass:g} kg: its springs would pull"

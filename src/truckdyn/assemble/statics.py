@@ -1,5 +1,6 @@
 """Rigid-body mass properties of a unit, and static axle loads of a combination standing on
-a flat road, every body rigid.
+a flat road, every body rigid (with the mount and spring loads they give, and the shares of
+a steady lateral acceleration): what the time simulation and the steady vehicle start from.
 
 The hand calculation of docs/vehicle-data.md §4, done for any combination: each unit balances
 its weight items, the coupling loads and its supports in vertical force and pitch moment.
@@ -21,7 +22,7 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
-from truckdyn.describe.vehicle import Combination, Coupling, Unit
+from truckdyn.describe.vehicle import Axle, Combination, Coupling, Unit
 from truckdyn.tables import Piecewise
 
 PASSES: dict[str, Callable[[Coupling], tuple[bool, bool]]] = {
@@ -45,6 +46,13 @@ class AxleLoad:
     def kg(self) -> float:
         """The axle load as a mass (kg), as axle loads are usually quoted."""
         return (self.fz_left + self.fz_right) / G
+
+
+def spring_loads(axle: Axle, load: AxleLoad) -> tuple[float, float]:
+    """Static load (N) on an axle's left and right spring: its tyre loads ``load`` less half
+    its unsprung weight each (the sprung mass rests on the springs)."""
+    half = 0.5 * axle.unsprung_mass * G
+    return load.fz_left - half, load.fz_right - half
 
 
 @dataclass(frozen=True)

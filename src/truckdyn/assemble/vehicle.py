@@ -57,11 +57,11 @@ class UnitInfo:
 
 @dataclass(frozen=True, eq=False)
 class VehicleModel:
-    """The compiled vehicle: ``model`` (the tree), ``elements`` (force-element arrays),
+    """The compiled vehicle: ``tree`` (the multibody tree), ``elements`` (force-element arrays),
     element and tyre names, the units and axles, and the hand-calculated static loads."""
 
     combination: Combination
-    model: Model
+    tree: Model
     elements: ElementArrays
     beams: BeamArrays
     strut_names: tuple[str, ...]
@@ -81,19 +81,19 @@ class VehicleModel:
     @property
     def dof(self) -> int:
         """Degrees of freedom."""
-        return self.model.nv
+        return self.tree.nv
 
     @property
     def total_mass(self) -> float:
         """kg."""
-        return float(self.model.arrays.mass.sum())
+        return float(self.tree.arrays.mass.sum())
 
     def new_work(self) -> kernel.Work:
         """Fresh force-element states and inputs (levelling offsets, tyre deflections 0), on
         a flat road."""
         return kernel.new_work(
-            self.model.nb,
-            self.model.nv,
+            self.tree.nb,
+            self.tree.nv,
             len(self.strut_names),
             len(self.tyre_names),
             self.beams,
@@ -108,14 +108,14 @@ class VehicleModel:
         """The design pose with every axle where its tyres carry their static loads: an
         axle whose file height ``z`` is not its tyres' loaded radius there starts moved by
         the difference (the equilibrium then lifts the chassis to meet it)."""
-        q = self.model.rest_q()
+        q = self.tree.rest_q()
         by_axle = {(a.unit, a.axle): a for a in self.static_loads.axles}
         units = {u.name: u for u in self.combination.units}
         for a in self.axles:
             spec = next(x for x in units[a.unit].axles if x.name == a.axle)
             per_tyre = by_axle[(a.unit, a.axle)].fz_left / len(a.left)
             rl = float(radii(self.tyre_models[a.left[0]], per_tyre)["rl"][0])
-            q[self.model.q_slice(f"{a.unit}.{a.axle}").start] = rl - spec.z
+            q[self.tree.q_slice(f"{a.unit}.{a.axle}").start] = rl - spec.z
         return q
 
     def equilibrium(self, tol: float = 1e-9, max_rounds: int = 30) -> Equilibrium:
@@ -146,7 +146,7 @@ class VehicleModel:
         zero, qdd = np.zeros(self.dof), np.zeros(self.dof)
         mount = system.work.beam.mount
         for _ in range(max_rounds):
-            eq = static_equilibrium(self.model, q, tol=tol, system=system)
+            eq = static_equilibrium(self.tree, q, tol=tol, system=system)
             q = eq.q
             system.accelerations(q, zero, np.empty(self.dof))
             before = mount.copy()
@@ -180,11 +180,11 @@ class VehicleDynamics:
     """The compiled vehicle as accelerations and static imbalance of the tree's q, v."""
 
     def __init__(self, vm: VehicleModel, work: kernel.Work) -> None:
-        self.model = vm.model
+        self.model = vm.tree
         self.vehicle = vm
         self.work = work
-        self._m, self._ea = vm.model.arrays, vm.elements
-        self._d: Data = vm.model.new_data()
+        self._m, self._ea = vm.tree.arrays, vm.elements
+        self._d: Data = vm.tree.new_data()
 
     def accelerations(self, q: np.ndarray, v: np.ndarray, out: np.ndarray) -> None:
         kernel.accelerations(self._m, self._ea, self._d, q, v, self.work, out)
@@ -268,7 +268,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
             f"{loads.weight:.6g} N (an assembly defect)"
         )
     return VehicleModel(
-        combination=c, model=model, elements=ea, beams=beams,
+        combination=c, tree=model, elements=ea, beams=beams,
         strut_names=tuple(s.name for s in vb.struts),
         tyre_names=tuple(t.name for t in vb.tyres),
         tyre_models=tuple(t.model for t in vb.tyres),
@@ -289,7 +289,7 @@ def vehicle_info(vm: VehicleModel, eq: Equilibrium | None = None) -> dict:
     pitch, cabin, engine, axle and chassis-torsion modes."""
     eq = vm.equilibrium() if eq is None else eq
     fz = eq.tyre_loads()
-    res = modes(vm.model, eq.q, system=vm.system(eq.work))
+    res = modes(vm.tree, eq.q, system=vm.system(eq.work))
     return {
         "dof": vm.dof,
         "total_mass": vm.total_mass,

@@ -40,3 +40,15 @@ def cholesky_solve(L: np.ndarray, n: int, x: np.ndarray) -> None:
         for k in range(r + 1, n):
             s -= L[k, r] * x[k]
         x[r] = s * L[r, r]
+
+
+def positive_definite_solve(J: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+    """x with J x = b by Cholesky (compiled: LAPACK through NumPy costs more than the whole
+    factorisation at these sizes); None if J is not positive definite."""
+    L = np.array(J, dtype=float)
+    n = L.shape[0]
+    if not cholesky(L, n):
+        return None
+    x = np.array(b, dtype=float)
+    cholesky_solve(L, n, x)
+    return x

@@ -92,8 +92,8 @@ class ControlView:
     def roll(self, unit: str) -> tuple[float, float]:
         """(roll angle [rad], roll rate [rad/s]) of the unit's first chassis body."""
         body = _unit(self.vehicle, unit).chassis.names[0]
-        k = forward_kinematics(self.vehicle.model, self.q, self.v)
-        i = self.vehicle.model.body_index(body)
+        k = forward_kinematics(self.vehicle.tree, self.q, self.v)
+        i = self.vehicle.tree.body_index(body)
         R = k.R[i]
         return math.atan2(R[2, 1], R[2, 2]), float(R[:, 0] @ k.angular_velocity[i])
 
@@ -130,7 +130,7 @@ def wheelbase(unit, steer_axle) -> float:
 
 def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
     """The actuator tables of a vehicle (see :mod:`.inputs`) and the pedal history length."""
-    m = vm.model
+    m = vm.tree
     units = {u.name: u for u in vm.combination.units}
     nt = len(vm.tyre_names)
     gain, limit, ackermann, cot = np.zeros(nt), np.zeros(nt), np.zeros(nt), np.zeros(nt)
@@ -239,7 +239,7 @@ def _start(vm: VehicleModel, eq, speed: float, road) -> tuple[np.ndarray, np.nda
     road's grade and crossfall there (about the front axle's ground point), rolling at
     ``speed``; on a slope the tyres and brakes take up the downhill load in the first
     moments of the run."""
-    m = vm.model
+    m = vm.tree
     q, v = eq.q.copy(), np.zeros(vm.dof)
     first = vm.combination.units[0]
     root = m.q_slice(m.joint_names[0])
@@ -349,7 +349,7 @@ class Run:
                 every: int | None = None) -> tuple:  # fmt: skip
         """``n`` steps of ``dt`` (default the run's) from step ``step0`` (time step0·dt),
         recording the steps that ``every`` divides: (status, last step, lifted unit)."""
-        m = self.vm.model
+        m = self.vm.tree
         return loop.run_steps(
             m.arrays,
             self.vm.elements,
@@ -483,7 +483,7 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
     _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     n_steps = round(man.duration / dt)
     rows = n_steps // every + 1
-    m = vm.model
+    m = vm.tree
     sensors = _sensors(vm)
     unit_index = {u.name: k for k, u in enumerate(vm.combination.units)}
     tyre_unit = np.zeros(len(vm.tyre_names), dtype=np.int64)
@@ -587,7 +587,7 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
         if name not in vm.strut_names:
             raise ValueError(f"controller: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
         x.active[vm.strut_names.index(name)] = float(force)
-    names = vm.model.body_names
+    names = vm.tree.body_names
     for name, wrench in (wanted.get("body_wrenches") or {}).items():
         if name not in names:
             raise ValueError(f"controller: no body {name!r}; bodies: {', '.join(names)}")
@@ -602,7 +602,7 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
 
 def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
             info: RunInfo) -> Result:  # fmt: skip
-    m = vm.model
+    m = vm.tree
     ch: dict[str, np.ndarray] = {}
     units: dict[str, str] = {}
 

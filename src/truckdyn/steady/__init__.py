@@ -1,0 +1,3 @@
+"""Steady turning and the static rollover threshold: :mod:`.vehicle` compiles a combination
+(from :mod:`truckdyn.assemble.statics`), :mod:`.solve` finds its equilibrium, :mod:`.results`
+reads it, :mod:`.rollover` ramps it to the SRT."""

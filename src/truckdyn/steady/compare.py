@@ -28,16 +28,7 @@ def _summary(r: SteadyResult, unit: str, sensors: np.ndarray) -> dict:
         "twist_deg": math.degrees(u.twist),
         "sensor_roll_deg": np.degrees(r.roll(unit, sensors)).tolist(),
         "suspension_roll_deg": np.degrees(suspension).tolist(),
-        "axles": [
-            {
-                "unit": a.unit,
-                "axle": a.axle,
-                "fz_left": a.fz_left,
-                "fz_right": a.fz_right,
-                "ltr": a.ltr,
-            }
-            for a in r.axles
-        ],
+        "axles": [a.to_dict() for a in r.axles],
     }
 
 

@@ -8,8 +8,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from truckdyn.assemble.statics import item_bodies, item_length, module_bodies
-from truckdyn.describe.vehicle import Unit
+from truckdyn.assemble.statics import (
+    LateralShares,
+    StaticLoads,
+    item_bodies,
+    item_length,
+    lumped_splits,
+    module_bodies,
+)
+from truckdyn.constants import G
+from truckdyn.describe.vehicle import Combination, Unit
 from truckdyn.tables import Piecewise
 
 PIECE = 0.5
@@ -83,3 +91,35 @@ def sprung_masses(u: Unit, cuts: np.ndarray) -> list[tuple[float, float, float, 
         ]
     out += [(b.at[0], b.at[0], b.mass, b.at[1], b.at[2]) for b in module_bodies(u)]
     return out
+
+
+def chassis_loads(
+    c: Combination, static: StaticLoads, lateral: LateralShares
+) -> tuple[list[list[ChassisLoad]], list[list[ChassisLoad]]]:
+    """Per unit, the loads on its chassis at G and per m/s² of a_y: its sprung masses (cut at
+    its axles, its towed coupling and its lumped splits), the lateral force each axle passes
+    at its roll centre less the axle's own inertia, and each coupling's vertical and lateral
+    force at its height (``static``, ``lateral``: :mod:`truckdyn.assemble.statics`)."""
+    order = {u.name: i for i, u in enumerate(c.units)}
+    cuts_at: list[list[float]] = [[a.x for a in u.axles] for u in c.units]
+    for cp in c.couplings:
+        cuts_at[order[cp.towed]].append(cp.x_towed)
+    grav: list[list[ChassisLoad]] = [[] for _ in c.units]
+    lat: list[list[ChassisLoad]] = [[] for _ in c.units]
+    for i, u in enumerate(c.units):
+        cuts = np.concatenate((cuts_at[i], lumped_splits(u)))
+        for x0, x1, m, y, z in sprung_masses(u, cuts):
+            grav[i].append(ChassisLoad(x0, x1, y, z, fz=-m * G))
+            lat[i].append(ChassisLoad(x0, x1, y, z, fy=-m))
+        for k, a in enumerate(u.axles):
+            s = lateral.axles[i][k] - a.unsprung_mass
+            lat[i].append(ChassisLoad(a.x, a.x, 0.0, a.suspension.roll_centre_height, fy=s))
+    for j, cp in enumerate(c.couplings):
+        a, b = order[cp.towing], order[cp.towed]
+        wc, sc = static.couplings[j], lateral.couplings[j]
+        xa, xb = cp.x_towing, cp.x_towed
+        grav[a].append(ChassisLoad(xa, xa, 0.0, cp.height, fz=-wc))
+        grav[b].append(ChassisLoad(xb, xb, 0.0, cp.height, fz=wc))
+        lat[a].append(ChassisLoad(xa, xa, 0.0, cp.height, fy=-sc))
+        lat[b].append(ChassisLoad(xb, xb, 0.0, cp.height, fy=sc))
+    return grav, lat

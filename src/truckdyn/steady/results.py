@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from truckdyn.assemble.statics import AxleLoad
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Unit
 
@@ -39,17 +40,24 @@ class UnitResult:
         return float(self.roll[0] - self.roll[-1])
 
 
-@dataclass
-class AxleResult:
-    unit: str
-    axle: str
-    fz_left: float
-    fz_right: float
+@dataclass(frozen=True)
+class AxleResult(AxleLoad):
+    """An axle's tyre loads per side (N, upward) in the steady state."""
 
     @property
     def ltr(self) -> float:
         """Load transfer ratio (right − left) / (right + left) (docs/standards.md)."""
         return (self.fz_right - self.fz_left) / (self.fz_right + self.fz_left)
+
+    def to_dict(self) -> dict:
+        """The JSON form of ``truckdyn steady``'s axles."""
+        return {
+            "unit": self.unit,
+            "axle": self.axle,
+            "fz_left": self.fz_left,
+            "fz_right": self.fz_right,
+            "ltr": self.ltr,
+        }
 
 
 @dataclass
@@ -98,16 +106,7 @@ class SteadyResult:
                 }
                 for u in self.units
             ],
-            "axles": [
-                {
-                    "unit": a.unit,
-                    "axle": a.axle,
-                    "fz_left": a.fz_left,
-                    "fz_right": a.fz_right,
-                    "ltr": a.ltr,
-                }
-                for a in self.axles
-            ],
+            "axles": [a.to_dict() for a in self.axles],
         }
 
 

@@ -26,8 +26,9 @@ import numpy as np
 from truckdyn.chassis import kernel
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Combination
+from truckdyn.multibody.cholesky import positive_definite_solve
 from truckdyn.steady.results import SteadyResult, result_of
-from truckdyn.steady.solve import SteadyStateError, equilibrium, positive_definite_solve
+from truckdyn.steady.solve import SteadyStateError, equilibrium
 from truckdyn.steady.vehicle import SteadyVehicle
 
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Combination
-from truckdyn.multibody.cholesky import cholesky, cholesky_solve
+from truckdyn.multibody.cholesky import positive_definite_solve
 
 from .results import SteadyResult, result_of
 from .vehicle import SteadyVehicle
@@ -24,18 +24,6 @@ RAMP_STEP = 0.05 * G
 class SteadyStateError(RuntimeError):
     """No stable equilibrium at the requested lateral acceleration (the vehicle rolls over,
     or the Newton iteration could not settle); the message says which."""
-
-
-def positive_definite_solve(J: np.ndarray, b: np.ndarray) -> np.ndarray | None:
-    """x with J x = b by Cholesky (compiled: LAPACK through NumPy costs more than the whole
-    factorisation at these sizes); None if J is not positive definite."""
-    L = np.array(J, dtype=float)
-    n = L.shape[0]
-    if not cholesky(L, n):
-        return None
-    x = np.array(b, dtype=float)
-    cholesky_solve(L, n, x)
-    return x
 
 
 def equilibrium(

@@ -12,7 +12,7 @@ from truckdyn.assemble.statics import (
     LateralShares,
     StaticLoads,
     lateral_shares,
-    lumped_splits,
+    spring_loads,
     static_axle_loads,
 )
 from truckdyn.constants import G
@@ -21,7 +21,7 @@ from truckdyn.describe.vehicle import Axle, Combination
 from . import modules
 from .chassis import BodyChassis, CondensedBeam, SteadyChassis
 from .laws import Law, lash_law, spring_law, suspension_law, tyre_law
-from .loads import ChassisLoad, sprung_masses
+from .loads import chassis_loads
 from .modules import point_rows
 
 PENALTY = 1.0e12
@@ -94,27 +94,7 @@ class SteadyVehicle:
         self.lateral: LateralShares = lateral_shares(c)
         order = {u.name: i for i, u in enumerate(c.units)}
         static_axles = {(a.unit, a.axle): a for a in self.static.axles}
-        cuts_at: list[list[float]] = [[a.x for a in u.axles] for u in c.units]
-        for cp in c.couplings:
-            cuts_at[order[cp.towed]].append(cp.x_towed)
-        grav: list[list[ChassisLoad]] = [[] for _ in c.units]
-        lat: list[list[ChassisLoad]] = [[] for _ in c.units]
-        for i, u in enumerate(c.units):
-            cuts = np.concatenate((cuts_at[i], lumped_splits(u)))
-            for x0, x1, m, y, z in sprung_masses(u, cuts):
-                grav[i].append(ChassisLoad(x0, x1, y, z, fz=-m * G))
-                lat[i].append(ChassisLoad(x0, x1, y, z, fy=-m))
-            for k, a in enumerate(u.axles):
-                s = self.lateral.axles[i][k] - a.unsprung_mass
-                lat[i].append(ChassisLoad(a.x, a.x, 0.0, a.suspension.roll_centre_height, fy=s))
-        for j, cp in enumerate(c.couplings):
-            a, b = order[cp.towing], order[cp.towed]
-            wc, sc = self.static.couplings[j], self.lateral.couplings[j]
-            xa, xb = cp.x_towing, cp.x_towed
-            grav[a].append(ChassisLoad(xa, xa, 0.0, cp.height, fz=-wc))
-            grav[b].append(ChassisLoad(xb, xb, 0.0, cp.height, fz=wc))
-            lat[a].append(ChassisLoad(xa, xa, 0.0, cp.height, fy=-sc))
-            lat[b].append(ChassisLoad(xb, xb, 0.0, cp.height, fy=sc))
+        grav, lat = chassis_loads(c, self.static, self.lateral)
         # chassis DOFs
         self.chassis: list[SteadyChassis] = []
         start = 0
@@ -127,12 +107,12 @@ class SteadyVehicle:
             for a in u.axles:
                 sa = static_axles[(u.name, a.name)]
                 m = int(np.argmin(np.abs(mounts - a.x)))
-                pre[m] += sa.fz_left + sa.fz_right - a.unsprung_mass * G
+                pre[m] += sum(spring_loads(a, sa))
             pivots = [
                 (
                     a.x,
                     a.suspension.roll_centre_height,
-                    2.0 * static_axles[(u.name, a.name)].fz_left - a.unsprung_mass * G,
+                    sum(spring_loads(a, static_axles[(u.name, a.name)])),
                 )
                 for a in u.axles
             ]
@@ -197,7 +177,7 @@ class SteadyVehicle:
                 ref.tyre_y = np.array(ys)
                 # springs (in a load-sharing group: the preload and the stops on each
                 # member's own compression, the spring law on the group side's mean)
-                preload = sa.fz_left - 0.5 * a.unsprung_mass * G
+                preload, _ = spring_loads(a, sa)  # symmetric: the left side's for both
                 sp = a.suspension
                 group = group_of.get(a.name) if sp.levelling is not None else None
                 for side, y in (
@@ -224,9 +204,7 @@ class SteadyVehicle:
                 F_lat[rd] += (
                     self.lateral.axles[i][k] - a.unsprung_mass
                 ) * h + a.unsprung_mass * a.z
-                K_geo[rd, rd] -= (
-                    2.0 * sa.fz_left - a.unsprung_mass * G
-                ) * h + a.unsprung_mass * G * a.z
+                K_geo[rd, rd] -= sum(spring_loads(a, sa)) * h + a.unsprung_mass * G * a.z
                 self.axles.append(ref)
         for members in shared.values():  # each member's spring law on the mean compression
             laws = [
@@ -291,7 +269,7 @@ class SteadyVehicle:
     def _slope(self, ch: SteadyChassis) -> np.ndarray:
         return ch.embed(ch.slope_row())
 
-    # -- solving
+    # -- its system, forces and energy
 
     def system(self, ay: float, gv: float = G) -> tuple[np.ndarray, np.ndarray]:
         """Stiffness and loads at lateral acceleration ``ay`` and vertical gravity ``gv``
