@@ -31,6 +31,7 @@ LAYERS = {
     "steady": 5,  # steady turning and rollover threshold
     "run": 5,  # the time simulation
     "analysis": 6,  # look: filters, metrics, comparison, figures, PBS
+    "cosim": 6,  # the vehicle stepped by a host; the FMU
 }
 TOP = 99
 

@@ -11,6 +11,7 @@ SI units and ISO 8855 axes (x forward, y left, z up) everywhere inside; angles i
     result = truckdyn.simulate(model, "double_lane_change_60kmh")
     result["tractor.chassis.cg.ay"]                              # a channel, SI units
     truckdyn.rollover_threshold(vehicle).srt_g                    # static rollover, in g
+    cosim = truckdyn.Cosim(vehicle, initial_speed=16.7)          # stepped by a host
 
 Everything else lives in the packages (``docs/architecture.md``).
 """
@@ -18,6 +19,7 @@ Everything else lives in the packages (``docs/architecture.md``).
 from importlib import metadata
 
 from truckdyn.constants import G
+from truckdyn.cosim import Cosim
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.manoeuvre import load_manoeuvre, shipped_manoeuvres
 from truckdyn.describe.vehicle import load_vehicle, shipped_vehicles
@@ -31,6 +33,7 @@ __version__ = metadata.version("truckdyn")
 
 __all__ = [
     "ControlView",
+    "Cosim",
     "G",
     "Result",
     "SpecError",

@@ -16,6 +16,7 @@ import typer
 
 from truckdyn.analysis.cli import channels, compare, validate
 from truckdyn.assemble.cli import schema, vehicle_app
+from truckdyn.cosim.cli import fmu
 from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
 from truckdyn.steady.cli import srt, steady, steady_compare
@@ -51,6 +52,7 @@ app.command("steady")(steady)
 app.command("srt")(srt)
 app.command("steady-compare")(steady_compare)
 app.command("validate")(validate)
+app.command("fmu")(fmu)
 
 
 def _fail(message: str, code: int) -> None:

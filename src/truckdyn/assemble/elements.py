@@ -208,12 +208,13 @@ def lash_forces(ea: ElementArrays, q: np.ndarray, v: np.ndarray, twist: np.ndarr
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
-                steer: np.ndarray,
+def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, contact: np.ndarray,
+                state: np.ndarray, steer: np.ndarray,
                 fext: np.ndarray, out: np.ndarray, force: np.ndarray,
                 rest: np.ndarray) -> None:  # fmt: skip
     """Adds every tyre's contact wrench to ``fext`` (after kinematics) from its contact
-    deflection ``state`` (nt, 2) [m] and steer angle ``steer`` (nt) [rad]; ``out`` (nt, 21)
+    deflection ``state`` (nt, 2) [m] and steer angle ``steer`` (nt) [rad], on the road with
+    ``contact`` (nt, 2) added (height [m], no slope) and scaling its friction; ``out`` (nt, 21)
     receives the contact quantities (:data:`TYRE_OUT_NAMES`; forces in ISO-W [N, N m], point
     relative to ``d.origin``, the relaxation lengths, the sliding limits of
     :func:`truckdyn.tyres.kernel.slip_limits`, the low-speed damper's rate of
@@ -239,6 +240,8 @@ def tyre_forces(ea: ElementArrays, d: Data, road: RoadArrays, state: np.ndarray,
             sz * cd + kxs[2] * sd + kz * kd,
         )
         zg, sx_road, sy_road, mu = road_point(road, cx + d.origin[0], cy + d.origin[1])
+        zg += contact[t, 0]
+        mu *= contact[t, 1]
         nn = math.sqrt(1.0 + sx_road * sx_road + sy_road * sy_road)
         nx, ny, nz = -sx_road / nn, -sy_road / nn, 1.0 / nn
         hx, hy, hz = cross(sx, sy, sz, nx, ny, nz)  # heading in the road plane

@@ -49,8 +49,9 @@ from .elements import (
 class Work(NamedTuple):
     """Per-run vehicle arrays: states (``level`` [N] per strut, ``tyre_state`` (nt, 2) [m],
     the beam chassis' ``beam``), inputs (``steer`` per tyre [rad], generalised forces
-    ``tau`` (nv), wrenches ``fext`` (nb, 6)) and outputs of the last force evaluation
-    (``struts`` (ns, 4), their points and forces on b (ns, 3), ``tyres`` (nt, 21));
+    ``tau`` (nv), wrenches ``fext`` (nb, 6), ``contact`` (nt, 2): a co-simulation host's road
+    height added under each tyre [m] and its friction scale) and outputs of the last force
+    evaluation (``struts`` (ns, 4), their points and forces on b (ns, 3), ``tyres`` (nt, 21));
     ``scratch`` is the tyre kernel's."""
 
     level: np.ndarray
@@ -64,6 +65,7 @@ class Work(NamedTuple):
     tyres: np.ndarray
     scratch: np.ndarray  # (2, N_OUT)
     active: np.ndarray  # (ns,), extra strut forces [N] (an active suspension's)
+    contact: np.ndarray  # (nt, 2), host road height added [m], friction scale
     beam: BeamWork
     road: RoadArrays
 
@@ -82,6 +84,7 @@ def new_work(nb: int, nv: int, ns: int, nt: int, ba: BeamArrays, road: RoadArray
         np.zeros((nt, N_TYRE_OUT)),
         np.zeros((2, N_OUT)),
         np.zeros(ns),
+        np.column_stack([np.zeros(nt), np.ones(nt)]),
         new_beam_work(ba, ns, nb, nv),
         road,
     )
@@ -110,7 +113,8 @@ def vehicle_forces(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v:
     strut_forces(ea, d, x.level, x.beam.mount, d.fext, x.struts, x.strut_points, x.strut_force)
     for e in range(x.active.shape[0]):
         x.level[e] -= x.active[e]
-    tyre_forces(ea, d, x.road, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0], x.scratch[1])
+    tyre_forces(ea, d, x.road, x.contact, x.tyre_state, x.steer, d.fext, x.tyres, x.scratch[0],
+                x.scratch[1])  # fmt: skip
     apply_feedback(d, x.beam, d.fext)
 
 

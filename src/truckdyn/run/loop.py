@@ -1,6 +1,7 @@
 """The compiled run: driver, actuators, vehicle dynamics, beam chassis, tyre relaxation and
 levelling advanced together, one step of ``dt`` at a time, recording every ``every``-th
-step. Python is re-entered only between calls (a controller's rate).
+step. Python is re-entered only between calls (a controller's rate). :func:`run_steps` is
+the one step of every run: ``simulate``'s and a co-simulation host's (:mod:`truckdyn.cosim`).
 
 The step is leapfrog: the stored velocity v is the one of the half step before t, the
 velocity-dependent forces see v(t) ≈ v + ½dt·a(t − dt) (the last step's accelerations), then
@@ -210,8 +211,8 @@ def run_steps(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, ia: InputArrays
         predict_beam(ba, ea, x.beam)
         accelerations(m, ea, d, q, ve, x, qdd)
         coupled_beam_step(m, ea, ba, d, q, ve, x, qdd)
-        if step % every == 0:
-            _record(rec, step // every, t, q, ve, cmd, istate, x, d, pr, ba)
+        if step % every == 0:  # the rows are a ring (one row: the last sample)
+            _record(rec, step // every % rec.t.shape[0], t, q, ve, cmd, istate, x, d, pr, ba)
         for u in range(pr.n_units):
             lifted[u] = 1.0
         for k in range(x.tyres.shape[0]):

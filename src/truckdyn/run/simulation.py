@@ -571,30 +571,46 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
 
 def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: loop.Probes,
              x) -> None:  # fmt: skip
-    wanted = controller(view) or {}
-    keys = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
-    loads = ("strut_forces", "body_wrenches")
-    unknown = set(wanted) - set(keys) - set(loads)
+    set_commands(controller(view) or {}, vm, pr, x, "controller")
+
+
+COMMANDS = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
+"""The driver commands a controller or a co-simulation host may set (rad, then 0..1, gear
+(-1 automatic, 0 neutral), 0..1)."""
+LOADS = ("strut_forces", "body_wrenches")
+
+
+def set_commands(wanted: dict, vm: VehicleModel, pr: loop.Probes, x, who: str) -> None:
+    """Holds ``wanted``'s commands (:data:`COMMANDS`, replacing the driver's), strut forces
+    ``{strut: N}`` and body wrenches ``{body: (fx, fy, fz, mx, my, mz)}`` [N, N m] for the
+    next steps; a ValueError naming ``who`` and the key on an unknown key, name or a value not
+    finite."""
+    unknown = set(wanted) - set(COMMANDS) - set(LOADS)
     if unknown:
         raise ValueError(
-            f"controller returned unknown key(s) {sorted(unknown)}; "
-            f"known: {', '.join((*keys, *loads))}"
+            f"{who} returned unknown key(s) {sorted(unknown)}; "
+            f"known: {', '.join((*COMMANDS, *LOADS))}"
         )
-    for k, key in enumerate(keys):
+    for k, key in enumerate(COMMANDS):
         if key in wanted:
-            pr.override[k], pr.mask[k] = float(wanted[key]), 1.0
+            value = float(wanted[key])
+            if not math.isfinite(value):
+                raise ValueError(f"{who}: {key}: expected a finite number, got {value!r}")
+            pr.override[k], pr.mask[k] = value, 1.0
     for name, force in (wanted.get("strut_forces") or {}).items():
         if name not in vm.strut_names:
-            raise ValueError(f"controller: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
+            raise ValueError(f"{who}: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
+        if not math.isfinite(float(force)):
+            raise ValueError(f"{who}: strut_forces[{name!r}]: expected a finite force [N]")
         x.active[vm.strut_names.index(name)] = float(force)
     names = vm.model.body_names
     for name, wrench in (wanted.get("body_wrenches") or {}).items():
         if name not in names:
-            raise ValueError(f"controller: no body {name!r}; bodies: {', '.join(names)}")
+            raise ValueError(f"{who}: no body {name!r}; bodies: {', '.join(names)}")
         w = np.asarray(wrench, dtype=float)
         if w.shape != (6,) or not np.all(np.isfinite(w)):
             raise ValueError(
-                f"controller: body_wrenches[{name!r}]: expected 6 finite numbers "
+                f"{who}: body_wrenches[{name!r}]: expected 6 finite numbers "
                 f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}"
             )
         pr.wrench[names.index(name)] = w
@@ -676,7 +692,7 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         }[cp.kind]
         sl = m.q_slice(joint)
         put(f"{cp.towed}.articulation", rec.q[:n, sl.stop - 1], "rad")
-    for c, name in enumerate(("steering_wheel_angle", "throttle", "brake", "gear", "clutch")):
+    for c, name in enumerate(COMMANDS):
         put(f"driver.{name}", rec.cmd[:n, c], "rad" if c == 0 else "1")
     motor = next((u for u in vm.combination.units if u.driveline is not None), None)
     if motor is not None:
