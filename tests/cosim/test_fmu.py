@@ -15,7 +15,8 @@ import pytest
 
 fmpy = pytest.importorskip("fmpy")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackLoggerTYPE  # noqa: E402
+from fmpy.fmi1 import FMICallException  # noqa: E402
+from fmpy.fmi2 import FMU2Slave, fmi2Discard, fmi2Fatal  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from truckdyn.cosim.fmu import build_fmu  # noqa: E402
@@ -55,7 +56,9 @@ def unzipped(fmu):
     return extract(str(fmu))
 
 
-def _slave(unzipped, name: str, log: list | None = None) -> tuple[FMU2Slave, dict]:
+def _slave(unzipped, name: str) -> tuple[FMU2Slave, dict]:
+    """An initialized instance (FMPy's default logger prints the FMU's log) and the value
+    references by name."""
     md = read_model_description(unzipped)
     refs = {v.name: v.valueReference for v in md.modelVariables}
     slave = FMU2Slave(
@@ -64,30 +67,11 @@ def _slave(unzipped, name: str, log: list | None = None) -> tuple[FMU2Slave, dic
         modelIdentifier=md.coSimulation.modelIdentifier,
         instanceName=name,
     )
-    if log is None:
-        slave.instantiate()
-    else:
-
-        def logger(component, instance, status, category, message):
-            log.append((status, message.decode()))
-
-        slave._logger = fmi2CallbackLoggerTYPE(logger)  # kept alive with the slave
-        slave.instantiate(loggingOn=True, callbacks=_callbacks(slave._logger))
+    slave.instantiate(loggingOn=True)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
     return slave, refs
-
-
-def _callbacks(logger):
-    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2StepFinishedTYPE
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = logger
-    cb.allocateMemory = fmpy.calloc
-    cb.freeMemory = fmpy.free
-    cb.stepFinished = fmi2StepFinishedTYPE()
-    return cb
 
 
 def test_the_model_description_passes_fmpys_validation(fmu):
@@ -186,23 +170,29 @@ def test_a_saved_fmu_state_rolls_back_exactly(unzipped):
     s.freeInstance()
 
 
-def test_bad_inputs_give_fmi2error_and_a_log_line_not_a_crash(unzipped):
-    log = []
-    s, refs = _slave(unzipped, "bad", log)
+def test_bad_inputs_give_an_fmi_error_status_and_a_log_line_not_a_crash(unzipped, capsys):
+    s, refs = _slave(unzipped, "bad")
     swa = refs["steering_wheel_angle"]
-    with pytest.raises(fmpy.fmi2.FMICallException) as e:
-        s.setReal([10_000], [1.0])  # no such variable
-    assert e.value.status == fmpy.fmi2.fmi2Error
+    with pytest.raises(FMICallException) as e:
+        s.setReal([10_000], [1.0])  # no such variable: pythonfmu makes any exception fatal
+    assert e.value.status == fmi2Fatal
+    assert "setReal: no variable with value reference 10000" in capsys.readouterr().out
     s.setReal([swa], [float("nan")])
-    with pytest.raises(fmpy.fmi2.FMICallException) as e:
+    with pytest.raises(FMICallException) as e:  # pythonfmu's status of a step refused
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
-    assert e.value.status == fmpy.fmi2.fmi2Error
-    assert any("steering_wheel_angle: not finite" in m for _, m in log), log
+    assert e.value.status == fmi2Discard
+    assert "[ERROR] doStep: input steering_wheel_angle: not finite" in capsys.readouterr().out
     s.setReal([swa], [0.1])
-    with pytest.raises(fmpy.fmi2.FMICallException):
+    with pytest.raises(FMICallException) as e:
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.005)
-    assert any("whole number of internal steps" in m for _, m in log), log
-    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)  # still usable
+    assert e.value.status == fmi2Discard
+    assert "whole number of internal steps of 0.004 s" in capsys.readouterr().out
+    # accepted at t = 0 (the FMU refuses a step from any other time): the refused ones took
+    # nothing
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    assert "but the FMU is at 0.02 s" in capsys.readouterr().out
     s.terminate()
     s.freeInstance()
 
@@ -211,6 +201,7 @@ C_HOST = r"""
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include "fmi2Functions.h"
 
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
@@ -244,9 +235,10 @@ int main(int argc, char **argv) {
     }
     if (fmi2GetReal(c, &out, 1, &y) != fmi2OK) return 8;
     printf("%.17g\n", y);
-    fmi2Terminate(c);
+    if (fmi2Terminate(c) != fmi2OK) return 9;
     fmi2FreeInstance(c);
-    return 0;
+    fflush(stdout);
+    _exit(0);  /* not exit(): see docs/cosim.md, a C host's exit */
 }
 """
 
@@ -254,7 +246,9 @@ int main(int argc, char **argv) {
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the C host is Linux's dlopen")
 def test_a_plain_c_host_runs_it_with_libpython_loaded_first(unzipped, tmp_path):
     """A C program dlopens libpython (RTLD_GLOBAL) and then the FMU's binary, steps it 1 s
-    with 1 rad on the steering wheel and prints the yaw rate: the FMPy instance's value."""
+    with 1 rad on the steering wheel and prints the yaw rate: the FMPy instance's value. It
+    ends with _exit: at a plain exit(), pythonfmu's teardown of its interpreter (Py_FinalizeEx
+    in its worker thread) crashes once Numba-compiled code is loaded (docs/cosim.md)."""
     md = read_model_description(unzipped)
     refs = {v.name: v.valueReference for v in md.modelVariables}
     headers = Path(fmpy.__file__).parent / "c-code"

@@ -44,12 +44,58 @@ WHEEL_INPUTS = {
 DEFAULT_INPUTS = ("steering_wheel_angle",)
 SCRIPT = '''"""A truckdyn vehicle FMU (FMI 2.0 co-simulation, pythonfmu): needs truckdyn."""
 
+import ctypes
+
 from truckdyn.cosim import slave
+
+# pythonfmu's loader runs this file again at each instantiation to find the class, and then
+# releases a reference to this module's namespace that it never took: take one each time,
+# so the namespace outlives every instance (without it a second instance finds garbage).
+ctypes.pythonapi.Py_IncRef(ctypes.py_object(globals()))
 
 
 class {cls}(slave.Base):
     """{description}"""
 '''
+
+
+MEANING = {
+    "x": "world x position",
+    "y": "world y position",
+    "z": "world z position",
+    "vx": "forward velocity (body axes)",
+    "vy": "lateral velocity (body axes)",
+    "roll": "roll angle (ZYX), positive right side down",
+    "pitch": "pitch angle (ZYX), positive nose down",
+    "yaw": "yaw angle (ZYX), positive to the left",
+    "roll_rate": "roll rate (body axes)",
+    "pitch_rate": "pitch rate (body axes)",
+    "yaw_rate": "yaw rate (body axes), positive to the left",
+    "ax": "longitudinal accelerometer (body axes, gravity included)",
+    "ay": "lateral accelerometer (body axes, gravity included)",
+    "az": "vertical accelerometer (body axes, gravity included: 1 g at rest)",
+    "fx": "tyre longitudinal force (ISO-W, twins summed)",
+    "fy": "tyre lateral force (ISO-W, twins summed)",
+    "fz": "tyre vertical load (twins summed)",
+    "suspension": "spring compression",
+    "ltr": "load transfer ratio (right - left) / (right + left)",
+    "articulation": "articulation angle, yaw of the unit less the towing unit's",
+    "speed": "engine speed",
+    "torque": "engine torque",
+    "gear": "gear engaged",
+    "twist": "frame twist, front end less rear end",
+    "front_roll": "roll of the frame's front end",
+    "rear_roll": "roll of the frame's rear end",
+    "deflection": "largest vertical deflection of the frame",
+}
+"""What a channel's last name part means (docs/channels.md)."""
+
+
+def describe_channel(name: str) -> str:
+    """A channel's description for the model description."""
+    *owner, what = name.split(".")
+    meaning = MEANING.get(what, what.replace("_", " "))
+    return f"{'.'.join(owner)}: {meaning}" if owner else meaning
 
 
 def default_outputs(vm: VehicleModel) -> list[str]:
@@ -209,20 +255,20 @@ def fmu_config(
                 description="payload CG height above the ground, items moved alike [m]",
             ),
         ]
-    tyres = {}
-    for k, ref in enumerate(_tyre_refs(c)):
-        tyres[f"tyre_{k}.tir"] = ref.path
+    files = list(dict.fromkeys(ref.path for ref in _tyre_refs(c)))  # each file once
+    tyres = {f"tyre_{k}.tir": path for k, path in enumerate(files)}
     config = dict(
         model_name=name,
         description=f"truckdyn {c.name}: {c.description}".strip().rstrip(":"),
         combination=c,
         road=road,
+        tyre_files=[f"tyre_{files.index(ref.path)}.tir" for ref in _tyre_refs(c)],
         dt=cosim.dt,
         steer_only="throttle" not in inputs_of(ins) and "brake" not in inputs_of(ins),
         parameters=parameters,
         inputs=ins,
         outputs=[
-            dict(name=o, channel=o, unit=channels[o], description=f"truckdyn channel {o}")
+            dict(name=o, channel=o, unit=channels[o], description=describe_channel(o))
             for o in outputs
         ],
     )
@@ -238,8 +284,8 @@ def start_cosim(config: dict, values: dict, resources: Path) -> Cosim:
     """The FMU's :class:`Cosim` at the parameters ``values`` (the tyres read from
     ``resources``)."""
     c = config["combination"]
-    for k, ref in enumerate(_tyre_refs(c)):
-        ref._path = resources / f"tyre_{k}.tir"
+    for ref, name in zip(_tyre_refs(c), config["tyre_files"], strict=True):
+        ref._path = resources / name
     if "payload_mass" in values:
         c = with_payload(c, values["payload_mass"], values["payload_cg_height"])
     speed = float(values["initial_speed"])

@@ -18,8 +18,8 @@ import pickle
 from pathlib import Path
 from xml.etree.ElementTree import Element, SubElement
 
-from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Status, Fmi2Variability, Real
-from pythonfmu.enums import Fmi2Initial
+from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu.enums import Fmi2Status
 
 CONFIG = "truckdyn_fmu.pickle"
 BASE_UNITS = {
@@ -108,7 +108,8 @@ class Base(Fmi2Slave):
             unit = SubElement(units, "Unit", {"name": name})
             if BASE_UNITS.get(name):
                 SubElement(unit, "BaseUnit", BASE_UNITS[name])
-        root.insert(0, units)
+        cosim = list(root).index(root.find("CoSimulation"))
+        root.insert(cosim + 1, units)  # the schema's order
         structure = root.find("ModelStructure")
         outputs = structure.find("Outputs")
         if outputs is not None:
@@ -118,6 +119,22 @@ class Base(Fmi2Slave):
         return root
 
     # ------------------------------------------------------------------ FMI calls
+
+    def _known(self, call: str, vrs) -> None:
+        unknown = [vr for vr in vrs if vr not in self.vars]
+        if unknown:
+            raise ValueError(
+                f"{call}: no variable with value reference {unknown[0]} (this FMU's are "
+                f"0..{len(self.vars) - 1})"
+            )
+
+    def set_real(self, vrs, values):
+        self._known("setReal", vrs)
+        super().set_real(vrs, values)
+
+    def get_real(self, vrs):
+        self._known("getReal", vrs)
+        return super().get_real(vrs)
 
     def exit_initialization_mode(self):
         from truckdyn.cosim.fmu import start_cosim
