@@ -88,8 +88,8 @@ def test_the_model_description_passes_fmpys_validation(fmu):
 def test_simulate_fmu_with_an_input_table_is_simulate_with_that_table(fmu):
     """FMPy sets the table's value at each communication point and steps 20 ms; simulate
     with a controller at 50 Hz returning the table's value at its call is the same input
-    history, so the outputs (the sample of each step's last internal step) agree to
-    rounding."""
+    history over the same steps, so the outputs (the sample of each step's last internal
+    step) are simulate's bit for bit (one internal step off they differ by up to 15 %)."""
     t = np.array([0.0, 0.5, 1.0, 1.5, 2.0, 3.0])
     swa = np.array([0.0, 0.0, 0.8, -0.8, 0.0, 0.0])
     table = np.array(
@@ -118,9 +118,7 @@ def test_simulate_fmu_with_an_input_table_is_simulate_with_that_table(fmu):
     times = out["time"][1:]
     index = np.round(times / dt).astype(int) - 1  # the last internal step before each point
     for name in OUTPUTS:
-        want = reference[name][index]
-        scale = np.abs(want).max()
-        assert np.abs(out[name][1:] - want).max() <= 1e-12 * scale, name
+        assert np.array_equal(out[name][1:], reference[name][index]), name
     assert np.abs(out["tractor.chassis.cg.ay"]).max() > 0.5  # m/s²: it turned
 
 

@@ -39,6 +39,45 @@ the road height added under it [m] and the friction scale (both on every tyre of
 position: twins alike)."""
 
 
+_INFO = RunInfo(
+    status="success",
+    message="co-simulation sample",
+    inputs={},
+    names={},
+    descriptions={},
+    solver={"method": "leapfrog"},
+)
+
+
+def _readers(vm: VehicleModel, run) -> dict[str, tuple[np.ndarray, np.ndarray] | None]:
+    """For each channel of a run's :class:`Result`, the record's entries (flat, in the order
+    of :class:`truckdyn.run.loop.Record`'s arrays) and the whole-number weights it sums them
+    with, or None where it is no such sum. Found by probing the result of a record of random
+    rows, each the first one with one entry raised by 1: a channel is a sum if its change
+    is a whole number for every entry and the sum reproduces it in every row."""
+    shapes = [a.shape[1:] for a in run.rec]
+    size = sum(int(np.prod(shape)) for shape in shapes)
+    rows = np.random.default_rng(0).uniform(-0.5, 0.5, size) + np.zeros((size + 1, size))
+    rows[1:] += np.eye(size)
+    rows[:, 0] = np.arange(size + 1)  # the time (the first entry) must increase; no channel
+    arrays, at = [], 0
+    for shape in shapes:
+        n = int(np.prod(shape))
+        arrays.append(rows[:, at : at + n].reshape(size + 1, *shape).copy())
+        at += n
+    probe = _result(vm, loop.Record(*arrays), size + 1, run.sensors, _INFO)
+    out = {}
+    for name in probe.units:
+        values = probe[name]
+        change = values[1:] - values[0]
+        weights = np.round(change)
+        index = np.flatnonzero(weights)
+        summed = rows[:, index] @ weights[index]
+        whole = np.all(np.abs(change - weights) < 1e-9)
+        out[name] = (index, weights[index]) if whole and np.allclose(summed, values) else None
+    return out
+
+
 class CosimError(ValueError):
     """A host's request the vehicle cannot take: an unknown input, a value not finite, a step
     that is not a whole number of internal steps, a step after the run ended."""
@@ -84,6 +123,7 @@ class Cosim:
             for side, tyres in (("left", a.left), ("right", a.right))
         }
         self._asked_dt = dt
+        self._linear, self._read = None, {}
         self.reset()
 
     def reset(self) -> None:
@@ -134,7 +174,7 @@ class Cosim:
             if "steering_wheel_angle" in inputs:
                 raise CosimError("give steering_wheel_angle or road_wheel_angle, not both")
             wanted["steering_wheel_angle"] = float(inputs["road_wheel_angle"]) * self._ratio
-        contact = run.x.contact.copy()
+        contact = {}
         for column, key in ((0, "road_height"), (1, "friction")):
             for wheel, value in (inputs.get(key) or {}).items():
                 if wheel not in self._wheels:
@@ -144,17 +184,13 @@ class Cosim:
                 value = float(value)
                 if not math.isfinite(value) or (column == 1 and value < 0.0):
                     raise CosimError(f"{key}[{wheel!r}]: expected a finite number, got {value!r}")
-                contact[self._wheels[wheel], column] = value
-        saved = [a.copy() for a in (run.pr.override, run.pr.mask, run.pr.wrench, run.x.active)]
+                contact[column, wheel] = value
         try:
             set_commands(wanted, self.vm, run.pr, run.x, "set_inputs")
         except ValueError as e:
-            for a, b in zip(
-                (run.pr.override, run.pr.mask, run.pr.wrench, run.x.active), saved, strict=True
-            ):
-                np.copyto(a, b)
             raise CosimError(str(e)) from None
-        run.x.contact[:] = contact
+        for (column, wheel), value in contact.items():
+            run.x.contact[self._wheels[wheel], column] = value
 
     def step(self, h: float) -> str:
         """Advances by ``h`` [s], a whole number of internal steps; returns :attr:`status`.
@@ -186,15 +222,7 @@ class Cosim:
 
     def result(self) -> Result:
         """The last sample as a one-row :class:`Result` (every channel of ``simulate``)."""
-        info = RunInfo(
-            status="success",
-            message="co-simulation sample",
-            inputs={},
-            names={},
-            descriptions={},
-            solver={"method": "leapfrog", "dt": self.dt},
-        )
-        return _result(self.vm, self._run.rec, 1, self._run.sensors, info)
+        return _result(self.vm, self._run.rec, 1, self._run.sensors, _INFO)
 
     def channels(self) -> dict[str, str]:
         """Every channel :meth:`get` reads, with its unit."""
@@ -202,12 +230,48 @@ class Cosim:
 
     def get(self, names: list[str] | tuple[str, ...]) -> np.ndarray:
         """The channels ``names`` (dotted, as in :func:`truckdyn.simulate`'s results) at
-        :attr:`sample_time`."""
-        res = self.result()
-        missing = [n for n in names if n not in res.units]
+        :attr:`sample_time`: those that are sums of recorded numbers (most: see
+        :func:`_readers`) read directly, the others (load transfer ratios, cab angles)
+        through the whole :meth:`result`."""
+        key = tuple(names)
+        if key not in self._read:
+            self._read[key] = self._reader(key)
+        rows = [a[0].reshape(-1) for a in self._run.rec]  # views of the one recorded row
+        out = np.empty(len(key))
+        others = []
+        for k, terms in enumerate(self._read[key]):
+            if terms is None:
+                others.append(k)
+                continue
+            value = 0.0
+            for array, i, weight in terms:
+                value += rows[array][i] * weight
+            out[k] = value
+        if others:
+            res = self.result()
+            for k in others:
+                out[k] = res[key[k]][0]
+        return out
+
+    def _reader(self, names: tuple[str, ...]) -> list:
+        """Per channel: the (record array, flat index, weight) it sums, or None."""
+        if self._linear is None:
+            self._linear = _readers(self.vm, self._run)
+        missing = [n for n in names if n not in self._linear]
         if missing:
             raise CosimError(f"no channel(s) {missing}; `truckdyn channels` lists them")
-        return np.array([res[n][0] for n in names])
+        starts = np.cumsum([0] + [a[0].size for a in self._run.rec])
+        plan = []
+        for name in names:
+            if self._linear[name] is None:
+                plan.append(None)
+                continue
+            terms = []
+            for i, weight in zip(*self._linear[name], strict=True):
+                array = int(np.searchsorted(starts, i, side="right")) - 1
+                terms.append((array, int(i - starts[array]), float(weight)))
+            plan.append(terms)
+        return plan
 
     def state(self) -> list[np.ndarray]:
         """A copy of everything a step changes or reads (for :meth:`restore`): a rollback."""

@@ -584,26 +584,26 @@ def set_commands(wanted: dict, vm: VehicleModel, pr: loop.Probes, x, who: str) -
     """Holds ``wanted``'s commands (:data:`COMMANDS`, replacing the driver's), strut forces
     ``{strut: N}`` and body wrenches ``{body: (fx, fy, fz, mx, my, mz)}`` [N, N m] for the
     next steps; a ValueError naming ``who`` and the key on an unknown key, name or a value not
-    finite."""
+    finite (and then nothing is set)."""
     unknown = set(wanted) - set(COMMANDS) - set(LOADS)
     if unknown:
         raise ValueError(
             f"{who} returned unknown key(s) {sorted(unknown)}; "
             f"known: {', '.join((*COMMANDS, *LOADS))}"
         )
-    for k, key in enumerate(COMMANDS):
-        if key in wanted:
-            value = float(wanted[key])
-            if not math.isfinite(value):
-                raise ValueError(f"{who}: {key}: expected a finite number, got {value!r}")
-            pr.override[k], pr.mask[k] = value, 1.0
+    commands = {k: float(wanted[key]) for k, key in enumerate(COMMANDS) if key in wanted}
+    for k, value in commands.items():
+        if not math.isfinite(value):
+            raise ValueError(f"{who}: {COMMANDS[k]}: expected a finite number, got {value!r}")
+    forces = {}
     for name, force in (wanted.get("strut_forces") or {}).items():
         if name not in vm.strut_names:
             raise ValueError(f"{who}: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
         if not math.isfinite(float(force)):
             raise ValueError(f"{who}: strut_forces[{name!r}]: expected a finite force [N]")
-        x.active[vm.strut_names.index(name)] = float(force)
+        forces[vm.strut_names.index(name)] = float(force)
     names = vm.model.body_names
+    wrenches = {}
     for name, wrench in (wanted.get("body_wrenches") or {}).items():
         if name not in names:
             raise ValueError(f"{who}: no body {name!r}; bodies: {', '.join(names)}")
@@ -613,7 +613,13 @@ def set_commands(wanted: dict, vm: VehicleModel, pr: loop.Probes, x, who: str) -
                 f"{who}: body_wrenches[{name!r}]: expected 6 finite numbers "
                 f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}"
             )
-        pr.wrench[names.index(name)] = w
+        wrenches[names.index(name)] = w
+    for k, value in commands.items():
+        pr.override[k], pr.mask[k] = value, 1.0
+    for e, force in forces.items():
+        x.active[e] = force
+    for i, w in wrenches.items():
+        pr.wrench[i] = w
 
 
 def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
