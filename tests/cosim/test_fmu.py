@@ -282,3 +282,5 @@ def test_a_plain_c_host_runs_it_with_libpython_loaded_first(unzipped, tmp_path):
         s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
         t += H
     assert float(done.stdout.split()[-1]) == s.getReal([refs["tractor.chassis.cg.yaw_rate"]])[0]
+    s.terminate()
+    s.freeInstance()
