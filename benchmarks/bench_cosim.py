@@ -1,7 +1,8 @@
 """Co-simulation figures on tractor_semitrailer_4x2 (rigid chassis), rolling at 60 km/h with
 a steering input changed every step: ``cosim_step_us``, one 4 ms step through the step API
-from Python (``set_inputs`` then ``step``; one internal step); ``cosim_get_us``, reading six
-channels after it; ``fmu_step_us``, one 4 ms communication step through FMPy's low-level API
+from Python (``set_inputs`` then ``step``; one internal step); ``cosim_loop_step_us``, one
+internal step inside one long ``step`` call (the compiled loop's own cost: the rest of
+``cosim_step_us`` is the call from Python); ``cosim_get_us``, reading six channels after it; ``fmu_step_us``, one 4 ms communication step through FMPy's low-level API
 (``setReal``, ``doStep``, ``getReal`` of the six outputs); ``fmu_first_load_s``, a fresh
 process's first FMU instance from extraction to the end of initialization (truckdyn imported,
 the vehicle built, its compiled loop loaded from Numba's cache); ``fmu_warm_load_s``, a second
@@ -52,7 +53,7 @@ print(json.dumps(times))
 """
 
 
-def _cosim_step_us() -> tuple[float, float]:
+def _cosim_step_us() -> tuple[float, float, float]:
     vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "rigid")
     c = Cosim(vm, initial_speed=16.6667)
     for k in range(200):  # warm
@@ -63,10 +64,15 @@ def _cosim_step_us() -> tuple[float, float]:
         c.set_inputs(steering_wheel_angle=0.1 * (k % 7))
         c.step(H)
     step = (time.perf_counter() - t) / N * 1e6
+    c.step(N * H)  # warm the long call
+    t = time.perf_counter()
+    c.step(N * H)
+    inner = (time.perf_counter() - t) / N * 1e6
+    c.get(OUTPUTS)  # finds the readers
     t = time.perf_counter()
     for _ in range(200):
         c.get(OUTPUTS)
-    return step, (time.perf_counter() - t) / 200 * 1e6
+    return step, inner, (time.perf_counter() - t) / 200 * 1e6
 
 
 def _fmu(folder: Path) -> Path:
@@ -113,8 +119,8 @@ def _fmu_step_us(path: Path) -> float:
 
 
 def run() -> dict[str, float]:
-    step, get = _cosim_step_us()
-    out = {"cosim_step_us": step, "cosim_get_us": get}
+    step, inner, get = _cosim_step_us()
+    out = {"cosim_step_us": step, "cosim_loop_step_us": inner, "cosim_get_us": get}
     with tempfile.TemporaryDirectory() as tmp:
         path = _fmu(Path(tmp))
         out["fmu_step_us"] = _fmu_step_us(path)

@@ -1,7 +1,8 @@
 """An external controller drives the tractor semi-trailer FMU through FMPy's low-level API: a
 driver in plain Python steers it through a 3.5 m lane change at 60 km/h (preview of the path
-2 s ahead), and a yaw-rate loop on top damps the trailer's swing (the tractor's yaw rate held
-to the path's, the articulation rate fed back). The FMU holds the speed with its internal
+1.2 s ahead), and a damping loop on top steers against the tractor's yaw rate and with the
+articulation rate: the trailer swings less (peak articulation 3.8 -> 3.2 deg) for a little
+overshoot of the path. The FMU holds the speed with its internal
 speed controller (steering is its only input). Needs the fmu extra (pythonfmu, fmpy).
 
 Run: .venv/bin/python examples/fmu_lane_change.py  (writes fmu_lane_change.fmu and
@@ -19,7 +20,7 @@ from truckdyn.io.result import save_figure
 SPEED = 16.6667  # m/s
 H = 0.02  # s, the controller's period and the FMU's communication step
 T = 9.0  # s
-PREVIEW = 2.0  # s
+PREVIEW = 1.2  # s
 OUTPUTS = [
     "tractor.chassis.cg.x",
     "tractor.chassis.cg.y",
