@@ -29,7 +29,15 @@ from truckdyn.describe.road import Road, load_road
 from truckdyn.describe.vehicle import Combination
 from truckdyn.io.result import Result, RunInfo
 from truckdyn.run import loop
-from truckdyn.run.simulation import COMMANDS, LOADS, _result, prepare, set_commands, start_run
+from truckdyn.run.simulation import (
+    COMMANDS,
+    LOADS,
+    STATUS,
+    _result,
+    prepare,
+    set_commands,
+    start_run,
+)
 
 HOST_INPUTS = ("road_wheel_angle", "road_height", "friction")
 """What a host may set besides the commands and loads of :func:`truckdyn.simulate`'s
@@ -148,10 +156,8 @@ class Cosim:
 
     @property
     def status(self) -> str:
-        """'running', or why the run ended ('diverged', 'rollover')."""
-        return {loop.RUNNING: "running", loop.DIVERGED: "diverged", loop.LIFTED: "rollover"}[
-            self._status
-        ]
+        """'running', or why the run ended ('diverged', 'rollover', 'airborne')."""
+        return "running" if self._status == loop.RUNNING else STATUS[self._status]
 
     def set_inputs(self, **inputs) -> None:
         """Holds these inputs for the next steps: ``steering_wheel_angle`` [rad] or
@@ -194,7 +200,7 @@ class Cosim:
 
     def step(self, h: float) -> str:
         """Advances by ``h`` [s], a whole number of internal steps; returns :attr:`status`.
-        A run that diverged or rolled over takes no more steps (a :class:`CosimError`)."""
+        A run that diverged, rolled over or flew takes no more steps (a :class:`CosimError`)."""
         n = round(h / self.dt) if math.isfinite(h) else 0
         if not (n >= 1 and abs(n * self.dt - h) <= 1e-9 * max(h, 1.0)):
             raise CosimError(
