@@ -2,11 +2,12 @@
 a steering input changed every step: ``cosim_step_us``, one 4 ms step through the step API
 from Python (``set_inputs`` then ``step``; one internal step); ``cosim_loop_step_us``, one
 internal step inside one long ``step`` call (the compiled loop's own cost: the rest of
-``cosim_step_us`` is the call from Python); ``cosim_get_us``, reading six channels after it; ``fmu_step_us``, one 4 ms communication step through FMPy's low-level API
-(``setReal``, ``doStep``, ``getReal`` of the six outputs); ``fmu_first_load_s``, a fresh
-process's first FMU instance from extraction to the end of initialization (truckdyn imported,
-the vehicle built, its compiled loop loaded from Numba's cache); ``fmu_warm_load_s``, a second
-instance in that process. Targets: cosim_step_us ≤ 20, fmu_step_us ≤ 100.
+``cosim_step_us`` is the call from Python); ``cosim_get_us``, reading six channels after it;
+``fmu_step_us``, one 4 ms communication step through FMPy's low-level API (``setReal``,
+``doStep``, ``getReal`` of the six outputs); ``fmu_first_load_s``, a fresh process's first
+FMU instance from extraction to the end of initialization (truckdyn imported, the vehicle
+built, its compiled loop loaded from Numba's cache); ``fmu_warm_load_s``, a second instance
+in that process. Targets: cosim_step_us ≤ 20, fmu_step_us ≤ 100.
 """
 
 from __future__ import annotations

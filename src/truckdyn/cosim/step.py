@@ -141,7 +141,7 @@ class Cosim:
         self.dt = self._run.dt
         r = self._run.rec
         self._run.rec = loop.Record(*(np.zeros((1, *a.shape[1:])) for a in r))
-        self._step, self._status, self._lifted = 0, loop.RUNNING, -1
+        self._step, self._status = 0, loop.RUNNING
         self.evaluate()
 
     @property
@@ -208,9 +208,8 @@ class Cosim:
             )
         if self._status != loop.RUNNING:
             raise CosimError(f"step: the run ended at {self.time:.3f} s ({self.status})")
-        status, last, lifted = self._run.advance(self._step, n, every=1)
+        self._status, last, _ = self._run.advance(self._step, n, every=1)
         self._step = last + 1
-        self._status, self._lifted = status, lifted
         return self.status
 
     def evaluate(self) -> None:
@@ -283,7 +282,7 @@ class Cosim:
         """A copy of everything a step changes or reads (for :meth:`restore`): a rollback."""
         run = self._run
         held = [run.pr.override, run.pr.mask, run.pr.wrench, *run.rec]
-        clock = np.array([self._step, self._status, self._lifted], dtype=float)
+        clock = np.array([self._step, self._status], dtype=float)
         return [a.copy() for a in (*run.state(), *held, clock)]
 
     def restore(self, state: list[np.ndarray]) -> None:
@@ -294,4 +293,4 @@ class Cosim:
             raise CosimError("restore: not a state of this co-simulation")
         for a, b in zip(arrays, state, strict=False):
             np.copyto(a, b)
-        self._step, self._status, self._lifted = (int(c) for c in state[-1])
+        self._step, self._status = (int(c) for c in state[-1])
