@@ -32,6 +32,7 @@ LAYERS = {
     "run": 5,  # the time simulation
     "analysis": 6,  # look: filters, metrics, comparison, figures, PBS
     "cosim": 6,  # the vehicle stepped by a host; the FMU
+    "view": 6,  # look: the animated 3-D view (HTML, three.js) and its video
 }
 TOP = 99
 
