@@ -16,7 +16,7 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
-from fmpy.fmi2 import FMU2Slave, fmi2Discard, fmi2Fatal  # noqa: E402
+from fmpy.fmi2 import FMU2Slave, fmi2Discard  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from truckdyn.cosim.fmu import build_fmu  # noqa: E402
@@ -171,10 +171,18 @@ def test_a_saved_fmu_state_rolls_back_exactly(unzipped):
 def test_bad_inputs_give_an_fmi_error_status_and_a_log_line_not_a_crash(unzipped, capsys):
     s, refs = _slave(unzipped, "bad")
     swa = refs["steering_wheel_angle"]
+    s.setReal([10_000], [1.0])  # no such variable: logged, and the next step refused
+    assert "[ERROR] setReal: no variable with value reference 10000" in capsys.readouterr().out
     with pytest.raises(FMICallException) as e:
-        s.setReal([10_000], [1.0])  # no such variable: pythonfmu makes any exception fatal
-    assert e.value.status == fmi2Fatal
-    assert "setReal: no variable with value reference 10000" in capsys.readouterr().out
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    assert e.value.status == fmi2Discard
+    assert "value reference 10000 (this FMU's are 0..11): the step is not taken" in (
+        capsys.readouterr().out
+    )
+    assert np.isnan(s.getReal([10_000])[0])
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    assert "getReal: no variable with value reference 10000" in capsys.readouterr().out
     s.setReal([swa], [float("nan")])
     with pytest.raises(FMICallException) as e:  # pythonfmu's status of a step refused
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)

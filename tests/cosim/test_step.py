@@ -48,7 +48,8 @@ def _host(cosim: Cosim, t_end: float, channels: list[str]) -> tuple[np.ndarray, 
 def test_a_host_loop_is_simulate_with_a_controller_bit_for_bit(vm, lane_change):
     """Every channel, every sample the host reads (the last internal step of each of its
     steps) equals simulate's, run with a controller at the host's rate returning the same
-    inputs: the same compiled loop over the same steps."""
+    inputs: the same compiled loop over the same steps (the bodies' pose quaternions up to
+    their sign)."""
     reference = simulate(
         vm, lane_change, controller=lambda view: _inputs(view.t), controller_rate_hz=1.0 / H
     )
@@ -65,6 +66,9 @@ def test_a_host_loop_is_simulate_with_a_controller_bit_for_bit(vm, lane_change):
     index = np.round(times / cosim.dt).astype(int)
     assert np.array_equal(reference["time"][index], times)
     for k, name in enumerate(channels):
+        if ".pose.q" in name:  # q and -q are one rotation: a run keeps the sign continuous
+            assert np.array_equal(np.abs(rows[:, k]), np.abs(reference[name][index])), name
+            continue
         assert np.array_equal(rows[:, k], reference[name][index]), name
     assert np.abs(reference["tractor.chassis.cg.ay"]).max() > 0.5  # it did turn
 

@@ -6,9 +6,10 @@ hold ``truckdyn_fmu.pickle`` (:func:`truckdyn.cosim.fmu.build_fmu` writes it): t
 The vehicle is built (and the compiled loop loaded from Numba's cache) when the host leaves
 initialization mode, after it set the parameters: ``payload_mass`` [kg] (every payload item
 of the combination scaled alike), ``payload_cg_height`` [m] (every item moved up or down
-alike, so the payload's CG is there) and ``initial_speed`` [m/s]. A bad input value, a
-communication step that is not a whole number of internal steps, a run that diverged or
-rolled over: ``fmi2Error`` with the reason in the log, never a crash of the host.
+alike, so the payload's CG is there) and ``initial_speed`` [m/s]. A bad input value, a value
+reference the FMU has not, a communication step that is not a whole number of internal
+steps, a run that ended: the (next) doStep returns ``fmi2Discard`` and is not taken, and the
+log says why; never a crash of the host.
 """
 
 from __future__ import annotations
@@ -63,7 +64,7 @@ class Base(Fmi2Slave):
         self._config = config
         self._values = {}
         self.cosim = None
-        self._outputs = []
+        self._refused = None
         for p in config["parameters"]:
             self._values[p["name"]] = p["start"]
             self._variable(p, Fmi2Causality.parameter, Fmi2Variability.fixed, Fmi2Initial.exact)
@@ -120,21 +121,28 @@ class Base(Fmi2Slave):
 
     # ------------------------------------------------------------------ FMI calls
 
-    def _known(self, call: str, vrs) -> None:
+    def _known(self, call: str, vrs) -> bool:
+        """False (and the reason logged, and kept for the next doStep) for a value reference
+        this FMU has not: pythonfmu turns an exception into fmi2Fatal and then releases the
+        instance's Python objects, so that any later call on it, even fmi2FreeInstance,
+        crashes the host."""
         unknown = [vr for vr in vrs if vr not in self.vars]
         if unknown:
-            raise ValueError(
+            self._refused = (
                 f"{call}: no variable with value reference {unknown[0]} (this FMU's are "
                 f"0..{len(self.vars) - 1})"
             )
+            self.log(self._refused, Fmi2Status.error)
+        return not unknown
 
     def set_real(self, vrs, values):
-        self._known("setReal", vrs)
-        super().set_real(vrs, values)
+        if self._known("setReal", vrs):
+            super().set_real(vrs, values)
 
     def get_real(self, vrs):
-        self._known("getReal", vrs)
-        return super().get_real(vrs)
+        if self._known("getReal", vrs):
+            return super().get_real(vrs)
+        return [float(self.vars[vr].getter()) if vr in self.vars else math.nan for vr in vrs]
 
     def exit_initialization_mode(self):
         from truckdyn.cosim.fmu import start_cosim
@@ -153,6 +161,9 @@ class Base(Fmi2Slave):
         try:
             if c is None:
                 raise RuntimeError("doStep before exitInitializationMode")
+            if self._refused is not None:
+                refused, self._refused = self._refused, None
+                raise ValueError(f"{refused}: the step is not taken")
             if abs(current_time - c.time) > 1e-9 * max(1.0, abs(current_time)):
                 raise ValueError(
                     f"doStep at t = {current_time!r} s, but the FMU is at {c.time!r} s "

@@ -61,8 +61,8 @@ def _readers(vm: VehicleModel, run) -> dict[str, tuple[np.ndarray, np.ndarray] |
     """For each channel of a run's :class:`Result`, the record's entries (flat, in the order
     of :class:`truckdyn.run.loop.Record`'s arrays) and the whole-number weights it sums them
     with, or None where it is no such sum. Found by probing the result of a record of random
-    rows, each the first one with one entry raised by 1: a channel is a sum if its change
-    is a whole number for every entry and the sum reproduces it in every row."""
+    rows, each the first one with one entry raised by 1: a channel is such a sum if the sum,
+    added up as :meth:`Cosim.get` adds it, is the result's value in every row, bit for bit."""
     shapes = [a.shape[1:] for a in run.rec]
     size = sum(int(np.prod(shape)) for shape in shapes)
     rows = np.random.default_rng(0).uniform(-0.5, 0.5, size) + np.zeros((size + 1, size))
@@ -73,16 +73,17 @@ def _readers(vm: VehicleModel, run) -> dict[str, tuple[np.ndarray, np.ndarray] |
         n = int(np.prod(shape))
         arrays.append(rows[:, at : at + n].reshape(size + 1, *shape).copy())
         at += n
-    probe = _result(vm, loop.Record(*arrays), size + 1, run.sensors, _INFO)
+    probe = _result(vm, run.man, loop.Record(*arrays), size + 1, run.sensors, _INFO)
     out = {}
     for name in probe.units:
         values = probe[name]
         change = values[1:] - values[0]
         weights = np.round(change)
         index = np.flatnonzero(weights)
-        summed = rows[:, index] @ weights[index]
-        whole = np.all(np.abs(change - weights) < 1e-9)
-        out[name] = (index, weights[index]) if whole and np.allclose(summed, values) else None
+        summed = np.zeros(size + 1)
+        for i in index:  # in the order Cosim.get adds them
+            summed += rows[:, i] * weights[i]
+        out[name] = (index, weights[index]) if np.array_equal(summed, values) else None
     return out
 
 
@@ -227,7 +228,7 @@ class Cosim:
 
     def result(self) -> Result:
         """The last sample as a one-row :class:`Result` (every channel of ``simulate``)."""
-        return _result(self.vm, self._run.rec, 1, self._run.sensors, _INFO)
+        return _result(self.vm, self._man, self._run.rec, 1, self._run.sensors, _INFO)
 
     def channels(self) -> dict[str, str]:
         """Every channel :meth:`get` reads, with its unit."""
@@ -236,8 +237,8 @@ class Cosim:
     def get(self, names: list[str] | tuple[str, ...]) -> np.ndarray:
         """The channels ``names`` (dotted, as in :func:`truckdyn.simulate`'s results) at
         :attr:`sample_time`: those that are sums of recorded numbers (most: see
-        :func:`_readers`) read directly, the others (load transfer ratios, cab angles)
-        through the whole :meth:`result`."""
+        :func:`_readers`) read directly, the others (load transfer ratios, cab angles, the
+        bodies' poses) through the whole :meth:`result` (milliseconds)."""
         key = tuple(names)
         if key not in self._read:
             self._read[key] = self._reader(key)
