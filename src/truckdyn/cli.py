@@ -20,6 +20,7 @@ from truckdyn.cosim.cli import fmu
 from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
 from truckdyn.steady.cli import srt, steady, steady_compare
+from truckdyn.study.cli import study, study_plot
 from truckdyn.tyres.cli import tyre_app
 from truckdyn.view.cli import view
 
@@ -89,6 +90,8 @@ app.command("steady-compare")(steady_compare)
 app.command("validate")(validate)
 app.command("fmu")(fmu)
 app.command("view")(view)
+app.command("study")(study)
+app.command("study-plot")(study_plot)
 
 
 def _fail(message: str, code: int) -> None:
