@@ -12,6 +12,7 @@ SI units and ISO 8855 axes (x forward, y left, z up) everywhere inside; angles i
     result["tractor.chassis.cg.ay"]                              # a channel, SI units
     truckdyn.rollover_threshold(vehicle).srt_g                    # static rollover, in g
     table = truckdyn.run_study("srt_ra_4x2", "results/study")     # many runs: a DataFrame
+    cosim = truckdyn.Cosim(vehicle, initial_speed=16.7)          # stepped by a host
 
 Everything else lives in the packages (``docs/architecture.md``).
 """
@@ -26,6 +27,7 @@ __getattr__, __dir__ = lazy_exports(
     __name__,
     {
         "G": "truckdyn.constants",
+        "Cosim": "truckdyn.cosim",
         "SpecError": "truckdyn.describe.files",
         "load_manoeuvre": "truckdyn.describe.manoeuvre",
         "shipped_manoeuvres": "truckdyn.describe.manoeuvre",
@@ -37,15 +39,17 @@ __getattr__, __dir__ = lazy_exports(
         "ControlView": "truckdyn.run.simulation",
         "simulate": "truckdyn.run.simulation",
         "build": "truckdyn.run.simulation:prepare",
-        "steady_state": "truckdyn.steady.model",
+        "steady_state": "truckdyn.steady.solve",
         "rollover_threshold": "truckdyn.steady.rollover",
         "run_study": "truckdyn.study.engine",
     },
 )
 
+
 __version__ = metadata.version("truckdyn")
 __all__ = [
     "ControlView",
+    "Cosim",
     "G",
     "Result",
     "SpecError",

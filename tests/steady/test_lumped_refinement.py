@@ -6,7 +6,7 @@ front − rear end (docs/physics.md, lumped against beam).
 The lumped chassis is the cell-centred finite-difference form of GJ φ'' = −t: with the
 concentrated loads at the span centres its error is O(h²), so cutting every span in three
 divides it by about nine. The beam's own discretisation is made negligible beside it: its
-roll feedback acts at the centres of pieces of :data:`truckdyn.steady.model.PIECE`
+roll feedback acts at the centres of pieces of :data:`truckdyn.steady.loads.PIECE`
 (0.5 m shipped, an O(PIECE²) error of 0.03 % on the 4x2 and 0.2–0.6 % on the flatbed at
 0.2 g), refined here to 0.125 m.
 
@@ -20,19 +20,19 @@ offset from its span's centre (scripts/lumped_refinement.py).
 import numpy as np
 import pytest
 
-import truckdyn.steady.model as steady_model
+import truckdyn.steady.loads as steady_loads
 from truckdyn.constants import G
 from truckdyn.describe.refinement import centred_splits, lumped_of, mount_stations
 from truckdyn.describe.vehicle import load_vehicle, with_chassis
-from truckdyn.steady.model import steady_state
+from truckdyn.steady.solve import steady_state
 
 REFINE = (1, 3, 9)
 
 
 @pytest.fixture(scope="module", params=["tractor_semitrailer_4x2", "flatbed"])
 def errors(request):
-    piece = steady_model.PIECE
-    steady_model.PIECE = 0.125
+    piece = steady_loads.PIECE
+    steady_loads.PIECE = 0.125
     try:
         c = with_chassis(load_vehicle(request.param), {"tractor": "rigid"})
         beam = with_chassis(c, {"trailer": "beam"})
@@ -51,7 +51,7 @@ def errors(request):
                 )
             )
     finally:
-        steady_model.PIECE = piece
+        steady_loads.PIECE = piece
     return request.param, np.array(out)
 
 

@@ -60,7 +60,7 @@ def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
     """(n, nb, 7) the poses (:data:`truckdyn.io.result.POSE`) of every body for the rows of
     ``q`` (n, nq); a row never recorded (all zero: a run stopped before its first step) is
     drawn at the design pose."""
-    m = vm.model
+    m = vm.tree
     d, v = m.new_data(), np.zeros(m.nv)
     q = np.where(q.any(axis=1, keepdims=True), q, m.rest_q()[None, :])
     n = q.shape[0]
@@ -279,7 +279,7 @@ def geometry(vm: VehicleModel, man: Manoeuvre, x_range: tuple[float, float]) -> 
     """``RunInfo.geometry`` of a run of ``man`` on ``vm`` whose vehicle covered ``x_range``
     [m] of the road (module docstring). Lengths in m, in each body's own axes (x forward, y
     left, z up; the design pose, origins where the model has them)."""
-    m = vm.model
+    m = vm.tree
     chassis = {n for u in vm.units for n in u.chassis.names}
     axles = {f"{a.unit}.{a.axle}" for a in vm.axles}
     parent = m.arrays.parent
