@@ -19,6 +19,7 @@ Channels and tolerances:
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 
@@ -166,6 +167,11 @@ def test_numpy_reference_matches_kernel_mf6(oracle_tyres):
         _compare_reference(
             load_tir(oracle_tyres / "mfeval" / f"{name}.tir"), rng, 3000, mf_reference
         )
+    # without PKY5 the kernel reuses Kyα's load factor for Mz's Fy0 at γ = 0
+    tyre = load_tir(oracle_tyres / "mfeval" / "MagicFormula61_Parameters.tir")
+    params = tyre.params.copy()
+    params[P.PKY5] = 0.0
+    _compare_reference(dataclasses.replace(tyre, params=params), rng, 3000, mf_reference)
 
 
 def test_radii_and_relaxation_against_mfeval(oracle_tyres):
