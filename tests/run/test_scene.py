@@ -13,7 +13,7 @@ from truckdyn.run.simulation import prepare
 
 def test_body_poses_are_each_rows_kinematics():
     vm = prepare("tractor_semitrailer_4x2", chassis="rigid")
-    m = vm.model
+    m = vm.tree
     rest = m.rest_q()
     rng = np.random.default_rng(3)
     q = rest + rng.normal(0.0, 0.05, (4, rest.size))
