@@ -9,8 +9,9 @@ manoeuvre's road. A ``controller`` (a Python function) is called every
 the driver's until changed), ``strut_forces`` (``{strut name: N}``, added to those struts:
 an active suspension) and ``body_wrenches`` (``{body name: (fx, fy, fz, mx, my, mz)}`` [N,
 N m] at the body's origin, world axes: a payload change, a push, a gust), each held until
-changed. A run that diverges or rolls over stops, and keeps every sample up
-to that point; its ``info.status`` and ``info.message`` say why.
+changed. A run that diverges, rolls over (a unit past its tipping point) or flies (every
+tyre of a unit off the ground longer than a wheel hop or a drop lasts) stops, and keeps
+every sample up to that point; its ``info.status`` and ``info.message`` say why.
 
 Channels (SI, body axes of the part they belong to unless said; see README for the list):
 ``UNIT.chassis.cg.{x,y,z}`` and the axle centres' ``UNIT.AXLE.{x,y}`` (world),
@@ -24,7 +25,8 @@ on its mounts, relative to the chassis); ``UNIT.articulation`` (yaw about the co
 ψ_UNIT − ψ_towing: negative in a steady left turn);
 ``driver.{steering_wheel_angle,throttle,brake,gear,clutch}``; ``UNIT.engine.{speed,torque}``,
 ``UNIT.gearbox.gear``; ``UNIT.frame.{twist,front_roll,rear_roll,deflection}`` (beam
-chassis: twist front − rear end, the roll of each end, the largest vertical deflection).
+chassis: twist front − rear end, the roll of each end, the largest vertical deflection;
+lumped: the first and last body's roll and their difference, no deflection).
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ from __future__ import annotations
 import hashlib
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -49,15 +51,16 @@ from truckdyn.describe.manoeuvre import (
     load_manoeuvre,
     stop_limits,
 )
+from truckdyn.describe.plausible import allowed
 from truckdyn.describe.vehicle import Combination, load_vehicle, with_chassis
 from truckdyn.driver import build_driver, driver_step
 from truckdyn.driver.kernel import DriverArrays
-from truckdyn.io.result import Result, RunInfo
+from truckdyn.io.result import POSE, STATION, Result, RunInfo
 from truckdyn.multibody import forward_kinematics
 from truckdyn.multibody.model import Data
 from truckdyn.road import build_road, road_point
 
-from . import loop
+from . import loop, scene
 from .inputs import GEAR, S_GEAR, InputArrays, new_input_state
 
 Controller = Callable[["ControlView"], dict | None]
@@ -71,6 +74,7 @@ STATUS = {
     loop.STOPPED: "success",
     loop.DIVERGED: "diverged",
     loop.LIFTED: "rollover",
+    loop.AIRBORNE: "airborne",
 }
 
 
@@ -385,6 +389,7 @@ class Run:
             self.istate,
             *self.x[:-2],
             *self.x.beam,
+            self.pr.airborne,
         ]
 
     def finish(self, status: int, step: int, lifted: int, solver: dict) -> Result:
@@ -394,17 +399,17 @@ class Run:
         rows = self.n_steps // every + 1
         kept = min(rows, (step - 1) // every + 1) if step > 0 else 1
         counts = self.x.beam.counts - self.counts0
+        unit = vm.combination.units[lifted].name if lifted >= 0 else ""
         message = {
             loop.RUNNING: f"reached the end, {man.duration:g} s",
             loop.STOPPED: f"stop condition of the manoeuvre reached at {step * dt:.3f} s",
             loop.DIVERGED: f"the state diverged at {step * dt:.3f} s (not finite or beyond "
             f"{loop.RUNAWAY:g} m/s); the samples up to then are kept",
-            loop.LIFTED: (
-                f"every tyre of {vm.combination.units[lifted].name} left the ground "
-                f"at {step * dt:.3f} s (rollover); the samples up to then are kept"
-            )
-            if lifted >= 0
-            else "",
+            loop.LIFTED: f"{unit} rolled over at {step * dt:.3f} s (its CG past its tyres, "
+            "still rolling); the samples up to then are kept",
+            loop.AIRBORNE: f"every tyre of {unit} was off the ground for more than "
+            f"{loop.AIRBORNE_TIME:g} s (longer than a wheel hop or a drop lasts) at "
+            f"{step * dt:.3f} s; the samples up to then are kept",
         }[status]
         info = RunInfo(
             status=STATUS[status],
@@ -425,13 +430,14 @@ class Run:
                 "beam_iterations": int(counts[2]),
             },
         )
-        return _result(vm, self.rec, kept, self.sensors, info)
+        return _result(vm, man, self.rec, kept, self.sensors, info)
 
 
 def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
     """A :class:`SpecError` naming the manoeuvre file and key where the manoeuvre asks what
     the vehicle cannot do: a gear above its gearbox's top gear, a PBS turn tighter than its
-    steer axle can run."""
+    steer axle can run; and the vehicle file and key of a brake whose dead time is not
+    shorter than a run that brakes."""
     first = c.units[0]
     problems = []
     box = first.driveline.gearbox if first.driveline is not None else None
@@ -452,8 +458,21 @@ def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
                 f"above {tightest:.3f} m, the tightest the outer steer wheel of {first.name} can "
                 "run (hypot(wheelbase, half the steer track))"
             )
-    if problems:
-        raise SpecError("\n".join(f"{man.source}: {p}" for p in problems))
+    pedals = man.driver.pedals
+    brakes = pedals.kind == "speed_controller" or any(b for _, b in pedals.brake)
+    late = [
+        f"{c.source}: units[{i}].axles[{j}].brake.dead_time ({u.name}.{a.name}): "
+        f"{a.brake.dead_time:g} s is not shorter than the run ({man.duration:g} s of "
+        f"{man.source}), which brakes: the brake would never act (check dead_time, "
+        "docs/file-formats.md, Plausibility)"
+        for i, u in enumerate(c.units)
+        for j, a in enumerate(u.axles)
+        if brakes and a.brake is not None and a.brake.dead_time >= man.duration
+    ]
+    if allowed("dead_time"):
+        late = []
+    if problems or late:
+        raise SpecError("\n".join([*(f"{man.source}: {p}" for p in problems), *late]))
 
 
 def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
@@ -498,6 +517,10 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
                            dtype=np.int64),
         tyre_unit=tyre_unit, n_units=len(vm.combination.units),
         override=np.zeros(5), mask=np.zeros(5), wrench=np.zeros((m.nb, 6)),
+        unit_sensor=np.array([next(k for k, s in enumerate(sensors)
+                                   if s.name == f"{u.name}.chassis.cg")
+                              for u in vm.combination.units], dtype=np.int64),
+        airborne=np.zeros(len(vm.combination.units)),
     )  # fmt: skip
     nf = vm.beams.body.shape[0]
     rec = loop.Record(
@@ -510,6 +533,7 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
         np.zeros((rows, len(vm.strut_names), 2)),
         np.zeros((rows, len(sensors), len(loop.SENSOR_COLUMNS))),
         np.zeros((rows, nf, 3)),
+        np.zeros((rows, vm.beams.s.size, 3)),
     )
     return Run(
         vm,
@@ -600,8 +624,8 @@ def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: lo
         pr.wrench[names.index(name)] = w
 
 
-def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
-            info: RunInfo) -> Result:  # fmt: skip
+def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
+            sensors: list[_Sensor], info: RunInfo) -> Result:  # fmt: skip
     m = vm.model
     ch: dict[str, np.ndarray] = {}
     units: dict[str, str] = {}
@@ -690,4 +714,33 @@ def _result(vm: VehicleModel, rec: loop.Record, n: int, sensors: list[_Sensor],
         put(f"{u.name}.frame.front_roll", ch[f"{u.name}.chassis.cg.roll"] + front, "rad")
         put(f"{u.name}.frame.rear_roll", ch[f"{u.name}.chassis.cg.roll"] + rear, "rad")
         put(f"{u.name}.frame.deflection", rec.beam[:n, f, 2], "m")
+    for u in vm.combination.units:
+        if u.chassis.kind == "lumped":
+            front, rear = _lumped_end_rolls(vm, rec, n, u, ch[f"{u.name}.chassis.cg.roll"])
+            put(f"{u.name}.frame.twist", front - rear, "rad")
+            put(f"{u.name}.frame.front_roll", front, "rad")
+            put(f"{u.name}.frame.rear_roll", rear, "rad")
+    for unit, f, stations in scene.beam_stations(vm):
+        values = scene.station_values(vm, f, stations, rec.deformation[:n])
+        for k in range(stations.size):
+            for c, name in enumerate(STATION):
+                put(f"{unit}.frame.station{k}.{name}", values[:, k, c], "rad" if c == 2 else "m")
+    poses = scene.body_poses(vm, rec.q[:n])
+    for b, body in enumerate(m.body_names):
+        for c, name in enumerate(POSE):
+            put(f"{body}.pose.{name}", poses[:, b, c], "m" if c < 3 else "1")
+    xs = [ch[f"{a.unit}.{a.axle}.x"] for a in vm.axles]
+    x_range = (float(min(x.min() for x in xs)), float(max(x.max() for x in xs)))
+    info = replace(info, geometry=scene.geometry(vm, man, x_range))
     return Result(rec.t[:n], ch, units, info)
+
+
+def _lumped_end_rolls(vm: VehicleModel, rec: loop.Record, n: int, u, cg_roll: np.ndarray):
+    """Roll [rad] of a lumped chassis' first and last body (each its span's mean section):
+    the CG sensor's body's roll less or plus the torsion joints' angles between (each joint
+    turns its rear body about the front one's x axis, so the ZYX rolls add exactly)."""
+    info = _unit(vm, u.name).chassis
+    names = info.names
+    k = names.index(info.body_at(mass_properties(u).cg[0]))
+    angle = [rec.q[:n, vm.model.q_slice(name).start] for name in names[1:]]
+    return cg_roll - sum(angle[:k], np.zeros(n)), cg_roll + sum(angle[k:], np.zeros(n))
