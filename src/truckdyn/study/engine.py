@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 from truckdyn.describe.manoeuvre import load_manoeuvre
 from truckdyn.describe.study import Study, load_study
 from truckdyn.io.files import OutputError, write_atomic, write_json
-from truckdyn.run.simulation import prepare, simulate
+from truckdyn.run.simulation import prepare, start_run
 from truckdyn.study.runs import (
     FIXED,
     RUNS,
@@ -60,11 +60,10 @@ class Progress:
 
 
 def warm_up(vehicle: str, chassis: str | None, manoeuvre: str | None) -> None:
-    """Load the compiled kernels a run uses in this process: the vehicle assembled and two
-    steps of the manoeuvre (or of the shipped lane change) simulated."""
+    """Load the compiled kernels a run uses in this process: the vehicle assembled, its run
+    of the manoeuvre (or of the shipped lane change) started and stepped twice."""
     vm = prepare(vehicle, chassis)
-    man = load_manoeuvre(manoeuvre or "double_lane_change_60kmh")
-    simulate(vm, man.model_copy(update={"duration": 0.01}))
+    start_run(vm, load_manoeuvre(manoeuvre or "double_lane_change_60kmh")).advance(0, 2)
 
 
 def _plugin(vehicle: str, chassis: str | None, manoeuvre: str | None):
