@@ -5,6 +5,7 @@ row. Slow (a cluster, tens of runs): ``make test-slow``."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import time
@@ -114,35 +115,51 @@ def test_a_study_equals_its_runs_made_one_by_one(client, short, tmp_path):
     pd.testing.assert_frame_equal(back, table, check_exact=True)
 
 
+def _makers(out: Path) -> dict[str, int]:
+    """The pid of the process that made each run file."""
+    return {
+        f.stem: json.loads(f.read_text())["worker"]["pid"] for f in (out / "runs").glob("*.json")
+    }
+
+
 def test_a_killed_worker_costs_only_its_runs(client, short, tmp_path):
     import truckdyn
 
     path = _study(tmp_path, short, [2.05, 2.15, 2.25, 2.35, 2.45], [0.1, 0.6, 1.1, 1.6])
+    out = tmp_path / "out"
     pids = client.run(os.getpid)
     killed: dict = {}
 
     def kill_one(p) -> None:
-        if p.done == 4 and not killed:
+        if p.done >= 4 and not killed:
+            made = _makers(out)
             busy = {a: keys for a, keys in client.processing().items() if keys and a in pids}
-            address, keys = next(iter(busy.items()))
-            killed.update(pid=pids[address], runs={k.removeprefix("truckdyn-run-") for k in keys})
+            if not busy:
+                return
+            # the busy worker that made the most runs: they must survive it
+            address = max(busy, key=lambda a: sum(v == pids[a] for v in made.values()))
+            mine = {r for r, v in made.items() if v == pids[address]}
+            killed.update(
+                pid=pids[address],
+                held={k.removeprefix("truckdyn-run-") for k in busy[address]},
+                files={k: v for k, v in _files(out).items() if k in mine},
+            )
             os.kill(pids[address], signal.SIGKILL)
 
-    table = truckdyn.run_study(path, tmp_path / "out", client=client, progress=kill_one)
-    assert killed["runs"], "the killed worker held no run"
+    table = truckdyn.run_study(path, out, client=client, progress=kill_one)
+    assert killed["held"], "the killed worker held no run"
     assert len(table) == 20 and table["run_id"].is_unique
     assert (table["status"] == "success").all(), table[["status", "message"]]
-    makers = {}
-    for f in (tmp_path / "out" / "runs").glob("*.json"):
-        import json
-
-        makers[f.stem] = json.loads(f.read_text())["worker"]["pid"]
-    assert len(makers) == 20
-    for run in killed["runs"]:  # the runs it held were made again, by another process
+    makers = _makers(out)
+    assert set(makers) == set(table["run_id"])
+    for run in killed["held"]:  # the runs it held were made again, by another process
         assert makers[run] != killed["pid"]
+    after = _files(out)
+    assert all(after[k] == v for k, v in killed["files"].items())  # its finished runs kept
+    mine = len(killed["files"])
     print(
-        f"\nworker {killed['pid']} killed holding {len(killed['runs'])} run(s); 20 runs, each "
-        f"once: {sum(v == killed['pid'] for v in makers.values())} by the killed worker before, "
+        f"\nworker {killed['pid']} killed holding {len(killed['held'])} run(s), after making "
+        f"{mine}; 20 runs, one file each: {mine} by the killed worker (kept, not made again), "
         f"{sum(v != killed['pid'] for v in makers.values())} by the others"
     )
 

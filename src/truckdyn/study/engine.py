@@ -182,9 +182,10 @@ def _submit(client, todo: list[RunSpec], folder: Path, have: set[str], progress)
     start, finished = time.perf_counter(), 0
     try:
         for future in as_completed(futures):
-            spec = futures[future]
+            spec = futures.pop(future)
             if future.status == "finished":
                 row = future.result()
+                future.release()  # the row is in its file: no worker need keep it
             elif future.status == "error":  # the task's workers died: KilledWorker
                 row = _lost(spec, future.exception(), folder)
             else:

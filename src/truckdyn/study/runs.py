@@ -112,8 +112,12 @@ def run_specs(study: Study) -> list[RunSpec]:
 
 def execute(spec: RunSpec, folder: str) -> dict:
     """Make one run and write its file ``folder/runs/RUN_ID.json`` (atomically); the row.
-    A run that diverges, rolls over or is refused is a row with its status, never an
-    exception: only a dying process loses it."""
+    A run whose file is there already is not made again (the scheduler recomputes a task
+    whose result died with a worker). A run that diverges, rolls over or is refused is a row
+    with its status, never an exception: only a dying process loses it."""
+    made = Path(folder) / RUNS / f"{spec.run_id}.json"
+    if made.is_file():
+        return read_run(made)
     start = time.perf_counter()
     status, message, values = "success", "", {}
     try:
