@@ -4,7 +4,7 @@ which makes the run and writes its file atomically under the study folder.
 A run file ``runs/RUN_ID.json`` holds the run's summary row (``run_id``, ``status``,
 ``message``, ``wall_s``, each parameter under its column, each output under its name; NaN
 written as null) and which process made it. ``status`` is the simulation's (``success``,
-``diverged``, ``rollover``), ``invalid`` when the varied values make a file the schema
+``diverged``, ``rollover``, ``airborne``), ``invalid`` when the varied values make a file the schema
 refuses, ``failed`` when the run raised, ``lost`` when it killed the workers that took it.
 """
 
