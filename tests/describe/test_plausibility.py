@@ -220,7 +220,7 @@ def _set(text: str, key: str, value: str) -> str:
 @pytest.mark.parametrize(
     ("key", "value", "message"),
     [
-        ("VXLOW", "0", r"\[MODEL\] VXLOW: 0 is outside the plausible range \(0, 100\]"),
+        ("VXLOW", "0", r"\[MODEL\] VXLOW: 0 is outside the plausible range \[0.001, 100\]"),
         ("WIDTH", "-0.3", r"\[DIMENSION\] WIDTH: -0.3 is outside"),
         ("VERTICAL_DAMPING", "-5000", r"VERTICAL_DAMPING: -5000 is outside"),
         ("PCX1", "0", r"PCX1: must not be zero"),
@@ -269,9 +269,9 @@ def test_an_impossible_chassis_case_is_an_error(tmp_path, old, new, message):
         read_case(path)
 
 
-def test_every_bound_is_documented():
+def test_the_documented_bounds_are_the_code_s():
     text = DOCS.read_text(encoding="utf-8")
     section = text.split("## Plausibility", 1)[1]
-    for name, b in BOUNDS.items():
-        row = f"| {name} | {b.low:g} | {b.high:g} | {b.unit} |"
-        assert row in section, row
+    rows = re.findall(r"^\| (\w+) \| (\S+) \| (\S+) \| ([^|]*?) ?\|", section, re.M)
+    documented = {name: (low, high, unit) for name, low, high, unit in rows if name != "bound"}
+    assert documented == {name: (f"{b.low:g}", f"{b.high:g}", b.unit) for name, b in BOUNDS.items()}

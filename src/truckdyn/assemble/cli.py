@@ -79,12 +79,14 @@ def check(
     ],
 ) -> None:
     """Validate a vehicle file and print its units, masses and static axle loads."""
+    from truckdyn.assemble.modules import check_tyres
     from truckdyn.assemble.statics import static_axle_loads
     from truckdyn.describe.files import SpecError
     from truckdyn.describe.vehicle import load_vehicle
 
     try:
         combination = load_vehicle(file)
+        check_tyres(combination)
         loads = static_axle_loads(combination)
     except SpecError as err:
         _fail(str(err))

@@ -12,11 +12,54 @@ from __future__ import annotations
 from truckdyn.assemble.statics import AxleLoad
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
-from truckdyn.describe.vehicle import Axle, Cabin, Driveline, LinearLaw
-from truckdyn.tyres import load_tyre, with_rolling_resistance
+from truckdyn.describe.plausible import MAX_TYRE_DEFLECTION
+from truckdyn.describe.vehicle import Axle, Cabin, Combination, Driveline, LinearLaw
+from truckdyn.tyres import TyreFileError, load_tyre, with_rolling_resistance
 from truckdyn.tyres.params import P
 
 from .builder import VehicleBuilder
+
+
+def check_tyres(c: Combination) -> None:
+    """A :class:`SpecError` naming the file and axle key where a tyre file cannot be used
+    (not a valid ``.tir``), a wheel centre's height ``z`` does not fit the tyre's unloaded
+    radius R0 (within (1 − MAX_TYRE_DEFLECTION) R0 and R0: docs/file-formats.md,
+    Plausibility), or the wheels take all of an axle's unsprung mass."""
+    problems = []
+    for i, u in enumerate(c.units):
+        for j, a in enumerate(u.axles):
+            at = ("units", i, "axles", j)
+            try:
+                r0 = float(load_tyre(a.tyre.path).params[P.UNLOADED_RADIUS])
+            except TyreFileError as err:
+                problems.append(((*at, "tyre", "file"), f"{a.tyre.file}: {err}"))
+                continue
+            low = (1.0 - MAX_TYRE_DEFLECTION) * r0
+            if not low <= a.z <= r0:
+                problems.append(
+                    (
+                        (*at, "z"),
+                        f"the wheel centre's height {a.z:g} m does not fit the tyre "
+                        f"{a.tyre.file} (unloaded radius R0 {r0:g} m): it lies within "
+                        f"{low:.3f} m ({MAX_TYRE_DEFLECTION:g} R0 of deflection) and R0",
+                    )
+                )
+            per_side = 2 if a.tyres == "twin" else 1
+            m_wheel = 2.0 * per_side * a.wheel_spin_inertia / r0**2
+            if a.unsprung_mass - 2.0 * m_wheel <= 0.0 or (
+                a.roll_inertia - 2.0 * m_wheel * (0.5 * a.track) ** 2 <= 0.0
+            ):
+                problems.append(
+                    (
+                        (*at, "unsprung_mass"),
+                        f"unsprung_mass {a.unsprung_mass:g} kg / roll_inertia "
+                        f"{a.roll_inertia:g} kg m² leave nothing for the axle beam once the "
+                        f"wheels ({m_wheel:.1f} kg per side from wheel_spin_inertia and R0) "
+                        "are taken out",
+                    )
+                )
+    if problems:
+        raise c.error(problems)
 
 
 def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: AxleLoad,

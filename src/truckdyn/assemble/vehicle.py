@@ -30,7 +30,7 @@ from .builder import VehicleBuilder
 from .chassis import ChassisBodies, add_chassis
 from .couplings import add_towed, removed_masses
 from .elements import TY_FZ, ElementArrays
-from .modules import add_axle, add_cabin, add_driveline, unsprung_check
+from .modules import add_axle, add_cabin, add_driveline, check_tyres, unsprung_check
 
 FLAT = build_road(Road())
 """A flat road at z = 0 with friction 1, where equilibria are found."""
@@ -216,6 +216,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
     """Assembles a vehicle file (or a loaded :class:`Combination`) into a :class:`VehicleModel`.
     Raises :class:`SpecError` naming the file and the key when it cannot be built."""
     c = source if isinstance(source, Combination) else load_vehicle(source)
+    check_tyres(c)
     loads = static_axle_loads(c)
     by_axle = {(a.unit, a.axle): a for a in loads.axles}
     units = {u.name: u for u in c.units}

@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BeforeValidator, Field, model_validator
+from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
 from truckdyn.describe.files import (
     Number,
@@ -23,7 +23,7 @@ from truckdyn.describe.files import (
     load,
     pairs_table,
 )
-from truckdyn.describe.plausible import plausible
+from truckdyn.describe.plausible import MAX_ITEMS, check, plausible, property_in, table_in
 
 
 def _stiffness(value: object) -> float | str | list[list[float]]:
@@ -37,7 +37,31 @@ def _stiffness(value: object) -> float | str | list[list[float]]:
     )
 
 
-Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffness)]
+def _bounded(linear: str, compression: str, force: str):
+    """A stiffness's plausibility: a number within ``linear``, a table's columns within
+    ``compression`` and ``force``."""
+
+    def validate(value: float | str | list[list[float]]) -> float | str | list[list[float]]:
+        if isinstance(value, list):
+            table_in(value, compression, force)
+        elif not isinstance(value, str):
+            check(value, linear)
+        return value
+
+    return AfterValidator(validate)
+
+
+def _property(name: str):
+    return AfterValidator(lambda value: property_in(value, name) or value)
+
+
+_Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffness)]
+Stiffness = Annotated[_Stiffness, _bounded("stiffness", "position", "force")]
+RollStiffness = Annotated[_Stiffness, _bounded("rotational_stiffness", "angle", "moment")]
+Rigidity = Annotated[Property, _property("flexural_rigidity")]
+Station = plausible(Number, "position")
+Force = plausible(Number, "force")
+Moment = plausible(Number, "moment")
 
 
 class ChassisSpec(StrictModel):
@@ -46,15 +70,19 @@ class ChassisSpec(StrictModel):
         plausible(Annotated[int, Field(ge=1)], "count")
         | Annotated[list[plausible(Number, "length")], Field(max_length=1000)]
     ) = Field(description="a count (equal lengths) or lengths, m")
-    EI_vertical: Property = Field(description="N m², number or [[x_from, value], ...]")
-    EI_lateral: Property = Field(description="N m²")
-    GJ: Property = Field(description="N m²/rad")
-    mass_per_length: Property = Field(0.0, description="kg/m")
-    neutral_axis_height: Number = Field(0.0, description="m, unit frame")
-    cg_height: Property | None = Field(
+    EI_vertical: Rigidity = Field(description="N m², number or [[x_from, value], ...]")
+    EI_lateral: Rigidity = Field(description="N m²")
+    GJ: Rigidity = Field(description="N m²/rad")
+    mass_per_length: Annotated[Property, _property("mass_per_length")] = Field(
+        0.0, description="kg/m"
+    )
+    neutral_axis_height: Station = Field(0.0, description="m, unit frame")
+    cg_height: Annotated[Property, _property("position")] | None = Field(
         None, description="m, unit frame: height of the chassis mass (default: neutral axis)"
     )
-    cg_y: Property = Field(0.0, description="m, unit frame: lateral offset of the chassis mass")
+    cg_y: Annotated[Property, _property("position")] = Field(
+        0.0, description="m, unit frame: lateral offset of the chassis mass"
+    )
 
 
 _POINT_KEYS = {"kind", "x", "fz", "fy", "mx", "my", "mz", "y", "z"}
@@ -66,19 +94,19 @@ class LoadSpec(StrictModel):
     tx in N m/m); ``y``, ``z`` place it in the unit frame (default: on the neutral axis)."""
 
     kind: Literal["point", "uniform"]
-    x: Number | None = None
-    x_start: Number | None = None
-    x_end: Number | None = None
-    fz: Number = 0.0
-    fy: Number = 0.0
-    mx: Number = 0.0
-    my: Number = 0.0
-    mz: Number = 0.0
-    qz: Number = 0.0
-    qy: Number = 0.0
-    tx: Number = 0.0
-    y: Number = 0.0
-    z: Number | None = None
+    x: Station | None = None
+    x_start: Station | None = None
+    x_end: Station | None = None
+    fz: Force = 0.0
+    fy: Force = 0.0
+    mx: Moment = 0.0
+    my: Moment = 0.0
+    mz: Moment = 0.0
+    qz: Force = 0.0
+    qy: Force = 0.0
+    tx: Moment = 0.0
+    y: Station = 0.0
+    z: Station | None = None
 
     @model_validator(mode="after")
     def _keys_of_kind(self) -> LoadSpec:
@@ -99,10 +127,10 @@ class LoadSpec(StrictModel):
 class SupportSpec(StrictModel):
     """A support; each stiffness a number, ``rigid``, a table, or omitted (free)."""
 
-    x: Number
+    x: Station
     kz: Stiffness | None = None
     ky: Stiffness | None = None
-    k_roll: Stiffness | None = None
+    k_roll: RollStiffness | None = None
     psi: plausible(Number, "angle") = Field(
         0.0, description="rad, articulation angle of the support's axis"
     )
@@ -124,8 +152,8 @@ class ChassisCase(StrictModel):
     )
     segment_load: Literal["uniform", "point"] = "uniform"
     roll_feedback: bool = True
-    loads: list[LoadSpec] = Field(default_factory=list)
-    supports: list[SupportSpec]
+    loads: list[LoadSpec] = Field(default_factory=list, max_length=MAX_ITEMS)
+    supports: list[SupportSpec] = Field(max_length=MAX_ITEMS)
 
 
 def read_case(path: str | Path) -> ChassisCase:

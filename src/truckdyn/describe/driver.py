@@ -20,7 +20,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
 from truckdyn.constants import G
-from truckdyn.describe.plausible import plausible
+from truckdyn.describe.plausible import plausible, table_in
 from truckdyn.describe.road import NonNegative, Number, Positive, Table, step_table
 from truckdyn.describe.tree import Spec, kinds
 
@@ -28,7 +28,15 @@ Direction = Literal["left", "right"]
 Alignment = Literal["centre_lines", "right_edges", "left_edges"]
 
 
+def _times(rows: list[list[float]], values: str | None = None) -> list[list[float]]:
+    """``rows`` of a driver's time table, a ValueError if a time (or a value, as ``values``)
+    is implausible."""
+    table_in(rows, "time", values)
+    return rows
+
+
 def _fractions(rows: list[list[float]]) -> list[list[float]]:
+    _times(rows)
     for i, (_, v) in enumerate(rows):
         if not 0.0 <= v <= 1.0:
             raise ValueError(f"values must be within 0..1; row {i} has {v:g}")
@@ -36,6 +44,7 @@ def _fractions(rows: list[list[float]]) -> list[list[float]]:
 
 
 def _gears(rows: list[list[float]]) -> list[list[float]]:
+    _times(rows)
     for i, (_, v) in enumerate(rows):
         if v < 0 or v != int(v):
             raise ValueError(f"gears are whole numbers from 0 (neutral); row {i} has {v:g}")
@@ -46,7 +55,7 @@ def _speeds(rows: list[list[float]]) -> list[list[float]]:
     for i, (_, v) in enumerate(rows):
         if v < 0:
             raise ValueError(f"speeds must not be negative; row {i} has {v:g}")
-    return rows
+    return _times(rows, "speed")
 
 
 def _gear(value: object) -> object:
@@ -61,6 +70,9 @@ FractionTable = Annotated[Table, AfterValidator(_fractions)]
 Gear = Annotated[Literal["auto"] | list[list[float]], BeforeValidator(_gear)]
 """``auto`` or [[t, gear], ...]: the gear of the last row at or before t."""
 SpeedTable = Annotated[Table, AfterValidator(_speeds)]
+AngleTable = Annotated[Table, AfterValidator(lambda rows: _times(rows, "steering_wheel_deg"))]
+Distance = plausible(Number, "road_length")
+Gain = plausible(Positive, "controller_gain")
 
 
 # ----------------------------------------------------------------------------- paths
@@ -71,7 +83,7 @@ class Polyline(Spec):
 
     kind: Literal["polyline"]
     points: Annotated[
-        list[Annotated[list[Number], Field(min_length=2, max_length=2)]], Field(min_length=2)
+        list[Annotated[list[Distance], Field(min_length=2, max_length=2)]], Field(min_length=2)
     ]
 
     @model_validator(mode="after")
@@ -83,9 +95,9 @@ class Polyline(Spec):
 
 
 class _LaneChange(Spec):
-    x_start: Number = Field(50.0, description="m, where the entry lane begins")
+    x_start: Distance = Field(50.0, description="m, where the entry lane begins")
     direction: Direction = "left"
-    vehicle_width: Positive = Field(2.55, description="m, b in the lane widths")
+    vehicle_width: plausible(Positive, "width") = Field(2.55, description="m, b in the lanes")
 
 
 class ISO3888_1(_LaneChange):  # noqa: N801
@@ -97,7 +109,7 @@ class ISO3888_1(_LaneChange):  # noqa: N801
     standard's text)."""
 
     kind: Literal["iso3888_1"]
-    offset: Positive = Field(3.5, description="m")
+    offset: plausible(Positive, "length") = Field(3.5, description="m")
     offset_between: Alignment
     exit_aligned_on: Alignment = "right_edges"
 
@@ -109,7 +121,7 @@ class ISO3888_2(_LaneChange):  # noqa: N801
     standard's text). Sides for a lane change to the left."""
 
     kind: Literal["iso3888_2"]
-    exit_width: Positive = Field(3.0, description="m")
+    exit_width: plausible(Positive, "width") = Field(3.0, description="m")
     exit_aligned_on: Alignment = "right_edges"
 
 
@@ -119,10 +131,10 @@ class SAEJ2179(Spec):
     amplitude / (2π frequency²) over speed / frequency metres from ``x_start``."""
 
     kind: Literal["sae_j2179"]
-    x_start: Number = Field(50.0, description="m")
-    speed: Positive = Field(88.0 / 3.6, description="m/s")
-    frequency: Positive = Field(0.4, description="Hz")
-    amplitude: Positive = Field(0.15 * G, description="m/s²")
+    x_start: Distance = Field(50.0, description="m")
+    speed: plausible(Positive, "speed") = Field(88.0 / 3.6, description="m/s")
+    frequency: plausible(Positive, "path_frequency") = Field(0.4, description="Hz")
+    amplitude: plausible(Positive, "acceleration") = Field(0.15 * G, description="m/s²")
     direction: Direction = "left"
 
 
@@ -131,7 +143,7 @@ class Circle(Spec):
     ``radius`` (m) towards ``direction``."""
 
     kind: Literal["circle"]
-    radius: plausible(Positive, "road_length")
+    radius: plausible(Positive, "turn_radius")
     direction: Direction = "left"
     entry_length: plausible(NonNegative, "road_length") = 30.0
     laps: Annotated[Positive, Field(le=100)] = 3.0
@@ -161,7 +173,7 @@ class SteeringTable(Spec):
     """Open loop: steering-wheel angle [deg] over time [s]."""
 
     kind: Literal["table"]
-    angle_deg: Table
+    angle_deg: AngleTable
 
 
 class PathFollower(Spec):
@@ -170,10 +182,10 @@ class PathFollower(Spec):
 
     kind: Literal["path_follower"]
     path: Path
-    lateral_offset: Number = 0.0
-    preview_time: Positive = Field(1.0, description="s")
-    preview_min: Positive = Field(5.0, description="m")
-    gain: Positive = 1.0
+    lateral_offset: plausible(Number, "position") = 0.0
+    preview_time: plausible(Positive, "time_constant") = Field(1.0, description="s")
+    preview_min: plausible(Positive, "length") = Field(5.0, description="m")
+    gain: Gain = 1.0
 
 
 STEERING, Steering = kinds(SteeringTable, PathFollower)
@@ -199,9 +211,9 @@ class SpeedController(Spec):
 
     kind: Literal["speed_controller"]
     speed: SpeedTable = Field(description="[[t s, target m/s], ...]")
-    kp: Positive = Field(1.0, description="1/(m/s)")
-    ki: NonNegative = Field(0.2, description="1/m")
-    brake_gain: Positive = 0.1
+    kp: Gain = Field(1.0, description="1/(m/s)")
+    ki: plausible(NonNegative, "controller_gain") = Field(0.2, description="1/m")
+    brake_gain: Gain = 0.1
 
 
 PEDALS, Pedals = kinds(PedalTables, SpeedController)

@@ -45,19 +45,23 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from truckdyn.describe.files import SchemaVersion, SpecError, StrictModel, read_yaml, validate
+from truckdyn.describe.plausible import plausible
 
 Number = float | int
-Pair = list[Number]
+Station = plausible(Number, "position")
+Pair = list[Station]
 
 
 class BendingLoadSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    fz: Number = Field(description="N, ISO z: negative downward")
+    x: Station = Field(description="m from the front end")
+    fz: plausible(Number, "force") = Field(description="N, ISO z: negative downward")
 
 
 class GaugeSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    deflection: Number = Field(description="m, ISO z displacement: negative when sagging")
+    x: Station = Field(description="m from the front end")
+    deflection: plausible(Number, "profile_height") = Field(
+        description="m, ISO z displacement: negative when sagging"
+    )
 
 
 class LoadCaseSpec(StrictModel):
@@ -72,9 +76,9 @@ class _FieldTest(StrictModel):
     schema_version: SchemaVersion
     name: str = ""
     description: str = ""
-    chassis_length: Number = Field(gt=0, description="m")
+    chassis_length: plausible(Number, "length") = Field(gt=0, description="m")
     supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
-    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
+    sections: list[Station] = Field([0.0], min_length=1, description="m, x_from of each")
 
 
 class BendingTest(_FieldTest):
@@ -83,9 +87,13 @@ class BendingTest(_FieldTest):
 
 
 class InclinometerSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    roll: Number | None = Field(None, description="rad, ISO: positive left side up")
-    roll_deg: Number | None = Field(None, description="degrees, the same angle")
+    x: Station = Field(description="m from the front end")
+    roll: plausible(Number, "angle") | None = Field(
+        None, description="rad, ISO: positive left side up"
+    )
+    roll_deg: plausible(Number, "angle_deg") | None = Field(
+        None, description="degrees, the same angle"
+    )
 
     @model_validator(mode="after")
     def _one_angle(self) -> InclinometerSpec:
@@ -100,11 +108,13 @@ class InclinometerSpec(StrictModel):
 
 class TorsionTest(_FieldTest):
     test: Literal["torsion"]
-    track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
+    track: plausible(Number, "track") = Field(gt=0, description="m, lateral spacing of the wheels")
     shim_at: Literal["front", "rear"] | None = None
     shim_side: Literal["left", "right"] | None = None
-    shim_height: Number = Field(gt=0, description="m")
-    load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
+    shim_height: plausible(Number, "height") = Field(gt=0, description="m")
+    load_cell_change: plausible(Number, "force") = Field(
+        description="N, rise under the shimmed wheel"
+    )
     inclinometers: list[InclinometerSpec] = Field(default_factory=list)
 
     @model_validator(mode="after")
@@ -140,7 +150,7 @@ def read_field_test(path: str | Path) -> BendingTest | TorsionTest:
     if not isinstance(data, dict):
         raise SpecError(f"{path}: expected a mapping of keys at the top level")
     kind = data.get("test")
-    if kind not in _TESTS:
+    if not isinstance(kind, str) or kind not in _TESTS:
         raise SpecError(
             f"{path}: test: "
             + ("required key is missing" if kind is None else f"unknown test {kind!r}")

@@ -33,7 +33,7 @@ BOUNDS: dict[str, Bound] = {
     "damping": Bound(0.0, 1.0e8, "N s/m", "a damping rate"),
     "force": Bound(-1.0e8, 1.0e8, "N", "a force (a table's force column, a load)"),
     "moment": Bound(-1.0e8, 1.0e8, "N m", "a moment or a torque"),
-    "flexural_rigidity": Bound(0.0, 1.0e17, "N m²", "a bending or torsional rigidity"),
+    "flexural_rigidity": Bound(1.0, 1.0e17, "N m²", "a bending or torsional rigidity"),
     "mass_per_length": Bound(0.0, 1.0e4, "kg/m", "a frame's mass per length"),
     "time_constant": Bound(0.0, 10.0, "s", "a dead time, a build-up or a shift time"),
     "levelling_time": Bound(0.0, 1.0e3, "s", "a levelling valve's time constant"),
@@ -50,7 +50,27 @@ BOUNDS: dict[str, Bound] = {
     "gravity": Bound(0.0, 30.0, "m/s²", "the gravity of a chassis case"),
     "angle": Bound(-3.15, 3.15, "rad", "an angle (within ±π)"),
     "count": Bound(1, 1000, "", "a count of segments or bodies"),
+    "time": Bound(0.0, 3600.0, "s", "a time in a driver's table"),
+    "turn_radius": Bound(5.0, 1.0e4, "m", "a path's turning radius"),
+    "path_frequency": Bound(0.01, 10.0, "Hz", "a lane change's frequency"),
+    "steering_wheel_deg": Bound(-3600.0, 3600.0, "deg", "a steering-wheel angle"),
+    "angle_deg": Bound(-180.0, 180.0, "deg", "an angle in degrees"),
+    "width": Bound(0.5, 6.0, "m", "a vehicle's or a lane's width"),
+    "controller_gain": Bound(0.0, 1.0e3, "", "a driver controller's gain"),
 }
+
+#: the most entries a list of mappings may have (mass items, couplings, a chassis case's loads
+#: and supports): a file of real parts has tens
+MAX_ITEMS = 1000
+#: the most units a combination may have (a road train of four trailers on dollies has 8)
+MAX_UNITS = 20
+#: the most axles a unit may have (modular heavy-haulage trailers have up to about 24 axle
+#: lines)
+MAX_AXLES = 50
+#: a wheel centre's height ``z`` in the static state lies within (1 − this) R0 and R0, R0 the
+#: tyre's unloaded radius: a truck tyre deflects 4-8 % of R0 at its rated load, a flat one
+#: about 20 %; above R0 the tyre would not touch the ground
+MAX_TYRE_DEFLECTION = 0.3
 
 #: the most samples a run may record (duration × output rate): at about 10 kB a sample for
 #: a three-unit combination, 1e6 samples hold some 10 GB at most
@@ -121,3 +141,10 @@ def triangle(inertia: list[float]) -> list[float]:
                 "inequality)"
             )
     return inertia
+
+
+def property_in(value: float | list[list[float]], name: str) -> None:
+    """A ValueError if a number, or any value of a table ``[[x_from, value], ...]``, is
+    implausible as a ``name``."""
+    for v in [r[1] for r in value] if isinstance(value, list) else [value]:
+        check(v, name)

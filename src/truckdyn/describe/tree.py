@@ -6,6 +6,7 @@ tree that remembers the file each key was written in, and validation errors turn
 from __future__ import annotations
 
 import difflib
+from itertools import islice
 from pathlib import Path
 from typing import Annotated, Any, TypeVar, Union, get_args
 
@@ -19,6 +20,7 @@ from truckdyn.describe.files import (
     key_path,
     read_yaml,
 )
+from truckdyn.describe.plausible import MAX_ITEMS
 
 SCHEMA_VERSION = 1
 
@@ -90,6 +92,14 @@ class Sources:
     def resolve(self, data: Any, file: Path, here: tuple, local: tuple, chain: tuple) -> Any:
         self.origins[here] = (file, local)
         if isinstance(data, list):
+            if not any(isinstance(v, dict | list) for v in data):
+                return list(data)  # a row of numbers: its items come from its own file
+            if sum(isinstance(v, dict) for v in data) > MAX_ITEMS:
+                raise SpecError(
+                    f"{file}: {key_path(local)}: {len(data)} entries, more than the "
+                    f"{MAX_ITEMS} a list of mappings may have (docs/file-formats.md, "
+                    "Plausibility)"
+                )
             return [
                 self.resolve(v, file, (*here, i), (*local, i), chain) for i, v in enumerate(data)
             ]
@@ -102,13 +112,17 @@ class Sources:
             self.targets[here] = target
             if target not in self.parts:
                 self.parts[target] = self._part(target)
+            mark = len(self.origins)
             out = self.resolve(self.parts[target], target, here, (), (*chain, target))
+            # the included keys' origins: the last ones recorded (nested overrides delete
+            # only their own), so an override costs the included file's size, not the tree's
+            included = list(islice(reversed(self.origins), len(self.origins) - mark))
         for key, value in data.items():
             if key == "include":
                 continue
             if key in out:  # an override of an included key: forget where the old one was
-                for stale in [k for k in self.origins if k[: len(here) + 1] == (*here, key)]:
-                    del self.origins[stale]
+                for stale in [k for k in included if k[: len(here) + 1] == (*here, key)]:
+                    self.origins.pop(stale, None)
             out[key] = self.resolve(value, file, (*here, key), (*local, key), chain)
         return out
 

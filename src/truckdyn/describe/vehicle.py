@@ -30,9 +30,11 @@ from pydantic import (
     model_validator,
 )
 
-from truckdyn.describe.files import Property, SchemaVersion, SpecError, StrictModel
+from truckdyn.describe.files import Property, SchemaVersion, SpecError, StrictModel, key_path
 from truckdyn.describe.plausible import (
     BOUNDS,
+    MAX_AXLES,
+    MAX_UNITS,
     OVERHANG,
     out_of_bounds,
     plausible,
@@ -331,7 +333,7 @@ class TorqueMap(Spec):
 
     speed: Increasing
     throttle: Annotated[list[Fraction], Field(min_length=2), AfterValidator(_increasing_list)]
-    torque: list[list[Number]]
+    torque: list[list[plausible(Number, "moment")]]
 
     @model_validator(mode="after")
     def _shape(self) -> TorqueMap:
@@ -549,7 +551,7 @@ class Unit(Spec):
     payload: list[MassItem] = Field(default_factory=list)
     cabin: Cabin | None = None
     driveline: Driveline | None = None
-    axles: list[Axle] = Field(min_length=1, description="front to rear")
+    axles: list[Axle] = Field(min_length=1, max_length=MAX_AXLES, description="front to rear")
     axle_groups: list[AxleGroup] = Field(default_factory=list)
     aerodynamics: Aerodynamics | None = None
 
@@ -600,9 +602,17 @@ class Combination(Spec):
     schema_version: SchemaVersion
     name: str = ""
     description: str = ""
-    units: list[Unit] = Field(min_length=1)
+    units: list[Unit] = Field(min_length=1, max_length=MAX_UNITS)
     couplings: list[Coupling] = Field(default_factory=list)
     _source: Path | None = PrivateAttr(None)
+    _sources: Sources | None = PrivateAttr(None)
+
+    def error(self, problems: list[tuple[tuple, str]]) -> SpecError:
+        """A :class:`SpecError` of ``(key path, reason)`` problems found after loading, each
+        naming the file its key was written in (the vehicle file if not loaded from one)."""
+        if self._sources is not None:
+            return self._sources.error(problems)
+        return SpecError("\n".join(f"{self.source}: {key_path(loc)}: {r}" for loc, r in problems))
 
     @property
     def source(self) -> str:
@@ -687,6 +697,7 @@ def load_vehicle(name_or_path: str | Path) -> Combination:
     if found:
         raise sources.error(found)
     combination._source = path
+    combination._sources = sources
     return combination
 
 

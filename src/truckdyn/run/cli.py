@@ -79,9 +79,12 @@ def run(
             measurement = read_measurement(measured)
         except ComparisonError as err:
             _fail(err)
-    with Progress(transient=True) as bar:
-        task = bar.add_task(f"{man.name}", total=man.duration)
-        result = simulate(vm, man, dt=dt, progress=lambda t: bar.update(task, completed=t))
+    try:
+        with Progress(transient=True) as bar:
+            task = bar.add_task(f"{man.name}", total=man.duration)
+            result = simulate(vm, man, dt=dt, progress=lambda t: bar.update(task, completed=t))
+    except SpecError as err:  # the manoeuvre asks what the vehicle cannot do (a gear, a turn)
+        _fail(err)
     result.write_parquet(output)
     typer.echo(f"{result.info.status}: {result.info.message}")
     typer.echo(f"wrote {output} ({len(result.channels)} channels, {result['time'].size} samples)")

@@ -505,12 +505,18 @@ def load_tir(path: str | Path, text: str | None = None) -> MagicFormulaTyre:
 #: plausible ranges of tyre parameters (SI), any heavy-vehicle tyre inside (docs/file-formats.md,
 #: Plausibility): (low, high, low included, high included)
 TYRE_BOUNDS = {
-    "VXLOW": (0.0, 100.0, False, True),
-    "WIDTH": (0.0, 2.0, False, True),
+    "VXLOW": (1.0e-3, 100.0, True, True),
+    "LONGVL": (0.1, 100.0, True, True),
+    "WIDTH": (0.05, 2.0, True, True),
+    "VERTICAL_STIFFNESS": (1.0e4, 1.0e13, True, True),
     "VERTICAL_DAMPING": (0.0, 1.0e6, True, True),
     "FNOMIN": (100.0, 1.0e6, True, True),
     "UNLOADED_RADIUS": (0.1, 2.0, True, True),
-    "LMUY": (0.0, math.inf, True, True),
+    "RIM_RADIUS": (0.0, 2.0, True, True),
+    "NOMPRES": (1.0e4, 2.0e6, True, True),
+    "INFLPRES": (1.0e4, 2.0e6, True, True),
+    "LMUX": (0.0, 10.0, True, True),
+    "LMUY": (0.0, 10.0, True, True),
     "PEY1": (-math.inf, 1.0, True, True),
 }
 
