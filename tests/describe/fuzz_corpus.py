@@ -39,6 +39,8 @@ from pathlib import Path
 
 import yaml
 
+from truckdyn.tyres.params import P
+
 KINDS = (
     "vehicle",
     "part",
@@ -92,7 +94,9 @@ TIR_BOUNDED = set(
 )
 #: tyre parameters that must be positive
 TIR_POSITIVE = set(
-    ("FNOMIN UNLOADED_RADIUS WIDTH VERTICAL_STIFFNESS VXLOW LONGVL NOMPRES PCX1 PCY1").split()
+    (
+        "FNOMIN UNLOADED_RADIUS WIDTH VERTICAL_STIFFNESS VXLOW LONGVL NOMPRES PCX1 PCY1 LMUX LMUY"
+    ).split()
 )
 #: lists whose items are distinct by name or by what they stand for: a duplicate is impossible
 UNIQUE_LISTS = {"units", "axles", "masses", "payload", "axle_groups", "couplings"}
@@ -437,6 +441,8 @@ def _tree_case(base: Base, root: Path, op: str, rng: random.Random) -> Case | No
             if v != int(v):
                 return None
             new = int(v)
+        if op != "int_float" and new == v:
+            return None  # no change (a zero made zero)
         _set(tree, p, new)
         if op in ("huge", "neg_huge"):
             imp = key not in HUGE_OK
@@ -640,10 +646,14 @@ def _tir_case(base: Base, root: Path, op: str, rng: random.Random) -> Case | Non
             lines.insert(i + 1, lines[i])
         else:
             lines[i] = m.group(1) + m.group(2) + m.group(3) + new + m.group(5)
-            if op == "huge":
+            if op in ("nan", "garbage"):
+                imp = key in P.__members__  # a key truckdyn does not use is not read
+            elif op == "huge":
                 imp = key in TIR_BOUNDED
             elif op in ("zero", "tiny"):
-                imp = key in TIR_POSITIVE or key in {"FNOMIN", "UNLOADED_RADIUS"}
+                if v == 0 and op == "zero":
+                    return None
+                imp = key in TIR_POSITIVE
             elif op == "negative":
                 imp = (key in TIR_POSITIVE or key in TIR_BOUNDED) and v != 0
     return Case(
@@ -747,7 +757,7 @@ def _semantic(root: Path) -> list[Case]:
         ),
         edit(steer, "track: 2.05", "track: 50.0", "module", "track 50 m", "track", v4),
         edit(steer, "z: 0.513", "z: 5.0", "module", "wheel centre far above the tyre", "z", v4),
-        edit(steer, "z: 0.513", "z: 0.05", "module", "wheel centre below the rim", "z", v4),
+        edit(steer, "z: 0.513", "z: 0.2", "module", "wheel centre below the rim", "z", v4),
         edit(steer, "rate: 3.0e5}", "rate: 1.0e-9}", "module", "spring 1e-9", "rate", v4),
         edit(
             steer,
@@ -1001,10 +1011,14 @@ class Judge:
         entry = self.root / case.entry
         try:
             if case.kind in ("vehicle", "part", "module"):
-                from truckdyn.assemble.modules import check_tyres
                 from truckdyn.describe.vehicle import load_vehicle
 
-                check_tyres(load_vehicle(entry))
+                c = load_vehicle(entry)
+                try:
+                    from truckdyn.assemble.modules import check_tyres
+                except ImportError:  # an older truckdyn, judged by scripts/fuzz_report.py
+                    return "accepted", ""
+                check_tyres(c)
             elif case.kind in ("manoeuvre", "driver", "road"):
                 from truckdyn.describe.manoeuvre import load_manoeuvre
                 from truckdyn.run.simulation import start_run

@@ -12,7 +12,7 @@ from __future__ import annotations
 from truckdyn.assemble.statics import AxleLoad
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
-from truckdyn.describe.plausible import MAX_TYRE_DEFLECTION
+from truckdyn.describe.plausible import WHEEL_HEIGHT_SLACK
 from truckdyn.describe.vehicle import Axle, Cabin, Combination, Driveline, LinearLaw
 from truckdyn.tyres import TyreFileError, load_tyre, with_rolling_resistance
 from truckdyn.tyres.params import P
@@ -23,8 +23,8 @@ from .builder import VehicleBuilder
 def check_tyres(c: Combination) -> None:
     """A :class:`SpecError` naming the file and axle key where a tyre file cannot be used
     (not a valid ``.tir``), a wheel centre's height ``z`` does not fit the tyre's unloaded
-    radius R0 (within (1 − MAX_TYRE_DEFLECTION) R0 and R0: docs/file-formats.md,
-    Plausibility), or the wheels take all of an axle's unsprung mass."""
+    radius R0 (within (1 ± WHEEL_HEIGHT_SLACK) R0: docs/file-formats.md, Plausibility), or
+    the wheels take all of an axle's unsprung mass."""
     problems = []
     for i, u in enumerate(c.units):
         for j, a in enumerate(u.axles):
@@ -34,14 +34,14 @@ def check_tyres(c: Combination) -> None:
             except TyreFileError as err:
                 problems.append(((*at, "tyre", "file"), f"{a.tyre.file}: {err}"))
                 continue
-            low = (1.0 - MAX_TYRE_DEFLECTION) * r0
-            if not low <= a.z <= r0:
+            low, high = (1.0 - WHEEL_HEIGHT_SLACK) * r0, (1.0 + WHEEL_HEIGHT_SLACK) * r0
+            if not low <= a.z <= high:
                 problems.append(
                     (
                         (*at, "z"),
                         f"the wheel centre's height {a.z:g} m does not fit the tyre "
-                        f"{a.tyre.file} (unloaded radius R0 {r0:g} m): it lies within "
-                        f"{low:.3f} m ({MAX_TYRE_DEFLECTION:g} R0 of deflection) and R0",
+                        f"{a.tyre.file}: it lies within {low:.3f} and {high:.3f} m, "
+                        f"(1 ± {WHEEL_HEIGHT_SLACK:g}) times its unloaded radius {r0:g} m",
                     )
                 )
             per_side = 2 if a.tyres == "twin" else 1

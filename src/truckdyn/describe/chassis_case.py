@@ -38,27 +38,35 @@ def _stiffness(value: object) -> float | str | list[list[float]]:
 
 
 def _bounded(linear: str, compression: str, force: str):
-    """A stiffness's plausibility: a number within ``linear``, a table's columns within
-    ``compression`` and ``force``."""
+    """A stiffness's plausibility: a positive number within ``linear``, a table's columns
+    within ``compression`` and ``force`` (one not positive is the chassis builder's error)."""
 
     def validate(value: float | str | list[list[float]]) -> float | str | list[list[float]]:
         if isinstance(value, list):
             table_in(value, compression, force)
-        elif not isinstance(value, str):
+        elif not isinstance(value, str) and value > 0:
             check(value, linear)
         return value
 
     return AfterValidator(validate)
 
 
-def _property(name: str):
-    return AfterValidator(lambda value: property_in(value, name) or value)
+def _property(name: str, positive: bool = False):
+    """A property's plausibility: its values within ``name`` (if ``positive``, only those
+    above 0: one not positive is the chassis builder's error)."""
+
+    def validate(value: float | list[list[float]]) -> float | list[list[float]]:
+        rows = value if isinstance(value, list) else [[0.0, value]]
+        property_in([r for r in rows if not positive or r[1] > 0], name)
+        return value
+
+    return AfterValidator(validate)
 
 
 _Stiffness = Annotated[float | str | list[list[float]], BeforeValidator(_stiffness)]
 Stiffness = Annotated[_Stiffness, _bounded("stiffness", "position", "force")]
 RollStiffness = Annotated[_Stiffness, _bounded("rotational_stiffness", "angle", "moment")]
-Rigidity = Annotated[Property, _property("flexural_rigidity")]
+Rigidity = Annotated[Property, _property("flexural_rigidity", positive=True)]
 Station = plausible(Number, "position")
 Force = plausible(Number, "force")
 Moment = plausible(Number, "moment")

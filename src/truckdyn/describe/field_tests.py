@@ -45,7 +45,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from truckdyn.describe.files import SchemaVersion, SpecError, StrictModel, read_yaml, validate
-from truckdyn.describe.plausible import plausible
+from truckdyn.describe.plausible import MAX_ITEMS, plausible
 
 Number = float | int
 Station = plausible(Number, "position")
@@ -66,8 +66,8 @@ class GaugeSpec(StrictModel):
 
 class LoadCaseSpec(StrictModel):
     name: str = ""
-    loads: list[BendingLoadSpec] = Field(min_length=1)
-    gauges: list[GaugeSpec] = Field(min_length=1)
+    loads: list[BendingLoadSpec] = Field(min_length=1, max_length=MAX_ITEMS)
+    gauges: list[GaugeSpec] = Field(min_length=1, max_length=MAX_ITEMS)
 
 
 class _FieldTest(StrictModel):
@@ -78,12 +78,14 @@ class _FieldTest(StrictModel):
     description: str = ""
     chassis_length: plausible(Number, "length") = Field(gt=0, description="m")
     supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
-    sections: list[Station] = Field([0.0], min_length=1, description="m, x_from of each")
+    sections: list[Station] = Field(
+        [0.0], min_length=1, max_length=MAX_ITEMS, description="m, x_from of each"
+    )
 
 
 class BendingTest(_FieldTest):
     test: Literal["bending"]
-    load_cases: list[LoadCaseSpec] = Field(min_length=1)
+    load_cases: list[LoadCaseSpec] = Field(min_length=1, max_length=MAX_ITEMS)
 
 
 class InclinometerSpec(StrictModel):
@@ -115,7 +117,7 @@ class TorsionTest(_FieldTest):
     load_cell_change: plausible(Number, "force") = Field(
         description="N, rise under the shimmed wheel"
     )
-    inclinometers: list[InclinometerSpec] = Field(default_factory=list)
+    inclinometers: list[InclinometerSpec] = Field(default_factory=list, max_length=MAX_ITEMS)
 
     @model_validator(mode="after")
     def _shim_place_with_inclinometers(self) -> TorsionTest:

@@ -39,7 +39,7 @@ BOUNDS: dict[str, Bound] = {
     "levelling_time": Bound(0.0, 1.0e3, "s", "a levelling valve's time constant"),
     "lash_deg": Bound(0.0, 10.0, "deg", "a coupling's roll lash"),
     "duration": Bound(0.0, 3600.0, "s", "a manoeuvre's duration"),
-    "rate_hz": Bound(0.0, 1.0e7, "Hz", "an output, controller or filter rate"),
+    "rate_hz": Bound(0.01, 1.0e7, "Hz", "an output, controller or filter rate"),
     "speed": Bound(0.0, 100.0, "m/s", "a speed"),
     "road_length": Bound(-1.0e5, 1.0e5, "m", "a road's length or a station along it"),
     "road_spacing": Bound(1.0e-3, 10.0, "m", "a road profile's sampling interval"),
@@ -56,6 +56,8 @@ BOUNDS: dict[str, Bound] = {
     "steering_wheel_deg": Bound(-3600.0, 3600.0, "deg", "a steering-wheel angle"),
     "angle_deg": Bound(-180.0, 180.0, "deg", "an angle in degrees"),
     "width": Bound(0.5, 6.0, "m", "a vehicle's or a lane's width"),
+    "law_input": Bound(-100.0, 100.0, "m or m/s", "a force law's compression or velocity"),
+    "waviness": Bound(0.5, 5.0, "", "an ISO 8608 waviness"),
     "controller_gain": Bound(0.0, 1.0e3, "", "a driver controller's gain"),
 }
 
@@ -67,10 +69,10 @@ MAX_UNITS = 20
 #: the most axles a unit may have (modular heavy-haulage trailers have up to about 24 axle
 #: lines)
 MAX_AXLES = 50
-#: a wheel centre's height ``z`` in the static state lies within (1 − this) R0 and R0, R0 the
-#: tyre's unloaded radius: a truck tyre deflects 4-8 % of R0 at its rated load, a flat one
-#: about 20 %; above R0 the tyre would not touch the ground
-MAX_TYRE_DEFLECTION = 0.3
+#: a wheel centre's height ``z`` in the static state lies within (1 ± this) R0, R0 the tyre's
+#: unloaded radius: a truck tyre deflects 4-8 % of R0 at its rated load and the equilibrium
+#: settles a pose a few cm off (another tyre fitted); half R0 off is another wheel's height
+WHEEL_HEIGHT_SLACK = 0.5
 
 #: the most samples a run may record (duration × output rate): at about 10 kB a sample for
 #: a three-unit combination, 1e6 samples hold some 10 GB at most

@@ -133,7 +133,7 @@ class ISO8608Profile(Spec):
     side: Side = "both"
     road_class: Literal[tuple(ISO8608_CLASSES)] | None = None
     gd_n0: Positive | None = Field(None, description="m³")
-    waviness: Positive = 2.0
+    waviness: plausible(Positive, "waviness") = 2.0
     band: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
         default_factory=lambda: [0.011, 2.83], description="cycles/m"
     )

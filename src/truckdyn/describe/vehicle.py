@@ -47,7 +47,7 @@ Number = float  # strict: an int is taken, a bool or a string is not
 Positive = Annotated[Number, Field(gt=0)]
 NonNegative = Annotated[Number, Field(ge=0)]
 Fraction = Annotated[Number, Field(ge=0, le=1)]
-AngleDeg = Annotated[Number, Field(gt=0, le=90)]
+AngleDeg = Annotated[Number, Field(ge=1, le=90)]
 Vec3 = plausible(Annotated[list[Number], Field(min_length=3, max_length=3)], "position")
 PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
 Mass = plausible(Positive, "mass")
@@ -81,7 +81,7 @@ def _increasing_list(values: list[float]) -> list[float]:
 
 def _force_table(rows: list[list[float]]) -> list[list[float]]:
     _strictly_increasing([r[0] for r in rows], "the first column")
-    table_in(rows, None, "force")
+    table_in(rows, "law_input", "force")
     forces = [r[1] for r in rows]
     for i in range(1, len(forces)):
         if forces[i] < forces[i - 1]:

@@ -515,8 +515,8 @@ TYRE_BOUNDS = {
     "RIM_RADIUS": (0.0, 2.0, True, True),
     "NOMPRES": (1.0e4, 2.0e6, True, True),
     "INFLPRES": (1.0e4, 2.0e6, True, True),
-    "LMUX": (0.0, 10.0, True, True),
-    "LMUY": (0.0, 10.0, True, True),
+    "LMUX": (0.0, 10.0, False, True),
+    "LMUY": (0.0, 10.0, False, True),
     "PEY1": (-math.inf, 1.0, True, True),
 }
 
