@@ -216,7 +216,10 @@ def test_an_axle_too_light_for_its_wheels_is_named(tmp_path):
         .replace(", DAMPER", ", unsprung_mass: 200.0", 1)
         .replace(", DAMPER", ""),
     )
-    with pytest.raises(SpecError, match=r"truck\.axles\.front: unsprung_mass 200 kg"):
+    with pytest.raises(
+        SpecError,
+        match=r"vehicle\.yaml: units\[0\]\.axles\[0\]\.unsprung_mass: unsprung_mass 200 kg",
+    ):
         build_vehicle(path)
 
 

@@ -67,7 +67,7 @@ NOT_SMALL = set(
         "track length chassis_length spring_spacing damper_spacing unsprung_mass "
         "wheel_spin_inertia ratio ratios final_drive radius outer_wheel_radius spacing "
         "shim_height load_cell_change EI_vertical EI_lateral GJ segments output_rate_hz "
-        "controller_rate_hz max_angle_deg bodies laps roll_inertia vehicle_width z"
+        "controller_rate_hz max_angle_deg bodies laps roll_inertia vehicle_width"
     ).split()
 )
 #: keys where a negative value is impossible
@@ -977,6 +977,25 @@ class Judge:
         self.root = root
         self.runner = CliRunner()
         self.vm = prepare(shipped_vehicle("tractor_semitrailer_4x2"), "rigid")
+        self._warm_up()
+
+    def _warm_up(self) -> None:
+        """Run each command once on shipped files, outside the time limit: Numba compiles
+        its kernels (minutes, from a fresh clone) on first use, and an alarm in the middle of
+        a compilation would leave nothing cached."""
+        from truckdyn.cli import app
+        from truckdyn.describe.manoeuvre import load_manoeuvre
+        from truckdyn.run.simulation import start_run
+
+        for args in (
+            ["tyre", "check", str(self.root / "tyres" / "CityBus_Pac02Tire.tir")],
+            ["tyre", "check", str(self.root / "tyres" / "335_65R22_5_G275MSA_60psi.tir")],
+            ["chassis", "solve", str(self.root / "chassis" / "flatbed.yaml")],
+            ["vehicle", "check", str(self.root / "vehicles" / "b_double.yaml")],
+        ):
+            self.runner.invoke(app, args)
+        for man in sorted((self.root / "manoeuvres").glob("*.yaml")):
+            start_run(self.vm, load_manoeuvre(man))
 
     # each returns ("accepted" | "refused" | "failed" | "error", message)
     def _cli(self, args: list[str]) -> tuple[str, str]:

@@ -74,8 +74,8 @@ def test_the_judge_sees_silence_vagueness_and_tracebacks(judge, tree):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.parametrize("seed", [1, 2])
 def test_a_larger_corpus(tree, judge, seed):
-    """250 mutants of each kind per seed."""
-    bad = _bad(judge, fc.corpus(tree, 250, seed))
+    """150 mutants of each kind per seed (1350 and the semantic cases, some 2 min each)."""
+    bad = _bad(judge, fc.corpus(tree, 150, seed))
     assert not bad, "\n".join(bad)

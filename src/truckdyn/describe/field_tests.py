@@ -40,9 +40,9 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import AfterValidator, Field, model_validator
 
 from truckdyn.describe.files import SchemaVersion, SpecError, StrictModel, read_yaml, validate
 from truckdyn.describe.plausible import MAX_ITEMS, plausible
@@ -50,6 +50,12 @@ from truckdyn.describe.plausible import MAX_ITEMS, plausible
 Number = float | int
 Station = plausible(Number, "position")
 Pair = list[Station]
+
+
+def _a_metre(length: float) -> float:
+    if length < 1.0:
+        raise ValueError(f"{length:g} m: a chassis is at least 1 m long")
+    return length
 
 
 class BendingLoadSpec(StrictModel):
@@ -76,7 +82,9 @@ class _FieldTest(StrictModel):
     schema_version: SchemaVersion
     name: str = ""
     description: str = ""
-    chassis_length: plausible(Number, "length") = Field(gt=0, description="m")
+    chassis_length: Annotated[plausible(Number, "length"), AfterValidator(_a_metre)] = Field(
+        gt=0, description="m"
+    )
     supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
     sections: list[Station] = Field(
         [0.0], min_length=1, max_length=MAX_ITEMS, description="m, x_from of each"

@@ -45,7 +45,7 @@ BOUNDS: dict[str, Bound] = {
     "road_spacing": Bound(1.0e-3, 10.0, "m", "a road profile's sampling interval"),
     "profile_height": Bound(-5.0, 5.0, "m", "a road profile's height"),
     "friction": Bound(0.0, 5.0, "-", "a friction scale"),
-    "gear_ratio": Bound(0.0, 100.0, "-", "a gear, drive or steering ratio"),
+    "gear_ratio": Bound(0.1, 100.0, "-", "a gear, drive or steering ratio"),
     "acceleration": Bound(-30.0, 30.0, "m/s²", "an acceleration (about 3 g)"),
     "gravity": Bound(0.0, 30.0, "m/s²", "the gravity of a chassis case"),
     "angle": Bound(-3.15, 3.15, "rad", "an angle (within ±π)"),
