@@ -44,6 +44,17 @@ _SEGMENT = r"[a-z][a-z0-9_]*"
 _NAME = re.compile(rf"^{_SEGMENT}(?:\.{_SEGMENT})+$")
 
 
+POSE = ("x", "y", "z", "qw", "qx", "qy", "qz")
+"""The quantities of a body's pose channels ``BODY.pose.Q``: world position of the body's
+origin [m], its rotation body → world as a unit quaternion (w first; the sign kept continuous
+from sample to sample)."""
+STATION = ("w", "v", "twist")
+"""The quantities of a beam chassis station ``UNIT.frame.stationK.Q``: vertical and lateral
+deflection [m], twist [rad], relative to the floating frame."""
+GEOMETRY_FORMAT = 1
+"""The version of ``RunInfo.geometry`` (what a view draws)."""
+
+
 class ResultError(ValueError):
     """A result that cannot be built or a results file that cannot be read."""
 
@@ -138,7 +149,9 @@ class RunInfo:
     ``inputs`` maps each input file (vehicle, manoeuvre, road …) to the SHA-256 of its bytes;
     ``names`` what ran, by name (``{"vehicle": …, "manoeuvre": …}`` for a simulation, with
     ``"road"`` when the road is named) and ``descriptions`` the same inputs' description
-    texts (those given).
+    texts (those given); ``geometry`` what a 3-D view of the run draws besides the
+    channels (the bodies of the tree, the shapes on them from the vehicle file, the beam
+    chassis' stations, the road and the course; docs/channels.md), empty when not recorded.
     """
 
     status: str = "success"
@@ -147,6 +160,7 @@ class RunInfo:
     inputs: dict[str, str] = field(default_factory=dict)
     names: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)
+    geometry: dict[str, Any] = field(default_factory=dict)
     truckdyn_version: str = field(default_factory=_version)
 
     @classmethod
@@ -181,6 +195,7 @@ class RunInfo:
             "inputs",
             "names",
             "descriptions",
+            "geometry",
             "truckdyn_version",
         }
         return cls(**{k: data[k] for k in keys if k in data})
