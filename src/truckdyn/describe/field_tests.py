@@ -58,6 +58,15 @@ def _a_metre(length: float) -> float:
     return length
 
 
+def _a_rise(change: float) -> float:
+    if change <= 0.0:
+        raise ValueError(
+            f"{change:g} N; the force under the shimmed wheel must rise (give the rise, "
+            "positive, in N)"
+        )
+    return change
+
+
 class BendingLoadSpec(StrictModel):
     x: Station = Field(description="m from the front end")
     fz: plausible(Number, "force") = Field(description="N, ISO z: negative downward")
@@ -122,7 +131,7 @@ class TorsionTest(_FieldTest):
     shim_at: Literal["front", "rear"] | None = None
     shim_side: Literal["left", "right"] | None = None
     shim_height: plausible(Number, "height") = Field(gt=0, description="m")
-    load_cell_change: plausible(Number, "force") = Field(
+    load_cell_change: Annotated[plausible(Number, "force"), AfterValidator(_a_rise)] = Field(
         description="N, rise under the shimmed wheel"
     )
     inclinometers: list[InclinometerSpec] = Field(default_factory=list, max_length=MAX_ITEMS)
