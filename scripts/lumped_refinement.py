@@ -14,12 +14,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-import truckdyn.steady.model as steady_model
+import truckdyn.steady.loads as steady_loads
 from truckdyn.constants import G
 from truckdyn.describe.refinement import lumped_of, mount_stations
 from truckdyn.describe.vehicle import load_vehicle, with_chassis
 from truckdyn.io.files import write_atomic
-from truckdyn.steady.model import steady_state
+from truckdyn.steady.solve import steady_state
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "lumped_refinement.png"
 VEHICLES = ("tractor_semitrailer_4x2", "flatbed")
@@ -60,7 +60,7 @@ def errors(name: str) -> list[tuple[str, int, float, float]]:
 
 
 def main() -> None:
-    steady_model.PIECE = PIECE
+    steady_loads.PIECE = PIECE
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     for ax, name in zip(axes, VEHICLES, strict=True):
         rows = errors(name)

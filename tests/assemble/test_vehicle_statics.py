@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from truckdyn.assemble.statics import static_axle_loads
 from truckdyn.constants import G
 from truckdyn.describe.files import SpecError
+from truckdyn.describe.plausible import allowing
 from truckdyn.describe.vehicle import Combination, load_vehicle, shipped_vehicle
 
 MODULES = shipped_vehicle("flatbed").parent / "modules"
@@ -240,8 +241,9 @@ def test_any_two_axle_unit_balances_force_and_moment_or_lifts_off(
         + 500.0 * front
         + 1000.0 * (front + wheelbase)
     )
-    try:
-        loads = static_axle_loads(Combination.model_validate(data))
+    try:  # the balance is the point here, not whether the shipped springs sag too far under it
+        with allowing(["suspension_load"]):
+            loads = static_axle_loads(Combination.model_validate(data))
     except SpecError as err:
         assert not front < moment / mass < front + wheelbase and "lift off" in str(err)
         return

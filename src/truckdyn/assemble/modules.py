@@ -9,8 +9,7 @@ the mounts and the compliant parts.
 
 from __future__ import annotations
 
-from truckdyn.assemble.statics import AxleLoad
-from truckdyn.constants import G
+from truckdyn.assemble.statics import AxleLoad, mount_loads, spring_loads
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.plausible import WHEEL_HEIGHT_SLACK
 from truckdyn.describe.vehicle import Axle, Cabin, Combination, Driveline, LinearLaw
@@ -99,10 +98,7 @@ def add_axle(vb: VehicleBuilder, unit: str, axle: Axle, chassis: str, load: Axle
     vb.add_body(name, chassis, "bounce_roll", rc, mass=m_beam, cg=centre,
                 inertia=(roll_beam, m_beam * 0.15**2, roll_beam), unit=unit,
                 stiffness=(0.0, s.anti_roll_stiffness))  # fmt: skip
-    sprung = {
-        "left": load.fz_left - 0.5 * axle.unsprung_mass * G,
-        "right": load.fz_right - 0.5 * axle.unsprung_mass * G,
-    }
+    sprung = dict(zip(("left", "right"), spring_loads(axle, load), strict=True))
     wheels = {}
     for side, sgn in (("left", 1.0), ("right", -1.0)):
         vb.add_strut(
@@ -164,15 +160,14 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                 cg=vb.world(unit, mx + cabin.cg[0], my + cabin.cg[1], mz + cabin.cg[2]),
                 inertia=cabin.inertia, unit=unit,
                 stiffness=(0.0, 0.0, 0.0, cabin.roll_stiffness, 0.0, 0.0))  # fmt: skip
-    xf, xr = cabin.front.x, cabin.rear.x
-    front_share = (xr - cabin.cg[0]) / (xr - xf)
+    front_load, rear_load = mount_loads(cabin.mass, cabin.cg[0], cabin.front.x, cabin.rear.x)
     level = cabin.levelling.time_constant if cabin.levelling else 0.0
     pivots, links = cabin.front_pivots, cabin.rear_lateral
     restraints = {"front": (("x", pivots.longitudinal, pivots.damping),
                             ("y", pivots.lateral, pivots.damping)),
                   "rear": (("y", links.rate, links.damping),)}  # fmt: skip
-    for tag, corner, share in (("front", cabin.front, front_share),
-                               ("rear", cabin.rear, 1.0 - front_share)):  # fmt: skip
+    for tag, corner, load in (("front", cabin.front, front_load),
+                              ("rear", cabin.rear, rear_load)):  # fmt: skip
         for side, sgn in (("left", 1.0), ("right", -1.0)):
             at = vb.world(unit, mx + corner.x, my + sgn * corner.y, mz + corner.z)
             vb.add_strut(
@@ -182,7 +177,7 @@ def add_cabin(vb: VehicleBuilder, unit: str, cabin: Cabin, chassis: str) -> str:
                 at,
                 "z",
                 -1.0,
-                preload=0.5 * share * cabin.mass * G,
+                preload=load,
                 spring=corner.spring,
                 damper=corner.damper,
                 stops=corner.bump_stops,
@@ -267,7 +262,7 @@ def add_driveline(vb: VehicleBuilder, unit: str, dl: Driveline, chassis: str) ->
 
 def unsprung_check(axle: Axle, load: AxleLoad, unit: str) -> None:
     """The static spring load must be positive (the sprung mass rests on the springs)."""
-    if min(load.fz_left, load.fz_right) <= 0.5 * axle.unsprung_mass * G:
+    if min(spring_loads(axle, load)) <= 0.0:
         raise SpecError(
             f"{unit}.axles.{axle.name}: the static load {load.kg:.0f} kg does not exceed the "
             f"axle's unsprung mass {axle.unsprung_mass:g} kg: its springs would pull"

@@ -96,8 +96,8 @@ class ControlView:
     def roll(self, unit: str) -> tuple[float, float]:
         """(roll angle [rad], roll rate [rad/s]) of the unit's first chassis body."""
         body = _unit(self.vehicle, unit).chassis.names[0]
-        k = forward_kinematics(self.vehicle.model, self.q, self.v)
-        i = self.vehicle.model.body_index(body)
+        k = forward_kinematics(self.vehicle.tree, self.q, self.v)
+        i = self.vehicle.tree.body_index(body)
         R = k.R[i]
         return math.atan2(R[2, 1], R[2, 2]), float(R[:, 0] @ k.angular_velocity[i])
 
@@ -134,7 +134,7 @@ def wheelbase(unit, steer_axle) -> float:
 
 def input_arrays(vm: VehicleModel, dt: float) -> tuple[InputArrays, int]:
     """The actuator tables of a vehicle (see :mod:`.inputs`) and the pedal history length."""
-    m = vm.model
+    m = vm.tree
     units = {u.name: u for u in vm.combination.units}
     nt = len(vm.tyre_names)
     gain, limit, ackermann, cot = np.zeros(nt), np.zeros(nt), np.zeros(nt), np.zeros(nt)
@@ -243,7 +243,7 @@ def _start(vm: VehicleModel, eq, speed: float, road) -> tuple[np.ndarray, np.nda
     road's grade and crossfall there (about the front axle's ground point), rolling at
     ``speed``; on a slope the tyres and brakes take up the downhill load in the first
     moments of the run."""
-    m = vm.model
+    m = vm.tree
     q, v = eq.q.copy(), np.zeros(vm.dof)
     first = vm.combination.units[0]
     root = m.q_slice(m.joint_names[0])
@@ -353,7 +353,7 @@ class Run:
                 every: int | None = None) -> tuple:  # fmt: skip
         """``n`` steps of ``dt`` (default the run's) from step ``step0`` (time step0·dt),
         recording the steps that ``every`` divides: (status, last step, lifted unit)."""
-        m = self.vm.model
+        m = self.vm.tree
         return loop.run_steps(
             m.arrays,
             self.vm.elements,
@@ -502,7 +502,7 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
     _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     n_steps = round(man.duration / dt)
     rows = n_steps // every + 1
-    m = vm.model
+    m = vm.tree
     sensors = _sensors(vm)
     unit_index = {u.name: k for k, u in enumerate(vm.combination.units)}
     tyre_unit = np.zeros(len(vm.tyre_names), dtype=np.int64)
@@ -595,38 +595,60 @@ def simulate(vehicle: str | Path | Combination | VehicleModel, manoeuvre: str | 
 
 def _control(controller: Controller, view: ControlView, vm: VehicleModel, pr: loop.Probes,
              x) -> None:  # fmt: skip
-    wanted = controller(view) or {}
-    keys = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
-    loads = ("strut_forces", "body_wrenches")
-    unknown = set(wanted) - set(keys) - set(loads)
+    set_commands(controller(view) or {}, vm, pr, x, "controller")
+
+
+COMMANDS = ("steering_wheel_angle", "throttle", "brake", "gear", "clutch")
+"""The driver commands a controller or a co-simulation host may set (rad, then 0..1, gear
+(-1 automatic, 0 neutral), 0..1)."""
+LOADS = ("strut_forces", "body_wrenches")
+
+
+def set_commands(wanted: dict, vm: VehicleModel, pr: loop.Probes, x, who: str) -> None:
+    """Holds ``wanted``'s commands (:data:`COMMANDS`, replacing the driver's), strut forces
+    ``{strut: N}`` and body wrenches ``{body: (fx, fy, fz, mx, my, mz)}`` [N, N m] for the
+    next steps; a ValueError naming ``who`` and the key on an unknown key, name or a value not
+    finite (and then nothing is set)."""
+    unknown = set(wanted) - set(COMMANDS) - set(LOADS)
     if unknown:
         raise ValueError(
-            f"controller returned unknown key(s) {sorted(unknown)}; "
-            f"known: {', '.join((*keys, *loads))}"
+            f"{who} returned unknown key(s) {sorted(unknown)}; "
+            f"known: {', '.join((*COMMANDS, *LOADS))}"
         )
-    for k, key in enumerate(keys):
-        if key in wanted:
-            pr.override[k], pr.mask[k] = float(wanted[key]), 1.0
+    commands = {k: float(wanted[key]) for k, key in enumerate(COMMANDS) if key in wanted}
+    for k, value in commands.items():
+        if not math.isfinite(value):
+            raise ValueError(f"{who}: {COMMANDS[k]}: expected a finite number, got {value!r}")
+    forces = {}
     for name, force in (wanted.get("strut_forces") or {}).items():
         if name not in vm.strut_names:
-            raise ValueError(f"controller: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
-        x.active[vm.strut_names.index(name)] = float(force)
-    names = vm.model.body_names
+            raise ValueError(f"{who}: no strut {name!r}; struts: {', '.join(vm.strut_names)}")
+        if not math.isfinite(float(force)):
+            raise ValueError(f"{who}: strut_forces[{name!r}]: expected a finite force [N]")
+        forces[vm.strut_names.index(name)] = float(force)
+    names = vm.tree.body_names
+    wrenches = {}
     for name, wrench in (wanted.get("body_wrenches") or {}).items():
         if name not in names:
-            raise ValueError(f"controller: no body {name!r}; bodies: {', '.join(names)}")
+            raise ValueError(f"{who}: no body {name!r}; bodies: {', '.join(names)}")
         w = np.asarray(wrench, dtype=float)
         if w.shape != (6,) or not np.all(np.isfinite(w)):
             raise ValueError(
-                f"controller: body_wrenches[{name!r}]: expected 6 finite numbers "
+                f"{who}: body_wrenches[{name!r}]: expected 6 finite numbers "
                 f"(fx, fy, fz [N], mx, my, mz [N m]), got {wrench!r}"
             )
-        pr.wrench[names.index(name)] = w
+        wrenches[names.index(name)] = w
+    for k, value in commands.items():
+        pr.override[k], pr.mask[k] = value, 1.0
+    for e, force in forces.items():
+        x.active[e] = force
+    for i, w in wrenches.items():
+        pr.wrench[i] = w
 
 
 def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
             sensors: list[_Sensor], info: RunInfo) -> Result:  # fmt: skip
-    m = vm.model
+    m = vm.tree
     ch: dict[str, np.ndarray] = {}
     units: dict[str, str] = {}
 
@@ -700,7 +722,7 @@ def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
         }[cp.kind]
         sl = m.q_slice(joint)
         put(f"{cp.towed}.articulation", rec.q[:n, sl.stop - 1], "rad")
-    for c, name in enumerate(("steering_wheel_angle", "throttle", "brake", "gear", "clutch")):
+    for c, name in enumerate(COMMANDS):
         put(f"driver.{name}", rec.cmd[:n, c], "rad" if c == 0 else "1")
     motor = next((u for u in vm.combination.units if u.driveline is not None), None)
     if motor is not None:
@@ -742,5 +764,5 @@ def _lumped_end_rolls(vm: VehicleModel, rec: loop.Record, n: int, u, cg_roll: np
     info = _unit(vm, u.name).chassis
     names = info.names
     k = names.index(info.body_at(mass_properties(u).cg[0]))
-    angle = [rec.q[:n, vm.model.q_slice(name).start] for name in names[1:]]
+    angle = [rec.q[:n, vm.tree.q_slice(name).start] for name in names[1:]]
     return cg_roll - sum(angle[:k], np.zeros(n)), cg_roll + sum(angle[k:], np.zeros(n))
