@@ -31,9 +31,11 @@ from pydantic import (
     model_validator,
 )
 
-from truckdyn.describe.files import Property, SchemaVersion, SpecError, StrictModel
+from truckdyn.describe.files import Property, SchemaVersion, SpecError, StrictModel, key_path
 from truckdyn.describe.plausible import (
     BOUNDS,
+    MAX_AXLES,
+    MAX_UNITS,
     OVERHANG,
     out_of_bounds,
     plausible,
@@ -46,7 +48,7 @@ Number = float  # strict: an int is taken, a bool or a string is not
 Positive = Annotated[Number, Field(gt=0)]
 NonNegative = Annotated[Number, Field(ge=0)]
 Fraction = Annotated[Number, Field(ge=0, le=1)]
-AngleDeg = Annotated[Number, Field(gt=0, le=90)]
+AngleDeg = Annotated[Number, Field(ge=1, le=90)]
 Vec3 = plausible(Annotated[list[Number], Field(min_length=3, max_length=3)], "position")
 PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
 Mass = plausible(Positive, "mass")
@@ -80,7 +82,7 @@ def _increasing_list(values: list[float]) -> list[float]:
 
 def _force_table(rows: list[list[float]]) -> list[list[float]]:
     _strictly_increasing([r[0] for r in rows], "the first column")
-    table_in(rows, None, "force")
+    table_in(rows, "law_input", "force")
     forces = [r[1] for r in rows]
     for i in range(1, len(forces)):
         if forces[i] < forces[i - 1]:
@@ -332,7 +334,7 @@ class TorqueMap(Spec):
 
     speed: Increasing
     throttle: Annotated[list[Fraction], Field(min_length=2), AfterValidator(_increasing_list)]
-    torque: list[list[Number]]
+    torque: list[list[plausible(Number, "moment")]]
 
     @model_validator(mode="after")
     def _shape(self) -> TorqueMap:
@@ -550,7 +552,7 @@ class Unit(Spec):
     payload: list[MassItem] = Field(default_factory=list)
     cabin: Cabin | None = None
     driveline: Driveline | None = None
-    axles: list[Axle] = Field(min_length=1, description="front to rear")
+    axles: list[Axle] = Field(min_length=1, max_length=MAX_AXLES, description="front to rear")
     axle_groups: list[AxleGroup] = Field(default_factory=list)
     aerodynamics: Aerodynamics | None = None
 
@@ -601,9 +603,17 @@ class Combination(Spec):
     schema_version: SchemaVersion
     name: str = ""
     description: str = ""
-    units: list[Unit] = Field(min_length=1)
+    units: list[Unit] = Field(min_length=1, max_length=MAX_UNITS)
     couplings: list[Coupling] = Field(default_factory=list)
     _source: Path | None = PrivateAttr(None)
+    _sources: Sources | None = PrivateAttr(None)
+
+    def error(self, problems: list[tuple[tuple, str]]) -> SpecError:
+        """A :class:`SpecError` of ``(key path, reason)`` problems found after loading, each
+        naming the file its key was written in (the vehicle file if not loaded from one)."""
+        if self._sources is not None:
+            return self._sources.error(problems)
+        return SpecError("\n".join(f"{self.source}: {key_path(loc)}: {r}" for loc, r in problems))
 
     @property
     def source(self) -> str:
@@ -689,6 +699,7 @@ def load_vehicle(name_or_path: str | Path, edits: Mapping[str, Any] | None = Non
     if found:
         raise sources.error(found)
     combination._source = path
+    combination._sources = sources
     return combination
 
 
