@@ -40,30 +40,49 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import AfterValidator, Field, model_validator
 
 from truckdyn.describe.files import SchemaVersion, SpecError, StrictModel, read_yaml, validate
+from truckdyn.describe.plausible import MAX_ITEMS, plausible
 
 Number = float | int
-Pair = list[Number]
+Station = plausible(Number, "position")
+Pair = list[Station]
+
+
+def _a_metre(length: float) -> float:
+    if length < 1.0:
+        raise ValueError(f"{length:g} m: a chassis is at least 1 m long")
+    return length
+
+
+def _a_rise(change: float) -> float:
+    if change <= 0.0:
+        raise ValueError(
+            f"{change:g} N; the force under the shimmed wheel must rise (give the rise, "
+            "positive, in N)"
+        )
+    return change
 
 
 class BendingLoadSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    fz: Number = Field(description="N, ISO z: negative downward")
+    x: Station = Field(description="m from the front end")
+    fz: plausible(Number, "force") = Field(description="N, ISO z: negative downward")
 
 
 class GaugeSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    deflection: Number = Field(description="m, ISO z displacement: negative when sagging")
+    x: Station = Field(description="m from the front end")
+    deflection: plausible(Number, "profile_height") = Field(
+        description="m, ISO z displacement: negative when sagging"
+    )
 
 
 class LoadCaseSpec(StrictModel):
     name: str = ""
-    loads: list[BendingLoadSpec] = Field(min_length=1)
-    gauges: list[GaugeSpec] = Field(min_length=1)
+    loads: list[BendingLoadSpec] = Field(min_length=1, max_length=MAX_ITEMS)
+    gauges: list[GaugeSpec] = Field(min_length=1, max_length=MAX_ITEMS)
 
 
 class _FieldTest(StrictModel):
@@ -72,20 +91,28 @@ class _FieldTest(StrictModel):
     schema_version: SchemaVersion
     name: str = ""
     description: str = ""
-    chassis_length: Number = Field(gt=0, description="m")
+    chassis_length: Annotated[plausible(Number, "length"), AfterValidator(_a_metre)] = Field(
+        gt=0, description="m"
+    )
     supports: Pair = Field(min_length=2, max_length=2, description="m, front then rear")
-    sections: list[Number] = Field([0.0], min_length=1, description="m, x_from of each")
+    sections: list[Station] = Field(
+        [0.0], min_length=1, max_length=MAX_ITEMS, description="m, x_from of each"
+    )
 
 
 class BendingTest(_FieldTest):
     test: Literal["bending"]
-    load_cases: list[LoadCaseSpec] = Field(min_length=1)
+    load_cases: list[LoadCaseSpec] = Field(min_length=1, max_length=MAX_ITEMS)
 
 
 class InclinometerSpec(StrictModel):
-    x: Number = Field(description="m from the front end")
-    roll: Number | None = Field(None, description="rad, ISO: positive left side up")
-    roll_deg: Number | None = Field(None, description="degrees, the same angle")
+    x: Station = Field(description="m from the front end")
+    roll: plausible(Number, "angle") | None = Field(
+        None, description="rad, ISO: positive left side up"
+    )
+    roll_deg: plausible(Number, "angle_deg") | None = Field(
+        None, description="degrees, the same angle"
+    )
 
     @model_validator(mode="after")
     def _one_angle(self) -> InclinometerSpec:
@@ -100,12 +127,14 @@ class InclinometerSpec(StrictModel):
 
 class TorsionTest(_FieldTest):
     test: Literal["torsion"]
-    track: Number = Field(gt=0, description="m, lateral spacing of the wheels")
+    track: plausible(Number, "track") = Field(gt=0, description="m, lateral spacing of the wheels")
     shim_at: Literal["front", "rear"] | None = None
     shim_side: Literal["left", "right"] | None = None
-    shim_height: Number = Field(gt=0, description="m")
-    load_cell_change: Number = Field(description="N, rise under the shimmed wheel")
-    inclinometers: list[InclinometerSpec] = Field(default_factory=list)
+    shim_height: plausible(Number, "height") = Field(gt=0, description="m")
+    load_cell_change: Annotated[plausible(Number, "force"), AfterValidator(_a_rise)] = Field(
+        description="N, rise under the shimmed wheel"
+    )
+    inclinometers: list[InclinometerSpec] = Field(default_factory=list, max_length=MAX_ITEMS)
 
     @model_validator(mode="after")
     def _shim_place_with_inclinometers(self) -> TorsionTest:
@@ -140,7 +169,7 @@ def read_field_test(path: str | Path) -> BendingTest | TorsionTest:
     if not isinstance(data, dict):
         raise SpecError(f"{path}: expected a mapping of keys at the top level")
     kind = data.get("test")
-    if kind not in _TESTS:
+    if not isinstance(kind, str) or kind not in _TESTS:
         raise SpecError(
             f"{path}: test: "
             + ("required key is missing" if kind is None else f"unknown test {kind!r}")
