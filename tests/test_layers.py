@@ -33,6 +33,7 @@ LAYERS = {
     "analysis": 6,  # look: filters, metrics, comparison, figures, PBS
     "view": 6,  # look: the animated 3-D view (HTML, three.js) and its video
     "study": 7,  # many runs on a Dask cluster: sweeps, Monte Carlo, their summary
+    "fit": 7,  # parameters fitted to measured time histories
 }
 TOP = 99
 

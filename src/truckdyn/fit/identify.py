@@ -161,8 +161,14 @@ def _check_columns(meas: Measurement, channels: Sequence[str], result: Result) -
     for c in channels:
         if c not in result:
             raise FitError(f"{meas.path}: column {c}: not a result channel (truckdyn channels)")
+        given = meas.units[c]
+        if given is not None and given != result.unit(c):
+            raise FitError(
+                f"{meas.path}: column {c} is in [{given}] but the channel is in [{result.unit(c)}]"
+            )
+        span = (result.time >= meas.time[0]) & (result.time <= meas.time[-1])
         peak_m = float(np.max(np.abs(meas.signals[c])))
-        peak_s = float(np.max(np.abs(result[c])))
+        peak_s = float(np.max(np.abs(result[c][span]), initial=0.0))
         if peak_s > 0 and not 1 / UNIT_RATIO <= peak_m / peak_s <= UNIT_RATIO:
             raise FitError(
                 f"{meas.path}: column {c}: peak {peak_m:.4g} against {peak_s:.4g} "

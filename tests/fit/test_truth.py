@@ -33,7 +33,7 @@ PARAMS = [
     Parameter("units[trailer].chassis.GJ", 2.0e5, 3.0e6),
     Parameter("units[tractor].cabin.roll_stiffness", 1.0e5, 1.5e6),
 ]
-UNSEEN = Parameter("units[tractor].cabin.front_pivots.longitudinal", 2.0e5, 2.0e7)
+UNSEEN = Parameter("units[trailer].axles[axle1].brake.gain", 1.0e4, 1.0e5)  # no braking
 
 
 def manoeuvre():
