@@ -3,6 +3,8 @@ the report's parts that need no simulation."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 from typer.testing import CliRunner
@@ -111,3 +113,39 @@ def test_uncertainty_of_a_linear_model_is_its_closed_form():
     np.testing.assert_allclose(corr[0, 1], cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1]))
     assert unseen == []
     assert _uncertainty(jac[:, :2] / 10.0)[2] == [0, 1]
+
+
+@pytest.mark.slow  # 12 s: twenty-odd simulations
+def test_the_command_fits_one_parameter_and_writes_its_report(tmp_path):
+    """A noiseless record of a stiffer trailer frame through 4 s of the lane change; the
+    fitted file loads with the value found, the JSON holds exactly the documented keys."""
+    from truckdyn.describe.manoeuvre import find_manoeuvre
+    from truckdyn.describe.vehicle import load_vehicle
+    from truckdyn.run.simulation import simulate
+
+    text = find_manoeuvre("double_lane_change_60kmh").read_text(encoding="utf-8")
+    man = tmp_path / "dlc4.yaml"
+    man.write_text(text.replace("duration: 10.0", "duration: 4.0"), encoding="utf-8")
+    truth = simulate(
+        load_vehicle("tractor_semitrailer_4x2", {"units[trailer].chassis.GJ": 7e5}), man
+    )
+    meas = tmp_path / "m.csv"
+    truth.write_csv(meas, channels=[CH, "trailer.chassis.cg.ay"])
+    args = ["fit", "tractor_semitrailer_4x2", str(man), "--measured", str(meas), "--param", GJ]
+    args += ["-o", str(tmp_path / "fitted.yaml"), "--json", str(tmp_path / "fit.json")]
+    args += ["--weights", f"{CH}=4.4e-4,trailer.chassis.cg.ay=0.1"]
+    res = CliRunner().invoke(cli.app, args)
+    assert res.exit_code == 0, res.output
+    report = json.loads((tmp_path / "fit.json").read_text())
+    assert set(report) == {
+        "parameters", "cost_initial", "cost_final", "simulations", "unidentifiable", "correlation"
+    }  # fmt: skip
+    (p,) = report["parameters"]
+    assert set(p) == {"path", "initial", "value", "std_error"}
+    assert p["initial"] == 1.0e6 and p["value"] == pytest.approx(7e5, rel=1e-3)
+    assert report["cost_final"] < report["cost_initial"] and report["simulations"] > 2
+    assert report["correlation"] == [[1.0]] and report["unidentifiable"] == []
+    fitted = tmp_path / "fitted.yaml"
+    assert "units[trailer].chassis.GJ" in fitted.read_text().splitlines()[3]
+    again = load_vehicle(fitted)
+    assert again.units[1].chassis.GJ == pytest.approx(p["value"])
