@@ -149,3 +149,8 @@ def test_the_command_fits_one_parameter_and_writes_its_report(tmp_path):
     assert "units[trailer].chassis.GJ" in fitted.read_text().splitlines()[3]
     again = load_vehicle(fitted)
     assert again.units[1].chassis.GJ == pytest.approx(p["value"])
+
+
+def test_an_output_that_cannot_be_written_is_refused_before_the_fit(tmp_path):
+    res = _fit(tmp_path, _csv(tmp_path / "m.csv", _good_rows()), "--json", str(tmp_path))
+    assert res.exit_code == 2 and "is a folder" in res.output

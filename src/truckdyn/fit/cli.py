@@ -84,9 +84,12 @@ def fit(
     from truckdyn.describe.files import SpecError
     from truckdyn.fit.identify import Case, FitError, Parameter, write_fitted
     from truckdyn.fit.identify import fit as run_fit
-    from truckdyn.io.files import write_json
+    from truckdyn.io.files import OutputError, check_writable, write_json
 
     try:
+        for out in (output, json_out):
+            if out is not None:
+                check_writable(out)
         params = [Parameter.parse(p) for p in param]
         meas = read_measurement(measured)
         names = list(channel) if channel else list(meas.signals)
@@ -98,7 +101,7 @@ def fit(
             _weights(weights),
             cutoff_hz=cutoff_hz,
         )
-    except (FitError, ComparisonError, SpecError) as err:
+    except (FitError, ComparisonError, SpecError, OutputError) as err:
         _fail(err)
     typer.echo(result.table())
     if result.unidentifiable:
