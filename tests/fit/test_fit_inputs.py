@@ -133,6 +133,7 @@ def test_the_command_fits_one_parameter_and_writes_its_report(tmp_path):
     truth.write_csv(meas, channels=[CH, "trailer.chassis.cg.ay"])
     args = ["fit", "tractor_semitrailer_4x2", str(man), "--measured", str(meas), "--param", GJ]
     args += ["-o", str(tmp_path / "fitted.yaml"), "--json", str(tmp_path / "fit.json")]
+    args += ["--plot", str(tmp_path / "fit.png")]
     args += ["--weights", f"{CH}=4.4e-4,trailer.chassis.cg.ay=0.1"]
     res = CliRunner().invoke(cli.app, args)
     assert res.exit_code == 0, res.output
@@ -147,6 +148,7 @@ def test_the_command_fits_one_parameter_and_writes_its_report(tmp_path):
     assert report["correlation"] == [[1.0]] and report["unidentifiable"] == []
     fitted = tmp_path / "fitted.yaml"
     assert "units[trailer].chassis.GJ" in fitted.read_text().splitlines()[3]
+    assert (tmp_path / "fit.png").stat().st_size > 10_000
     again = load_vehicle(fitted)
     assert again.units[1].chassis.GJ == pytest.approx(p["value"])
 

@@ -73,6 +73,12 @@ def fit(
     cutoff_hz: Annotated[
         float, typer.Option(help="zero-phase Butterworth low-pass of both signals, Hz")
     ] = DEFAULT_CUTOFF_HZ,
+    plot: Annotated[
+        Path | None,
+        typer.Option(
+            "--plot", help="write the measured / initial / fitted overlay figure (.png, .pdf)"
+        ),
+    ] = None,
     json_out: Annotated[
         Path | None, typer.Option("--json", help="write the report as JSON (docs/fit.md)")
     ] = None,
@@ -87,7 +93,7 @@ def fit(
     from truckdyn.io.files import OutputError, check_writable, write_json
 
     try:
-        for out in (output, json_out):
+        for out in (output, json_out, plot):
             if out is not None:
                 check_writable(out)
         params = [Parameter.parse(p) for p in param]
@@ -112,6 +118,14 @@ def fit(
         )
     write_fitted(vehicle, result, output, str(measured))
     typer.echo(f"wrote {output}")
+    if plot is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        from truckdyn.fit.plots import plot_fit
+
+        plot_fit(result, title=Path(str(manoeuvre)).stem, path=plot)
+        typer.echo(f"wrote {plot}")
     if json_out is not None:
         write_json(json_out, result.to_dict())
         typer.echo(f"wrote {json_out}")
