@@ -156,3 +156,14 @@ def test_the_command_fits_one_parameter_and_writes_its_report(tmp_path):
 def test_an_output_that_cannot_be_written_is_refused_before_the_fit(tmp_path):
     res = _fit(tmp_path, _csv(tmp_path / "m.csv", _good_rows()), "--json", str(tmp_path))
     assert res.exit_code == 2 and "is a folder" in res.output
+
+
+def test_the_filtered_noise_matches_filtering_white_noise():
+    """rms of 200 000 samples of unit white noise at 250 Hz through the 45 Hz filter: the
+    closed form to 1 % (the estimate scatters by about 0.3 %)."""
+    from truckdyn.analysis.filters import zero_phase_lowpass
+    from truckdyn.fit.identify import _filtered_noise
+
+    t = np.arange(200_000) / 250.0
+    x = zero_phase_lowpass(t, np.random.default_rng(1).normal(size=t.size), 45.0)
+    assert np.sqrt(np.mean(x**2)) == pytest.approx(_filtered_noise(t, 45.0), rel=0.01)

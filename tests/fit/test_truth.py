@@ -23,6 +23,16 @@ def test_recovers_the_hidden_vehicle_and_flags_what_it_cannot_see():
         assert p.path not in out.unidentifiable
     assert s.UNSEEN.path in out.unidentifiable
     assert out.cost_final < out.cost_initial
+    assert 0.8 < out.misfit < 1.25  # the residuals are the filtered noise
+
+
+@pytest.mark.slow
+def test_a_fit_that_leaves_values_out_is_told_it_misses_the_record():
+    """Only the CG height fitted, GJ and cab roll stiffness left wrong: the CG height comes
+    out biased with a small standard error, and the misfit says why not to trust it."""
+    case = Case(s.manoeuvre(), s.measurement())
+    out = fit(s.VEHICLE, [case], s.PARAMETERS[:1], list(s.NOISE), s.NOISE)
+    assert out.misfit > 2.0
 
 
 @pytest.mark.slow

@@ -88,7 +88,7 @@ def fit(
     values' standard errors and correlation from the Jacobian, unidentifiable ones flagged."""
     from truckdyn.analysis.compare import ComparisonError, read_measurement
     from truckdyn.describe.files import SpecError
-    from truckdyn.fit.identify import Case, FitError, Parameter, write_fitted
+    from truckdyn.fit.identify import MAX_MISFIT, Case, FitError, Parameter, write_fitted
     from truckdyn.fit.identify import fit as run_fit
     from truckdyn.io.files import OutputError, check_writable, write_json
 
@@ -114,6 +114,13 @@ def fit(
         typer.echo(
             "warning: unidentifiable from these data (|correlation| > 0.95, or in a direction "
             f"known worse than 10 %): {', '.join(result.unidentifiable)}",
+            err=True,
+        )
+    if result.misfit > MAX_MISFIT:
+        typer.echo(
+            f"warning: the residuals are {result.misfit:.3g} times what the record's noise "
+            "leaves after the filter: the model misses the record (a value not fitted, a "
+            "wrong tyre), and the standard errors do not include that",
             err=True,
         )
     write_fitted(vehicle, result, output, str(measured))

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from truckdyn.analysis.compare import Measurement, compare, read_measurement
-from truckdyn.analysis.filters import DEFAULT_CUTOFF_HZ
+from truckdyn.analysis.filters import DEFAULT_CUTOFF_HZ, filtfilt_gain, sampling_rate
 from truckdyn.describe import keypaths
 from truckdyn.describe.files import SpecError, read_yaml
 from truckdyn.describe.manoeuvre import Manoeuvre, load_manoeuvre
@@ -42,6 +42,7 @@ from truckdyn.run.simulation import prepare, simulate
 MAX_CORRELATION = 0.95  # |r| above which two parameters are not told apart
 MAX_DIRECTION_STD = 0.10  # relative std error of a direction of J beyond which it is unseen
 DIRECTION_SHARE = 0.3  # |component| in such a direction that flags a parameter
+MAX_MISFIT = 2.0  # residual rms / the filtered noise's beyond which the model misses the record
 DIFF_STEP = 1e-3  # relative forward-difference step of the Jacobian
 UNIT_RATIO = 10.0  # measured/simulated peak ratio beyond which a column's unit is suspect
 
@@ -101,6 +102,7 @@ class FitResult:
     rms_initial: dict[str, float]  # residual rms per "case:channel", channel units
     rms_final: dict[str, float]
     status: str
+    misfit: float  # residual rms at the optimum / the rms filtered white noise would leave
     comparisons: dict = field(default_factory=dict)  # {"initial"/"final": [Comparison]}
 
     def to_dict(self) -> dict:
@@ -136,6 +138,10 @@ class FitResult:
         lines.append(f"{'residual rms':<{w}} {'initial':>11} {'fitted':>11}")
         for n, before in self.rms_initial.items():
             lines.append(f"{n:<{w}} {before:11.4g} {self.rms_final[n]:11.4g}")
+        lines.append(
+            f"misfit {self.misfit:.3g} (residual rms over the filtered noise's; above "
+            f"{MAX_MISFIT:g} the model misses the record and the standard errors omit it)"
+        )
         lines.append(
             f"cost {self.cost_initial:.6g} -> {self.cost_final:.6g}, "
             f"{self.simulations} simulations ({self.status})"
@@ -265,7 +271,8 @@ def fit(
     )
     value = sol.x * scale
     std_rel, corr, unseen = _uncertainty(sol.jac)
-    _, comps1 = run(sol.x)
+    r1, comps1 = run(sol.x)
+    misfit = float(np.sqrt(np.mean(r1**2))) / _filtered_noise(meas[0].time, cutoff_hz)
     return FitResult(
         list(params),
         initial,
@@ -279,8 +286,18 @@ def fit(
         _rms(comps0, cases),
         _rms(comps1, cases),
         sol.message,
+        misfit,
         {"initial": comps0, "final": comps1},
     )
+
+
+def _filtered_noise(time: np.ndarray, cutoff_hz: float | None) -> float:
+    """rms of unit white noise after the zero-phase low-pass: √(mean |H_ff|² over 0..fs/2)."""
+    if cutoff_hz is None:
+        return 1.0
+    fs = sampling_rate(time)
+    f = np.linspace(0.0, 0.5 * fs, 4001)[:-1]
+    return float(np.sqrt(np.mean(filtfilt_gain(f, cutoff_hz, fs) ** 2)))
 
 
 def _soft_l1_cost(r: np.ndarray) -> float:
