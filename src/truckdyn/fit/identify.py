@@ -199,20 +199,8 @@ def fit(
     measured ``channels`` (module docstring). ``weights`` ``{channel: noise rms}`` in the
     channel's unit (default: estimated per case). Raises :class:`FitError` or
     :class:`~truckdyn.describe.files.SpecError` for bad input."""
-    from scipy.optimize import least_squares
-
-    if not params:
-        raise FitError("no parameters to fit (--param PATH=LOW..HIGH)")
     if not channels:
         raise FitError("no channels to fit (--channel NAME)")
-    tree = _plain_tree(vehicle)
-    initial = np.array([_number(tree, p) for p in params])
-    for p, x in zip(params, initial, strict=True):
-        if not p.low <= x <= p.high:
-            raise FitError(
-                f"--param {p.path}: the file's value {x:g} is outside {p.low:g}..{p.high:g}"
-            )
-    scale = np.where(initial != 0.0, np.abs(initial), 1.0)
     mans = [
         c.manoeuvre if isinstance(c.manoeuvre, Manoeuvre) else load_manoeuvre(c.manoeuvre)
         for c in cases
@@ -232,30 +220,63 @@ def fit(
                     f"{m.path}: column {c}: noise rms {s[c]:g} must be positive (--weights)"
                 )
         sigma.append(s)
-    cache: dict[bytes, tuple[np.ndarray, list]] = {}
+    first = [True]
 
-    def run(u: np.ndarray) -> tuple[np.ndarray, list]:
+    def evaluate(combination) -> tuple[np.ndarray, list]:
+        vm = prepare(combination, chassis)
+        parts, comps = [], []
+        for man, m, s in zip(mans, meas, sigma, strict=True):
+            result = simulate(vm, man, dt=dt)
+            if first[0]:
+                _check_columns(m, channels, result)
+            if result.info.status != "success":
+                parts.append(np.full(len(m.time) * len(channels), 1e3))
+                comps.append(None)
+                continue
+            comp = compare(result, m, channels=channels, cutoff_hz=cutoff_hz)
+            comps.append(comp)
+            parts += [(comp.simulated[c] - comp.measured[c]) / s[c] for c in channels]
+        first[0] = False
+        return np.concatenate(parts), comps
+
+    out = solve(vehicle, params, evaluate, max_simulations)
+    out.rms_initial = _rms(out.comparisons["initial"], cases)
+    out.rms_final = _rms(out.comparisons["final"], cases)
+    out.misfit = out.misfit / _filtered_noise(meas[0].time, cutoff_hz)
+    return out
+
+
+def solve(
+    vehicle: str | Path, params: Sequence[Parameter], evaluate, max_evaluations: int
+) -> FitResult:
+    """The least-squares fit of ``params`` (module docstring): ``evaluate(combination)`` gives
+    the residuals of a trial vehicle in noise units and what to keep of the trial (kept for
+    the start and the optimum under ``comparisons``). ``misfit`` is left as the residuals' rms
+    at the optimum; ``rms_initial``/``rms_final`` empty."""
+    from scipy.optimize import least_squares
+
+    if not params:
+        raise FitError("no parameters to fit (--param PATH=LOW..HIGH)")
+    tree = _plain_tree(vehicle)
+    initial = np.array([_number(tree, p) for p in params])
+    for p, x in zip(params, initial, strict=True):
+        if not p.low <= x <= p.high:
+            raise FitError(
+                f"--param {p.path}: the file's value {x:g} is outside {p.low:g}..{p.high:g}"
+            )
+    scale = np.where(initial != 0.0, np.abs(initial), 1.0)
+    path = find_vehicle(vehicle)
+    cache: dict[bytes, tuple[np.ndarray, object]] = {}
+
+    def run(u: np.ndarray) -> tuple[np.ndarray, object]:
         key = np.asarray(u, dtype=float).tobytes()
         if key not in cache:
             edits = {p.path: float(x) for p, x in zip(params, u * scale, strict=True)}
-            vm = prepare(load_vehicle(find_vehicle(vehicle), edits), chassis)
-            parts, comps = [], []
-            for man, m, s in zip(mans, meas, sigma, strict=True):
-                result = simulate(vm, man, dt=dt)
-                if not cache:
-                    _check_columns(m, channels, result)
-                if result.info.status != "success":
-                    parts.append(np.full(len(m.time) * len(channels), 1e3))
-                    comps.append(None)
-                    continue
-                comp = compare(result, m, channels=channels, cutoff_hz=cutoff_hz)
-                comps.append(comp)
-                parts += [(comp.simulated[c] - comp.measured[c]) / s[c] for c in channels]
-            cache[key] = (np.concatenate(parts), comps)
+            cache[key] = evaluate(load_vehicle(path, edits))
         return cache[key]
 
     u0 = initial / scale
-    r0, comps0 = run(u0)
+    r0, kept0 = run(u0)
     sol = least_squares(
         lambda u: run(u)[0],
         u0,
@@ -267,27 +288,25 @@ def fit(
         f_scale=1.0,
         diff_step=DIFF_STEP,
         x_scale=1.0,
-        max_nfev=max_simulations,
+        max_nfev=max_evaluations,
     )
-    value = sol.x * scale
     std_rel, corr, unseen = _uncertainty(sol.jac)
-    r1, comps1 = run(sol.x)
-    misfit = float(np.sqrt(np.mean(r1**2))) / _filtered_noise(meas[0].time, cutoff_hz)
+    r1, kept1 = run(sol.x)
     return FitResult(
         list(params),
         initial,
-        value,
+        sol.x * scale,
         std_rel * scale,
         corr,
         float(_soft_l1_cost(r0)),
         float(sol.cost),
         len(cache),
         [params[i].path for i in unseen],
-        _rms(comps0, cases),
-        _rms(comps1, cases),
+        {},
+        {},
         sol.message,
-        misfit,
-        {"initial": comps0, "final": comps1},
+        float(np.sqrt(np.mean(r1**2))),
+        {"initial": kept0, "final": kept1},
     )
 
 
