@@ -32,6 +32,10 @@ def test_a_fit_that_leaves_values_out_is_told_it_misses_the_record():
     out biased with a small standard error, and the misfit says why not to trust it."""
     case = Case(s.manoeuvre(), s.measurement())
     out = fit(s.VEHICLE, [case], s.PARAMETERS[:1], list(s.NOISE), s.NOISE)
+    print(
+        f"\nCG height alone: {out.value[0]:.4f} ± {out.std_error[0]:.2g} m, misfit {out.misfit:.3g}"
+    )
+    assert abs(out.value[0] - s.TRUTH[s.PARAMETERS[0].path]) > 5.0 * out.std_error[0]
     assert out.misfit > 2.0
 
 

@@ -139,7 +139,7 @@ class FitResult:
         for n, before in self.rms_initial.items():
             lines.append(f"{n:<{w}} {before:11.4g} {self.rms_final[n]:11.4g}")
         lines.append(
-            f"misfit {self.misfit:.3g} (residual rms over the filtered noise's; above "
+            f"misfit {self.misfit:.3g} (residual rms over what the noise alone leaves; above "
             f"{MAX_MISFIT:g} the model misses the record and the standard errors omit it)"
         )
         lines.append(
