@@ -16,7 +16,7 @@ import typer
 
 from truckdyn.analysis.cli import channels, compare, validate
 from truckdyn.assemble.cli import schema, vehicle_app
-from truckdyn.fit.cli import fit
+from truckdyn.fit.cli import fit, fit_steady
 from truckdyn.io.files import write_atomic, write_json
 from truckdyn.run.cli import pbs, run
 from truckdyn.steady.cli import srt, steady, steady_compare
@@ -92,6 +92,7 @@ app.command("view")(view)
 app.command("study")(study)
 app.command("study-plot")(study_plot)
 app.command("fit")(fit)
+app.command("fit-steady")(fit_steady)
 
 
 def _fail(message: str, code: int) -> None:

@@ -60,3 +60,17 @@ def test_recovers_trailer_gj_and_payload_height_from_steady_roll():
     assert out.unidentifiable == []
     # as close to the readings as the hidden vehicle is (within what the robust loss moves)
     assert out.misfit <= 1.02 * np.sqrt(np.mean(((truth - noisy) / NOISE) ** 2))
+
+
+def test_the_command_refuses_a_bad_steady_roll_file(tmp_path):
+    from typer.testing import CliRunner
+
+    from truckdyn import cli
+
+    f = tmp_path / "roll.csv"
+    f.write_text("ay,trailer@1.6 [deg]\n1,0.1\n")
+    args = ["fit-steady", "tractor_semitrailer_4x2", "--measured", str(f), "--noise-rms", "2e-4"]
+    args += ["--param", "units[trailer].chassis.GJ=3e5..2e6", "-o", str(tmp_path / "v.yaml")]
+    res = CliRunner().invoke(cli.app, args)
+    assert res.exit_code == 2
+    assert "roll.csv" in res.output and "trailer@1.6" in res.output

@@ -36,6 +36,34 @@ def _weights(items: list[str] | None) -> dict[str, float] | None:
     return out
 
 
+def _report(vehicle: str, result, output: Path, source: str) -> None:
+    """The table, the warnings and the fitted vehicle file."""
+    from truckdyn.fit.identify import MAX_MISFIT, write_fitted
+
+    typer.echo(result.table())
+    if result.unidentifiable:
+        typer.echo(
+            "warning: unidentifiable from these data (|correlation| > 0.95, or in a direction "
+            f"known worse than 10 %): {', '.join(result.unidentifiable)}",
+            err=True,
+        )
+    if result.misfit > MAX_MISFIT:
+        typer.echo(
+            f"warning: the residuals are {result.misfit:.3g} times what the noise alone "
+            "leaves: the model misses the data (a value not fitted, a wrong tyre), and the "
+            "standard errors do not include that",
+            err=True,
+        )
+    write_fitted(vehicle, result, output, source)
+    typer.echo(f"wrote {output}")
+
+
+PARAM_HELP = (
+    "a vehicle-file value to fit, by key path, with bounds (repeatable): "
+    "units[trailer].chassis.GJ=3e5..2e6"
+)
+
+
 def fit(
     vehicle: Annotated[str, typer.Argument(help="vehicle file, or a shipped vehicle's name")],
     manoeuvre: Annotated[str, typer.Argument(help="manoeuvre file, or a shipped manoeuvre's name")],
@@ -50,8 +78,7 @@ def fit(
         typer.Option(
             "--param",
             metavar="PATH=LOW..HIGH",
-            help="a vehicle-file value to fit, by key path, with bounds (repeatable): "
-            "units[trailer].chassis.GJ=3e5..2e6",
+            help=PARAM_HELP,
         ),
     ],
     output: Annotated[Path, typer.Option("-o", "--output", help="the fitted vehicle file")],
@@ -88,7 +115,7 @@ def fit(
     values' standard errors and correlation from the Jacobian, unidentifiable ones flagged."""
     from truckdyn.analysis.compare import ComparisonError, read_measurement
     from truckdyn.describe.files import SpecError
-    from truckdyn.fit.identify import MAX_MISFIT, Case, FitError, Parameter, write_fitted
+    from truckdyn.fit.identify import Case, FitError, Parameter
     from truckdyn.fit.identify import fit as run_fit
     from truckdyn.io.files import OutputError, check_writable, write_json
 
@@ -109,22 +136,7 @@ def fit(
         )
     except (FitError, ComparisonError, SpecError, OutputError) as err:
         _fail(err)
-    typer.echo(result.table())
-    if result.unidentifiable:
-        typer.echo(
-            "warning: unidentifiable from these data (|correlation| > 0.95, or in a direction "
-            f"known worse than 10 %): {', '.join(result.unidentifiable)}",
-            err=True,
-        )
-    if result.misfit > MAX_MISFIT:
-        typer.echo(
-            f"warning: the residuals are {result.misfit:.3g} times what the record's noise "
-            "leaves after the filter: the model misses the record (a value not fitted, a "
-            "wrong tyre), and the standard errors do not include that",
-            err=True,
-        )
-    write_fitted(vehicle, result, output, str(measured))
-    typer.echo(f"wrote {output}")
+    _report(vehicle, result, output, str(measured))
     if plot is not None:
         import matplotlib
 
@@ -133,6 +145,41 @@ def fit(
 
         plot_fit(result, title=Path(str(manoeuvre)).stem, path=plot)
         typer.echo(f"wrote {plot}")
+    if json_out is not None:
+        write_json(json_out, result.to_dict())
+        typer.echo(f"wrote {json_out}")
+
+
+def fit_steady(
+    vehicle: Annotated[str, typer.Argument(help="vehicle file, or a shipped vehicle's name")],
+    measured: Annotated[
+        Path,
+        typer.Option("--measured", help="steady-roll CSV: ay, then UNIT@X roll columns (rad)"),
+    ],
+    param: Annotated[list[str], typer.Option("--param", metavar="PATH=LOW..HIGH", help=PARAM_HELP)],
+    noise_rms: Annotated[
+        float, typer.Option("--noise-rms", help="the roll sensors' noise rms, rad")
+    ],
+    output: Annotated[Path, typer.Option("-o", "--output", help="the fitted vehicle file")],
+    json_out: Annotated[
+        Path | None, typer.Option("--json", help="write the report as JSON (docs/fit.md)")
+    ] = None,
+) -> None:
+    """Fit vehicle-file values (key paths) so the steady model's roll at the measured
+    stations matches measured roll against lateral acceleration (docs/fit.md)."""
+    from truckdyn.describe.files import SpecError
+    from truckdyn.fit.identify import FitError, Parameter
+    from truckdyn.fit.steady import fit_steady as run_fit
+    from truckdyn.io.files import OutputError, check_writable, write_json
+
+    try:
+        for out in (output, json_out):
+            if out is not None:
+                check_writable(out)
+        result = run_fit(vehicle, measured, [Parameter.parse(p) for p in param], noise_rms)
+    except (FitError, SpecError, OutputError) as err:
+        _fail(err)
+    _report(vehicle, result, output, str(measured))
     if json_out is not None:
         write_json(json_out, result.to_dict())
         typer.echo(f"wrote {json_out}")
