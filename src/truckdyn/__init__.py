@@ -12,6 +12,7 @@ SI units and ISO 8855 axes (x forward, y left, z up) everywhere inside; angles i
     result["tractor.chassis.cg.ay"]                              # a channel, SI units
     truckdyn.rollover_threshold(vehicle).srt_g                    # static rollover, in g
     table = truckdyn.run_study("srt_ra_4x2", "results/study")     # many runs: a DataFrame
+    cosim = truckdyn.Cosim(vehicle, initial_speed=16.7)          # stepped by a host
 
 Everything else lives in the packages (``docs/architecture.md``).
 """
@@ -19,6 +20,7 @@ Everything else lives in the packages (``docs/architecture.md``).
 from importlib import metadata
 
 from truckdyn.constants import G
+from truckdyn.cosim import Cosim
 from truckdyn.describe.files import SpecError
 from truckdyn.describe.manoeuvre import load_manoeuvre, shipped_manoeuvres
 from truckdyn.describe.study import load_study, shipped_studies
@@ -26,14 +28,15 @@ from truckdyn.describe.vehicle import load_vehicle, shipped_vehicles
 from truckdyn.io.result import Result
 from truckdyn.run.simulation import ControlView, simulate
 from truckdyn.run.simulation import prepare as build
-from truckdyn.steady.model import steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
 from truckdyn.study.engine import run_study
 
 __version__ = metadata.version("truckdyn")
 
 __all__ = [
     "ControlView",
+    "Cosim",
     "G",
     "Result",
     "SpecError",

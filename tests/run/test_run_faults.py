@@ -107,7 +107,7 @@ def run_lifted(vm, height: float, duration: float) -> Result:
         }
     )
     run = start_run(vm, man)
-    root = vm.model.q_slice(vm.model.joint_names[0])
+    root = vm.tree.q_slice(vm.tree.joint_names[0])
     run.q[root.start + 2] += height
     status, last, unit = run.advance(0, run.n_steps + 1)
     return run.finish(status, last + 1, unit, {"method": "leapfrog", "dt": run.dt})

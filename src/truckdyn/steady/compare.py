@@ -15,7 +15,8 @@ import numpy as np
 
 from truckdyn.constants import G
 from truckdyn.describe.vehicle import Combination, with_chassis
-from truckdyn.steady.model import SteadyResult, steady_state
+from truckdyn.steady.results import SteadyResult
+from truckdyn.steady.solve import steady_state
 
 
 def _summary(r: SteadyResult, unit: str, sensors: np.ndarray) -> dict:
@@ -27,16 +28,7 @@ def _summary(r: SteadyResult, unit: str, sensors: np.ndarray) -> dict:
         "twist_deg": math.degrees(u.twist),
         "sensor_roll_deg": np.degrees(r.roll(unit, sensors)).tolist(),
         "suspension_roll_deg": np.degrees(suspension).tolist(),
-        "axles": [
-            {
-                "unit": a.unit,
-                "axle": a.axle,
-                "fz_left": a.fz_left,
-                "fz_right": a.fz_right,
-                "ltr": a.ltr,
-            }
-            for a in r.axles
-        ],
+        "axles": [a.to_dict() for a in r.axles],
     }
 
 

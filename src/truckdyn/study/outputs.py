@@ -24,8 +24,8 @@ from truckdyn.describe.study import RUN_OUTPUTS
 from truckdyn.describe.vehicle import Combination
 from truckdyn.io.result import Result
 from truckdyn.run.simulation import VehicleModel
-from truckdyn.steady.model import steady_state
 from truckdyn.steady.rollover import rollover_threshold
+from truckdyn.steady.solve import steady_state
 
 
 def channel_stat(time: np.ndarray, x: np.ndarray, stat: str) -> float:
