@@ -1,5 +1,5 @@
 """Vehicle parameters fitted to steady roll data: measured roll at named chassis stations
-against lateral acceleration, the steady model of :mod:`truckdyn.steady.model` in place of
+against lateral acceleration, the steady model of :mod:`truckdyn.steady` in place of
 the time simulation, the solver and uncertainty of :func:`truckdyn.fit.identify.solve`.
 
 A steady-roll CSV has a header line, then one row per steady state: the first column ``ay``
@@ -20,7 +20,8 @@ from pathlib import Path
 import numpy as np
 
 from truckdyn.fit.identify import FitError, FitResult, Parameter, solve
-from truckdyn.steady.model import SteadyModel, SteadyStateError, steady_state
+from truckdyn.steady.solve import SteadyStateError, steady_state
+from truckdyn.steady.vehicle import SteadyVehicle
 
 
 @dataclass(frozen=True)
@@ -78,10 +79,10 @@ def read_steady_roll(path: str | Path) -> SteadyRoll:
 
 def steady_roll(combination, ay: np.ndarray, sensors: Sequence[tuple[str, float]]) -> np.ndarray:
     """The steady model's roll (rad), shape (len(sensors), len(ay))."""
-    model = SteadyModel(combination)
+    compiled = SteadyVehicle(combination)
     out = np.empty((len(sensors), len(ay)))
     for j, a in enumerate(ay):
-        r = steady_state(combination, float(a), model=model)
+        r = steady_state(combination, float(a), compiled=compiled)
         for i, (unit, x) in enumerate(sensors):
             out[i, j] = r.roll(unit, [x])[0]
     return out
