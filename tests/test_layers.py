@@ -35,6 +35,7 @@ LAYERS = {
     "cosim": 6,  # the vehicle stepped by a host; the FMU
     "view": 6,  # look: the animated 3-D view (HTML, three.js) and its video
     "study": 7,  # many runs on a Dask cluster: sweeps, Monte Carlo, their summary
+    "fit": 7,  # parameters fitted to measured time histories
 }
 TOP = 99
 
