@@ -13,6 +13,7 @@ SI units and ISO 8855 axes (x forward, y left, z up) everywhere inside; angles i
     truckdyn.rollover_threshold(vehicle).srt_g                    # static rollover, in g
     table = truckdyn.run_study("srt_ra_4x2", "results/study")     # many runs: a DataFrame
     cosim = truckdyn.Cosim(vehicle, initial_speed=16.7)          # stepped by a host
+    truckdyn.identify(vehicle, cases, params, channels)          # fit to measurements
 
 Everything else lives in the packages (``docs/architecture.md``).
 """
@@ -29,6 +30,7 @@ __getattr__, __dir__ = lazy_exports(
         "G": "truckdyn.constants",
         "Cosim": "truckdyn.cosim",
         "SpecError": "truckdyn.describe.files",
+        "identify": "truckdyn.fit.identify:fit",
         "load_manoeuvre": "truckdyn.describe.manoeuvre",
         "shipped_manoeuvres": "truckdyn.describe.manoeuvre",
         "load_study": "truckdyn.describe.study",
@@ -54,6 +56,7 @@ __all__ = [
     "Result",
     "SpecError",
     "build",
+    "identify",
     "load_manoeuvre",
     "load_study",
     "load_vehicle",
