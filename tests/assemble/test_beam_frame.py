@@ -6,10 +6,24 @@ import numpy as np
 import pytest
 
 from truckdyn.assemble import build_vehicle, vehicle_info
-from truckdyn.assemble.beam_frame import CY, CZ, DPHI, DV, DW, PL, PV, TX, march
+from truckdyn.assemble.beam_kernel import (
+    CY,
+    CZ,
+    DPHI,
+    DV,
+    DW,
+    PL,
+    PV,
+    TX,
+    _balance,
+    _measure,
+    _solve_mounts,
+    march,
+    new_beam_work,
+)
 from truckdyn.chassis.beam import BeamChassis, solve
 from truckdyn.chassis.values import PointLoad, Support
-from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle
+from truckdyn.describe.vehicle import load_vehicle, shipped_vehicle, with_chassis
 
 
 def _flatbed(**chassis):
@@ -32,7 +46,7 @@ def flatbed():
 def test_the_shipped_flatbed_trailer_is_a_beam_whose_mount_loads_balance(flatbed):
     vm, eq = flatbed
     assert [u.chassis.kind for u in vm.units] == ["lumped", "beam"]
-    loads = eq.work.beam.solved
+    loads = eq.work.beam.expected
     weight = vm.total_mass * 9.81
     assert abs(loads[:, PV].sum()) < 1e-9 * weight
     assert eq.work.beam.imbalance.max() < 1e-6 * weight  # the lumped masses balance the body
@@ -43,7 +57,7 @@ def test_the_march_matches_the_beam_solver_on_the_same_loads(flatbed):
     supports at the two reference stations: same deflections and twist (reactions ≈ 0)."""
     vm, eq = flatbed
     ba = vm.beams
-    loads = eq.work.beam.solved.copy()
+    loads = eq.work.beam.expected.copy()
     loads[:, CY] = loads[:, CZ] = 0.0
     loads[:, PL] = np.linspace(-1.0, 1.0, len(loads)) * 1e3  # some lateral load too
     loads[:, PL] -= loads[:, PL].mean()
@@ -111,3 +125,38 @@ def test_the_error_estimate_re_solves_only_when_the_loads_move(flatbed, parked):
     pushed = parked(vm, 1.0, {"trailer.frame": (0.0, 0.0, -2e4, 0.0, 0.0, 0.0)})
     steps, resolves = (pushed.result.info.solver[k] for k in ("beam_steps", "beam_resolves"))
     assert steps >= 250 and 0 < resolves < steps
+
+
+def test_the_mount_solve_is_the_dense_solve_with_a_lash_engaged():
+    """The implicit mount solve (its I + G K factorised once, with row swaps) against numpy's
+    dense solve of (I + G K) δ = δ₀ + G K δ_last, on the 4x2 with both units on beams and the
+    fifth wheel's roll lash engaged (its spring joins the two frames: the rows swap)."""
+    c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
+    vm = build_vehicle(with_chassis(c, {u.name: "beam" for u in c.units}))
+    ba, ea, m = vm.beams, vm.elements, vm.model.arrays
+    bw = new_beam_work(ba, ea.st_pa.shape[0], vm.model.nb, vm.model.nv)
+    q = vm.model.rest_q()
+    q[ea.ls_iq] = 1.5 * ea.ls_lash  # past every lash
+    rng = np.random.default_rng(1)
+    bw.loads[:, :] = rng.normal(0.0, 1e3, bw.loads.shape)
+    for f in range(len(ba.body)):
+        _balance(ba, f, bw)
+    bw.previous[:, :] = rng.normal(0.0, 1e-3, bw.previous.shape)
+    loads, previous = bw.loads.copy(), bw.previous.copy()
+    _solve_mounts(m, ba, ea, q, bw, True)
+    nm = len(ba.mount_kind)
+    G = np.zeros((nm, nm))
+    for f in range(len(ba.body)):
+        lo, hi, g0 = ba.mount_ptr[f], ba.mount_ptr[f + 1], ba.g_ptr[f]
+        G[lo:hi, lo:hi] = ba.g[g0 : g0 + (hi - lo) ** 2].reshape(hi - lo, hi - lo)
+    K = bw.k
+    assert (K != 0.0)[: ba.mount_ptr[1], ba.mount_ptr[1] :].any()  # the lash joins the frames
+    assert (bw.pivot != np.arange(nm)).any()
+    free = np.zeros_like(previous)
+    measure = np.zeros((2, nm))
+    for f in range(len(ba.body)):
+        march(ba, f, loads, free)
+    for i in range(nm):
+        measure[:, i] = _measure(ba, i, free), _measure(ba, i, previous)
+    dense = np.linalg.solve(np.eye(nm) + G @ K, measure[0] + G @ K @ measure[1])
+    assert bw.b[:, 0] == pytest.approx(dense, rel=1e-9, abs=1e-12 * np.abs(dense).max())

@@ -17,7 +17,7 @@ from truckdyn.road.kernel import RoadArrays
 from truckdyn.tyres.kernel import relax
 from truckdyn.tyres.mf import N_OUT
 
-from .beam_frame import (
+from .beam_kernel import (
     DPHI,
     BeamArrays,
     BeamWork,
@@ -124,87 +124,84 @@ def accelerations(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: 
     aba_passes(m, d, d.tau, d.fext, qdd)
 
 
-DEFLECTION_TOL = 1.0e-4
-"""m: the beam coupling is converged when no node's deflection moves by more than this."""
-TWIST_TOL = 1.0e-2 * np.pi / 180.0
-"""rad (0.01°): the same for the twist."""
 MAX_COUPLING_ITERATIONS = 30
 
 
 @njit(cache=True, error_model="numpy")
 def predict_beam(ba: BeamArrays, ea: ElementArrays, bw: BeamWork) -> None:
-    """Before a run's step: when the deformation moved by more than the coupling's
-    tolerances (:data:`DEFLECTION_TOL`, :data:`TWIST_TOL`) over the last step, it and the
-    roll feedback's couple are extrapolated linearly from the last two steps (the predictor
-    of :func:`coupled_beam_step`, which then re-solves: a prediction is never kept unsolved).
-    Converged steps move smoothly, so the prediction is within the tolerances most of the
-    time and the step needs no re-evaluation of the dynamics; a deformation that moves less
-    is left to the error estimate."""
-    deformation, last = bw.deformation, bw.last
-    worst = 0.0
-    for n in range(deformation.shape[0]):
+    """Before a run's step: the deformation and the loads it answers (``bw.expected``)
+    extrapolated linearly in time from the last two solves, and the roll feedback's couple
+    from the last two steps. The beam is linear in its loads, so the extrapolated
+    deformation is the solve of the extrapolated loads: the error estimate
+    (:func:`~.beam_kernel.error_estimate`) bounds its error by the difference of the loads
+    collected on it from those, and keeps it (its mounts moved, nothing solved) while that
+    bound is within the tolerances."""
+    bw.counts[0] += 1
+    at0, at1 = bw.solved_at[0], bw.solved_at[1]
+    r = (bw.counts[0] - at1) / (at1 - at0) if at1 > at0 else 0.0
+    for n in range(bw.deformation.shape[0]):
         for c in range(3):
-            step = abs(deformation[n, c] - last[n, c])
-            worst = max(worst, step / (TWIST_TOL if c == DPHI else DEFLECTION_TOL))
-    predict = worst > 1.0
-    for n in range(deformation.shape[0]):
-        for c in range(3):
-            step = deformation[n, c] - last[n, c]
-            last[n, c] = deformation[n, c]
-            if predict:
-                deformation[n, c] += step
+            bw.deformation[n, c] = bw.shape[n, c] + r * (bw.shape[n, c] - bw.older_shape[n, c])
+        for c in range(5):
+            bw.expected[n, c] = bw.solved[n, c] + r * (bw.solved[n, c] - bw.older[n, c])
     for i in range(bw.couple.shape[0]):
         step = bw.couple[i] - bw.couple_last[i]
         bw.couple_last[i] = bw.couple[i]
-        if predict:
-            bw.couple[i] += step
-    bw.predicted[0] = 1.0 if predict else 0.0
-    if predict:
-        move_mounts(ba, ea.st_pa, bw)
+        bw.couple[i] += step
+    move_mounts(ba, ea.st_pa, bw)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def keep_solve(bw: BeamWork) -> None:
+    """The step's solve becomes the last of the two the predictor extrapolates from."""
+    bw.older[:, :] = bw.solved
+    bw.older_shape[:, :] = bw.shape
+    bw.solved[:, :] = bw.expected
+    bw.shape[:, :] = bw.deformation
+    bw.solved_at[0] = bw.solved_at[1]
+    bw.solved_at[1] = bw.counts[0]
 
 
 @njit(cache=True, error_model="numpy")
 def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data,
                       q: np.ndarray, v: np.ndarray, x: Work, qdd: np.ndarray) -> None:  # fmt: skip
-    """The beam chassis' step of a run after :func:`accelerations` at (q, v), converged with
-    the dynamics at this state. The deformation D and the dynamics form an algebraic loop:
-    the mount loads and the roll feedback's couple (``bw.couple``) change the bodies'
-    accelerations, hence the joints' and d'Alembert loads the solve F takes. So when the
-    error estimate re-solves, D_{k+1} = D_k + ω_k (F(D_k) − D_k) with the dynamics
-    re-evaluated on each D_{k+1}, until no node moves by more than :data:`DEFLECTION_TOL`
-    and :data:`TWIST_TOL`, ω being Aitken's (Irons–Tuck) factor, which damps the loop's
+    """The beam chassis' step of a run after :func:`predict_beam` and :func:`accelerations`
+    at (q, v), converged with the dynamics at this state. The deformation D and the dynamics
+    form an algebraic loop: the mount loads and the roll feedback's couple (``bw.couple``)
+    change the bodies' accelerations, hence the joints' and d'Alembert loads the solve F
+    takes. So when the error estimate re-solves, D_{k+1} = D_k + ω_k (F(D_k) − D_k) with the
+    dynamics re-evaluated on each D_{k+1}, until no node moves by more than the frame's
+    deformation tolerances, ω being Aitken's (Irons–Tuck) factor, which damps the loop's
     alternating mode; and the dynamics are re-evaluated too while the couple they used
-    differs from the one of the loads collected on them by more than the frame's
-    ``moment_tol`` (a couple lagged by a step gives a first-order error: 0.5 % of the
-    tractor's lateral acceleration peak in the 60 km/h lane change at 4 ms). ``qdd`` is left
-    as the accelerations of the last evaluation; ``bw.counts`` counts steps, re-solves and
+    differs from the one of the loads collected on them by more than the frame's couple
+    tolerance (a couple lagged by a step gives a first-order error: 0.5 % of the tractor's
+    lateral acceleration peak in the 60 km/h lane change at 4 ms). ``qdd`` is left as the
+    accelerations of the last evaluation; ``bw.counts`` counts steps, re-solves and
     re-evaluations."""
     bw = x.beam
     if ba.body.shape[0] == 0:
         return
-    bw.counts[0] += 1
-    used = bw.couple.copy()
+    bw.couple_used[:] = bw.couple
     solved = beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw,
-                       bw.predicted[0] > 0.0)  # fmt: skip
-    if solved:
-        bw.counts[1] += 1
+                       False)  # fmt: skip
     deformation, previous, residual = bw.deformation, bw.previous, bw.residual
     omega = min(1.0, max(0.1, bw.omega[0]))
     for k in range(MAX_COUPLING_ITERATIONS):
         worst, num, den = 0.0, 0.0, 0.0
-        for i in range(used.shape[0]):
-            if ba.frame_of[i] >= 0:
-                worst = max(worst, abs(bw.couple[i] - used[i]) / ba.tol[ba.frame_of[i], 1])
+        for i in range(bw.couple.shape[0]):
+            f = ba.frame_of[i]
+            if f >= 0:
+                worst = max(worst, abs(bw.couple[i] - bw.couple_used[i]) / ba.tol[f, 2])
         if solved:
-            for n in range(deformation.shape[0]):
-                for c in range(3):
-                    r = (deformation[n, c] - previous[n, c]) / (TWIST_TOL if c == DPHI
-                                                                else DEFLECTION_TOL)  # fmt: skip
-                    worst = max(worst, abs(r))
-                    dr = r - residual[n, c]
-                    num += residual[n, c] * dr
-                    den += dr * dr
-                    residual[n, c] = r
+            for f in range(ba.body.shape[0]):
+                for n in range(ba.ptr[f], ba.ptr[f + 1]):
+                    for c in range(3):
+                        r = (deformation[n, c] - previous[n, c]) / ba.tol[f, 1 if c == DPHI else 0]
+                        worst = max(worst, abs(r))
+                        dr = r - residual[n, c]
+                        num += residual[n, c] * dr
+                        den += dr * dr
+                        residual[n, c] = r
         if worst <= 1.0:
             break  # F(D_k) kept: within the tolerances of D_k, on which qdd was evaluated
         if solved:
@@ -215,11 +212,15 @@ def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data
                     deformation[n, c] = previous[n, c] + omega * (deformation[n, c]
                                                                   - previous[n, c])  # fmt: skip
             move_mounts(ba, ea.st_pa, bw)
-        used[:] = bw.couple
+        bw.couple_used[:] = bw.couple
         accelerations(m, ea, d, q, v, x, qdd)
-        beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw, solved)
+        solved = beam_step(m, ba, ea, d, q, v, qdd, x.strut_points, x.strut_force, d.fext, bw,
+                           solved) or solved  # fmt: skip
         bw.counts[2] += 1
     bw.omega[0] = omega
+    if solved:
+        bw.counts[1] += 1
+        keep_solve(bw)
 
 
 @njit(cache=True, error_model="numpy")

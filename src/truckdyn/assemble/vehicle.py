@@ -25,7 +25,8 @@ from truckdyn.tyres import radii
 from truckdyn.tyres.model import TyreModel
 
 from . import kernel
-from .beam_frame import BeamArrays, beam_step, build_beam_arrays
+from .beam_build import build_beam_arrays
+from .beam_kernel import BeamArrays, beam_step
 from .builder import VehicleBuilder
 from .chassis import ChassisBodies, add_chassis
 from .couplings import add_towed, removed_masses
@@ -194,7 +195,7 @@ class VehicleDynamics:
 
     def beam_step(self, q: np.ndarray, v: np.ndarray, qdd: np.ndarray, force: bool) -> bool:
         """The beam chassis' step after :meth:`accelerations` at (q, v) (see
-        :mod:`.beam_frame`)."""
+        :mod:`.beam_kernel`)."""
         x = self.work
         return beam_step(
             self._m,
@@ -256,7 +257,7 @@ def build_vehicle(source: str | Path | Combination) -> VehicleModel:
                 )
             )
     model, ea = vb.build()
-    beams = build_beam_arrays(vb, model, c, chassis, removed)
+    beams = build_beam_arrays(vb, model, ea, c, chassis, removed)
     masses = model.arrays.mass
     unit_mass = {u.name: 0.0 for u in c.units}
     for i, b in enumerate(vb.bodies):

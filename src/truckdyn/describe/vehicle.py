@@ -438,14 +438,16 @@ class LumpedOptions(Spec):
 
 
 class BeamOptions(Spec):
-    """The quasi-static beam: segments (a count or lengths) and the error-estimate
-    tolerances that decide a re-solve (docs/physics.md, error estimate)."""
+    """The quasi-static beam: segments (a count or lengths), the deformation tolerances a
+    run keeps it within (its coupling's convergence, the error estimate that decides a
+    re-solve) and the roll feedback's couple tolerance (docs/physics.md, error estimate)."""
 
     segments: (
         plausible(Annotated[int, Field(ge=1)], "count")
         | Annotated[list[plausible(Positive, "length")], Field(min_length=1, max_length=1000)]
     ) = 50
-    force_tol: Positive = Field(50.0, description="N")
+    deflection_tol: Positive = Field(1.0e-4, description="m")
+    twist_tol_deg: Positive = Field(0.01, description="deg")
     moment_tol: Positive = Field(50.0, description="N m")
 
     @model_validator(mode="before")

@@ -29,7 +29,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from truckdyn.assemble.beam_frame import DPHI, DW, BeamArrays
+from truckdyn.assemble.beam_kernel import DPHI, DW, BeamArrays
 from truckdyn.assemble.elements import (
     ST_C,
     ST_F,

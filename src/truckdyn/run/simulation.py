@@ -477,8 +477,11 @@ def start_run(vm: VehicleModel, man: Manoeuvre, dt: float | None = None,
     road = build_road(man.road)
     istate = new_input_state(ia, ring)
     x = copy_work(eq.work, road)
-    x.beam.last[:, :] = x.beam.deformation  # the run starts at rest: nothing to extrapolate
-    x.beam.couple_last[:] = x.beam.couple
+    b = x.beam  # the run starts at rest, on the equilibrium's solve: nothing to extrapolate
+    for loads, shape in ((b.solved, b.shape), (b.older, b.older_shape)):
+        loads[:, :], shape[:, :] = b.expected, b.deformation
+    b.solved_at[:] = b.counts[0] - 1, b.counts[0]
+    b.couple_last[:] = b.couple
     q, v, _ = _start(vm, eq, man.initial_speed, road)
     _engage(vm, ia, drv, dstate, istate, v, man.initial_speed)
     n_steps = round(man.duration / dt)

@@ -1,4 +1,5 @@
-"""The beam chassis inside the multibody model (floating frame; docs/physics.md).
+"""The beam chassis inside the multibody model, compiled (floating frame; docs/physics.md;
+built by :mod:`.beam_build`).
 
 A unit whose chassis is ``beam`` is one body of the tree, its *floating frame*, carrying
 the whole unit's frame masses. Each step, after the dynamics:
@@ -10,9 +11,12 @@ the whole unit's frame masses. Each step, after the dynamics:
    offsets from the neutral axis, turned by the last solve's twist — the roll feedback of
    §2.4 — and their roll inertia). They balance up to the lumping of
    the masses; the remainder is spread over the nodes by mass (``imbalance`` records it).
-2. The error estimate (§2.5): when no nodal load moved by more than ``force_tol`` [N] (or
-   ``moment_tol`` [N m] for couples and torques) since the last solve, the last deformation
-   is kept; otherwise the beam is re-solved and ``resolves`` counts it.
+2. The error estimate (§2.5): the beam is linear in its loads, so the solve would move the
+   kept deformation by S (F − F_e), F the collected loads, F_e those the deformation answers
+   (a run extrapolates both from its last two solves) and S the solve below. A bound,
+   Σ_j w_j |F_j − F_e,j| with w_j the largest deformation the unit load j makes at any node
+   in the frames' tolerances (``deflection_tol`` [m], ``twist_tol_deg``), keeps the
+   deformation while it is at most 1; otherwise the beam is re-solved (``resolves``).
 3. A solve marches the free–free beam (§2.2, §2.3: vertical and lateral bending, twist about
    the neutral axis) and removes the rigid motion by the *reference conditions*: zero
    deflection at the unit's first and last support stations (its coupling or first axle
@@ -52,15 +56,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from truckdyn.describe.files import SpecError
-from truckdyn.multibody.dynamics import (
-    body_point_acceleration,
-    bushing_force,
-    kinematics,
-    rnea_passes,
-)
+from truckdyn.multibody.dynamics import body_point_acceleration, bushing_force, rnea_passes
 from truckdyn.multibody.model import Data, ModelArrays
-from truckdyn.tables import Piecewise
 
 # columns of the nodal loads: vertical force, couple about y, lateral force, couple about z,
 # torque about x [N, N m], frame axes
@@ -86,7 +83,10 @@ class BeamArrays(NamedTuple):
     mz: np.ndarray  # float64[nn], Σ m (z − z_na) [kg m]
     j: np.ndarray  # float64[nn], roll inertia about the neutral axis [kg m²]
     ref: np.ndarray  # float64[nf, 2], reference stations
-    tol: np.ndarray  # float64[nf, 2], force [N] and moment [N m] tolerances
+    tol: np.ndarray  # float64[nf, 3], deformation tolerances: deflection [m], twist [rad];
+    #                  the roll feedback's couple [N m]
+    weight: np.ndarray  # float64[nn, 5], the error estimate's weights [1/N, 1/(N m)]: the
+    #                     largest deformation a unit nodal load makes anywhere, in tolerances
     strut_frame: np.ndarray  # int64[ns], frame index of the strut's body a (-1: none)
     mount_ptr: np.ndarray  # int64[nf + 1], range of each frame's mounts
     mount_kind: np.ndarray  # int64[nm], STRUT_MOUNT (a spring along y or z), JOINT_MOUNT
@@ -108,69 +108,86 @@ class BeamArrays(NamedTuple):
 
 
 class BeamWork(NamedTuple):
-    """Per-run beam state: nodal ``deformation`` (nn, 3), the loads of the last solve
-    ``solved`` (nn, 5), scratch ``loads`` (nn, 5), each strut's chassis-point ``mount``
-    displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes),
-    ``imbalance`` (nf,) the largest balance correction [N]; ``joint_twist`` (nv) the
-    deformation's roll at the joints' stations as seen by their rotation coordinates [rad];
-    scratch ``tau`` (nv), ``a``, ``k`` (nm, nm) and ``b`` (nm, 2) of the mount solve;
-    ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies' inertias and bias forces of the
-    last kinematics, kept before the forward dynamics overwrites them (empty without a
-    frame: :func:`keep_body_terms`); ``couple`` (nb) the roll feedback's resultant on each
-    frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies);
-    ``residual`` (nn, 3) the last coupling iteration's deformation change, scaled by the
-    tolerances, and ``omega`` (1,) its relaxation factor (kept from step to step);
-    ``counts`` (3): steps, re-solves, coupling iterations of a run; ``last`` (nn, 3) and
-    ``couple_last`` (nb) the deformation and couple of the step before, ``predicted`` (1)
-    1 when this step's deformation was extrapolated from them
-    (:func:`truckdyn.assemble.kernel.predict_beam`)."""
+    """Per-run beam state: nodal ``deformation`` (nn, 3); ``expected`` (nn, 5) the loads it
+    answers (a solve's loads corrected by its mounts' response, whose march it is; or
+    extrapolated with it by :func:`truckdyn.assemble.kernel.predict_beam`); ``solved`` and
+    ``shape`` the loads and deformation of a run's last solve, ``older`` and ``older_shape``
+    those of the solve before, ``solved_at`` (2,) the step counts of the two (older, last); scratch ``loads`` (nn, 5); each strut's chassis-point
+    ``mount`` displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes), ``imbalance`` (nf,) the
+    largest balance correction [N]; ``joint_twist`` (nv) the deformation's roll at the
+    joints' stations as seen by their rotation coordinates [rad]; scratch ``tau`` (nv),
+    ``k`` (nm, nm) and ``b`` (nm, 2) of the mount solve, whose factorised I + G K is kept in
+    ``lu`` and ``pivot`` with the K it was factorised for, ``k_lu`` (refactorised only when
+    a lash engages or lets go); ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies'
+    inertias and bias forces of the last kinematics, kept before the forward dynamics
+    overwrites them (empty without a frame: :func:`keep_body_terms`); ``couple`` (nb) the
+    roll feedback's resultant on each frame body, about its x axis [N m]
+    (:func:`collect_loads`; zero on other bodies), ``couple_last`` (nb) the one of the
+    step before and ``couple_used`` (nb) the one the last evaluation of the dynamics used; ``residual`` (nn, 3) the last coupling iteration's deformation change,
+    scaled by the tolerances, and ``omega`` (1,) its relaxation factor (kept from step to
+    step); ``counts`` (3): steps, re-solves, coupling iterations of a run; ``error`` (1,)
+    the last error estimate (the bound on the kept deformation's error, in tolerances)."""
 
     deformation: np.ndarray
     solved: np.ndarray
+    shape: np.ndarray
+    older: np.ndarray
+    older_shape: np.ndarray
+    solved_at: np.ndarray
+    expected: np.ndarray
     loads: np.ndarray
     mount: np.ndarray
     counts: np.ndarray
     imbalance: np.ndarray
     tau: np.ndarray
-    a: np.ndarray
     b: np.ndarray
     previous: np.ndarray
     joint_twist: np.ndarray
     k: np.ndarray
+    lu: np.ndarray
+    pivot: np.ndarray
+    k_lu: np.ndarray
     inertia: np.ndarray
     bias: np.ndarray
     couple: np.ndarray
+    couple_last: np.ndarray
+    couple_used: np.ndarray
     residual: np.ndarray
     omega: np.ndarray
-    last: np.ndarray
-    couple_last: np.ndarray
-    predicted: np.ndarray
+    error: np.ndarray
 
 
 def new_beam_work(ba: BeamArrays, ns: int, nb: int, nv: int) -> BeamWork:
     nn, nm = ba.s.shape[0], ba.mount_kind.shape[0]
     kept = nb if ba.body.shape[0] > 0 else 0
     return BeamWork(
-        np.zeros((nn, 3)),
-        np.full((nn, 5), np.inf),
-        np.zeros((nn, 5)),
-        np.zeros((ns, 3)),
-        np.zeros(3, dtype=np.int64),
-        np.zeros(ba.body.shape[0]),
-        np.zeros(nv),
-        np.zeros((nm, nm)),
-        np.zeros((nm, 2)),
-        np.zeros((nn, 3)),
-        np.zeros(nv),
-        np.zeros((nm, nm)),
-        np.zeros((kept, 6, 6)),
-        np.zeros((kept, 6)),
-        np.zeros(kept),
-        np.zeros((nn, 3)),
-        np.ones(1),
-        np.zeros((nn, 3)),
-        np.zeros(kept),
-        np.zeros(1),
+        deformation=np.zeros((nn, 3)),
+        solved=np.zeros((nn, 5)),
+        shape=np.zeros((nn, 3)),
+        older=np.zeros((nn, 5)),
+        older_shape=np.zeros((nn, 3)),
+        solved_at=np.zeros(2),
+        expected=np.full((nn, 5), np.inf),  # nothing solved yet: the first step solves
+        loads=np.zeros((nn, 5)),
+        mount=np.zeros((ns, 3)),
+        counts=np.zeros(3, dtype=np.int64),
+        imbalance=np.zeros(ba.body.shape[0]),
+        tau=np.zeros(nv),
+        b=np.zeros((nm, 2)),
+        previous=np.zeros((nn, 3)),
+        joint_twist=np.zeros(nv),
+        k=np.zeros((nm, nm)),
+        lu=np.zeros((nm, nm)),
+        pivot=np.zeros(nm, dtype=np.int64),
+        k_lu=np.full((nm, nm), np.nan),  # never factorised
+        inertia=np.zeros((kept, 6, 6)),
+        bias=np.zeros((kept, 6)),
+        couple=np.zeros(kept),
+        couple_last=np.zeros(kept),
+        couple_used=np.zeros(kept),
+        residual=np.zeros((nn, 3)),
+        omega=np.ones(1),
+        error=np.zeros(1),
     )
 
 
@@ -514,10 +531,11 @@ def _mount_load(ba: BeamArrays, i: int, scale: float, loads: np.ndarray) -> None
 
 
 @njit(cache=True)
-def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork) -> None:
+def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
+                     lash: bool) -> None:  # fmt: skip
     """The mounts' stiffness K into ``bw.k``: a strut's rate on the diagonal; a joint
-    rotation's spring (and its lash spring when engaged) k on θ = q − Σ u φ(station), the sum
-    over the frames it touches (u = ±1): k u_a u_b."""
+    rotation's spring (and, with ``lash``, its lash spring when engaged) k on
+    θ = q − Σ u φ(station), the sum over the frames it touches (u = ±1): k u_a u_b."""
     k = bw.k
     k[:, :] = 0.0
     nm = ba.mount_kind.shape[0]
@@ -528,7 +546,8 @@ def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: Beam
         dof = ba.jt_dof[ba.mount_ref[i]]
         rate = m.stiffness[dof]
         for e in range(ea.ls_iv.shape[0]):
-            if ea.ls_iv[e] == dof and abs(q[ea.ls_iq[e]] - bw.joint_twist[dof]) > ea.ls_lash[e]:
+            if (lash and ea.ls_iv[e] == dof
+                    and abs(q[ea.ls_iq[e]] - bw.joint_twist[dof]) > ea.ls_lash[e]):  # fmt: skip
                 rate += ea.ls_k[e]
         for j in range(nm):
             if ba.mount_kind[j] == JOINT_MOUNT and ba.jt_dof[ba.mount_ref[j]] == dof:
@@ -536,19 +555,11 @@ def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: Beam
 
 
 @njit(cache=True)
-def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork) -> None:
-    """Step 3's mount solve over every frame at once (a joint may join two frames):
-    corrects ``bw.loads`` by −K (δ − δ_last), δ from (I + G K) δ = δ₀ + G K δ_last."""
+def _factorise(ba: BeamArrays, bw: BeamWork) -> None:
+    """I + G K into ``bw.lu`` as its LU factors with partial pivoting (``bw.pivot``: the row
+    swapped into each column), for the K in ``bw.k``, which ``bw.k_lu`` keeps."""
     nm = ba.mount_kind.shape[0]
-    if nm == 0:
-        return
-    a, b, k = bw.a, bw.b, bw.k
-    _mount_stiffness(m, ba, ea, q, bw)
-    for f in range(ba.body.shape[0]):
-        march(ba, f, bw.loads, bw.deformation)
-        for i in range(ba.mount_ptr[f], ba.mount_ptr[f + 1]):
-            b[i, 0] = _measure(ba, i, bw.deformation)
-            b[i, 1] = _measure(ba, i, bw.previous)
+    a, k = bw.lu, bw.k
     a[:, :] = 0.0
     for f in range(ba.body.shape[0]):  # G is block-diagonal, one block per frame
         lo, hi, g0 = ba.mount_ptr[f], ba.mount_ptr[f + 1], ba.g_ptr[f]
@@ -560,26 +571,65 @@ def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWor
                     for i in range(lo, hi):
                         a[i, j] += ba.g[g0 + (i - lo) * n + (col - lo)] * kv
     for i in range(nm):
-        rhs = b[i, 0]
-        for j in range(nm):
-            rhs += a[i, j] * b[j, 1]
-        b[i, 0] = rhs
         a[i, i] += 1.0
-    x = b[:, 0]  # solved in place; b[:, 1] (δ_last) is left as it is
-    for c in range(nm):  # Gaussian elimination with partial pivoting, in place
+        for j in range(nm):
+            bw.k_lu[i, j] = k[i, j]
+    for c in range(nm):
         p = c
         for r in range(c + 1, nm):
             if abs(a[r, c]) > abs(a[p, c]):
                 p = r
+        bw.pivot[c] = p
         for col in range(nm):
             a[c, col], a[p, col] = a[p, col], a[c, col]
-        x[c], x[p] = x[p], x[c]
         for r in range(c + 1, nm):
             w = a[r, c] / a[c, c]
+            a[r, c] = w
             if w != 0.0:  # the frames' blocks stay apart unless a joint couples them
-                for col in range(c, nm):
+                for col in range(c + 1, nm):
                     a[r, col] -= w * a[c, col]
-                x[r] -= w * x[c]
+
+
+@njit(cache=True)
+def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
+                  lash: bool) -> None:  # fmt: skip
+    """Step 3's mount solve over every frame at once (a joint may join two frames):
+    corrects ``bw.loads`` by −K (δ − δ_last), δ from (I + G K) δ = δ₀ + G K δ_last
+    (δ_last: the mounts' displacement by ``bw.previous``)."""
+    nm = ba.mount_kind.shape[0]
+    if nm == 0:
+        return
+    b, k, a = bw.b, bw.k, bw.lu
+    _mount_stiffness(m, ba, ea, q, bw, lash)
+    same = True
+    for i in range(nm):
+        for j in range(nm):
+            if k[i, j] != bw.k_lu[i, j]:
+                same = False
+    if not same:
+        _factorise(ba, bw)
+    for f in range(ba.body.shape[0]):
+        march(ba, f, bw.loads, bw.deformation)
+        for i in range(ba.mount_ptr[f], ba.mount_ptr[f + 1]):
+            b[i, 0] = _measure(ba, i, bw.deformation)
+            b[i, 1] = _measure(ba, i, bw.previous)
+    x = b[:, 0]  # δ₀ + G K δ_last, solved in place; b[:, 1] (δ_last) is left as it is
+    for f in range(ba.body.shape[0]):
+        lo, hi, g0 = ba.mount_ptr[f], ba.mount_ptr[f + 1], ba.g_ptr[f]
+        n = hi - lo
+        for col in range(lo, hi):
+            kd = 0.0
+            for j in range(nm):
+                kd += k[col, j] * b[j, 1]
+            if kd != 0.0:
+                for i in range(lo, hi):
+                    x[i] += ba.g[g0 + (i - lo) * n + (col - lo)] * kd
+    for c in range(nm):  # the factorisation's row swaps (whole rows, L's too), in order
+        p = bw.pivot[c]
+        x[c], x[p] = x[p], x[c]
+    for c in range(nm):  # then forward substitution with L
+        for r in range(c + 1, nm):
+            x[r] -= a[r, c] * x[c]
     for c in range(nm - 1, -1, -1):
         t = x[c]
         for col in range(c + 1, nm):
@@ -597,12 +647,40 @@ def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWor
 
 
 @njit(cache=True)
+def solve_beam(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
+               lash: bool) -> None:  # fmt: skip
+    """Step 3 on the collected ``bw.loads`` at the deformation ``bw.previous``: the mount
+    solve, then the march of the corrected loads into ``bw.deformation``."""
+    _solve_mounts(m, ba, ea, q, bw, lash)
+    for f in range(ba.body.shape[0]):
+        march(ba, f, bw.loads, bw.deformation)
+
+
+@njit(cache=True)
+def error_estimate(ba: BeamArrays, bw: BeamWork) -> float:
+    """The error estimate (§2.5): a bound on how far the present deformation is from the
+    solve of the collected loads, in tolerances (≤ 1: within them at every node). For the
+    linear beam the solve's change is S (F − F_e), F the collected loads and F_e those the
+    deformation answers (``bw.expected``), S the solve with the mounts' springs; so
+    |Δ deformation_i| / tol_i ≤ Σ_j w_j |F_j − F_e,j| with w_j = max_i |S_ij| / tol_i
+    (``ba.weight``). Stops adding once past 1."""
+    e = 0.0
+    loads, expected, w = bw.loads, bw.expected, ba.weight
+    for n in range(loads.shape[0]):
+        for c in range(5):
+            e += w[n, c] * abs(loads[n, c] - expected[n, c])
+        if not e <= 1.0:  # nan (nothing solved yet) too
+            return np.inf
+    return e
+
+
+@njit(cache=True)
 def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.ndarray,
               qdd: np.ndarray, strut_points: np.ndarray, strut_force: np.ndarray,
               fext: np.ndarray, bw: BeamWork, force: bool) -> bool:  # fmt: skip
     """Steps 1–4 after an evaluation of the dynamics at (q, v) (``fext`` its total external
     wrenches, ``qdd`` its accelerations; ``ea`` the vehicle's ElementArrays). Re-solves when
-    the loads moved beyond the tolerances (or ``force``); returns whether it did."""
+    the error estimate is beyond the tolerances (or ``force``); returns whether it did."""
     if ba.body.shape[0] == 0:
         return False
     for i in range(bw.bias.shape[0]):  # the forward dynamics left articulated terms there
@@ -612,200 +690,35 @@ def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.
                 d.IA[i, a, b] = bw.inertia[i, a, b]
     rnea_passes(m, d, qdd, fext, bw.tau)
     collect_loads(m, ba, d, ea.st_pa, strut_points, strut_force, bw)
-    moved = force
-    for f in range(ba.body.shape[0]):
-        ft, mt = ba.tol[f, 0], ba.tol[f, 1]
-        for n in range(ba.ptr[f], ba.ptr[f + 1]):
-            if (abs(bw.loads[n, PV] - bw.solved[n, PV]) > ft
-                    or abs(bw.loads[n, PL] - bw.solved[n, PL]) > ft
-                    or abs(bw.loads[n, TX] - bw.solved[n, TX]) > mt
-                    or abs(bw.loads[n, CY] - bw.solved[n, CY]) > mt
-                    or abs(bw.loads[n, CZ] - bw.solved[n, CZ]) > mt):  # fmt: skip
-                moved = True
-                break
-    if not moved:
+    bw.error[0] = error_estimate(ba, bw)
+    if not force and bw.error[0] <= 1.0:
         return False
-    bw.solved[:, :] = bw.loads
     bw.previous[:, :] = bw.deformation
-    _solve_mounts(m, ba, ea, q, bw)
-    for f in range(ba.body.shape[0]):
-        march(ba, f, bw.loads, bw.deformation)
+    solve_beam(m, ba, ea, q, bw, True)
+    bw.expected[:, :] = bw.loads
     move_mounts(ba, ea.st_pa, bw)
     return True
 
 
-# ------------------------------------------------------------------------------ building
-
-
-def frame_nodes(unit, extra: tuple[float, ...] = ()) -> np.ndarray:
-    """The beam's node stations [m]: ``beam.segments`` equal segments or the given lengths,
-    plus the stations ``extra`` (the reference stations)."""
-    nodes = _segment_nodes(unit)
-    new = [x for x in extra if np.abs(nodes - x).min() > 1e-9 * unit.chassis.length]
-    return np.sort(np.concatenate([nodes, new]))
-
-
-def _segment_nodes(unit) -> np.ndarray:
-    c = unit.chassis
-    seg = c.beam.segments
-    if isinstance(seg, int):
-        return np.linspace(0.0, c.length, seg + 1)
-    if abs(sum(seg) - c.length) > 1e-9 * c.length:
-        raise SpecError(
-            f"{unit.name}.chassis.beam.segments: the lengths add up to "
-            f"{sum(seg):g} m, not the chassis length {c.length:g} m"
-        )
-    return np.concatenate([[0.0], np.cumsum(seg)])
-
-
-def _frame_rotations(model, frames: list[int], c: list[float]) -> dict[str, np.ndarray]:
-    """The joint rotations about a beam frame's x axis (BeamArrays' ``jt_*``): those of the
-    bodies the frame carries (through joints without such a rotation in between, as the
-    fifth-wheel plate), sign +1, and the frame's own joint, sign −1; at the design pose."""
-
-    ma = model.arrays
-    d = model.new_data()
-    kinematics(ma, d, model.rest_q(), np.zeros(model.nv))
-    index = {b: f for f, b in enumerate(frames)}
-
-    def x_rotations(i: int, axis: np.ndarray) -> list[tuple[int, float]]:
-        cols = range(ma.iv[i + 1] - ma.iv[i])
-        return [
-            (int(ma.iv[i]) + k, float(d.S[i, 3:6, k] @ axis))
-            for k in cols
-            if abs(abs(d.S[i, 3:6, k] @ axis) - 1.0) < 1e-9
-        ]
-
-    rows = []
-    for i in range(ma.parent.shape[0]):
-        host = int(ma.parent[i])
-        while host >= 0 and host not in index and not x_rotations(host, d.R[host][:, 0]):
-            host = int(ma.parent[host])
-        for b, sign in ((host, 1.0), (i, -1.0) if host >= 0 else (-1, 0.0)):
-            if b in index:
-                f = index[b]
-                station = c[f] - float(d.R[b][:, 0] @ (d.r[i] - d.r[b]))
-                rows += [(dof, f, station, sign * cos) for dof, cos in x_rotations(i, d.R[b][:, 0])]
-    cols = list(zip(*rows, strict=True)) if rows else [(), (), (), ()]
-    return {
-        "jt_dof": np.array(cols[0], dtype=np.int64),
-        "jt_frame": np.array(cols[1], dtype=np.int64),
-        "jt_station": np.array(cols[2], dtype=float),
-        "jt_sign": np.array(cols[3], dtype=float),
-    }
-
-
-def build_beam_arrays(vb, model, combination, chassis: dict, removed: dict) -> BeamArrays:
-    """The :class:`BeamArrays` of every ``beam`` unit of the assembled vehicle."""
-    from truckdyn.assemble.statics import Body, axle_supports, frame_bodies
-
-    from .chassis import split_item
-
-    frames = [u for u in combination.units if u.chassis.kind == "beam"]
-    towed = {cp.towed: cp for cp in combination.couplings}
-    nb = model.nb
-    body, cs, zna, ptr, refs, tols = [], [], [], [0], [], []
-    cols = {k: [] for k in ("s", "eiv", "eil", "gj", "m", "my", "mz", "j")}
-    for u in frames:
-        name = chassis[u.name].names[0]
-        origin = vb.origin[name]
-        body.append(model.body_index(name))
-        cs.append(vb.unit_x[u.name] - origin[0])
-        zna.append(u.chassis.neutral_axis_height - origin[2])
-        supports = sorted(
-            ([towed[u.name].x_towed] if u.name in towed else [])
-            + [float(np.mean([u.axles[k].x for k in group])) for group in axle_supports(u)]
-        )
-        refs.append((supports[0], supports[-1]))
-        s = frame_nodes(u, (supports[0], supports[-1]))
-        mids = 0.5 * (s[:-1] + s[1:])
-        for key, prop in (
-            ("eiv", u.chassis.EI_vertical),
-            ("eil", u.chassis.EI_lateral),
-            ("gj", u.chassis.GJ),
-        ):
-            cols[key].extend([*(1.0 / Piecewise.of(prop).at(mids)), 0.0])
-        lump = np.zeros((len(s), 4))
-        parts = frame_bodies(u) + [Body(-b.mass, b.at, b.inertia) for b in removed[u.name]]
-        for piece in (p for item in parts for p in split_item(item, list(s[1:-1]))):
-            mass, (x, y, z), own = piece.mass, piece.at, piece.inertia
-            dz = z - u.chassis.neutral_axis_height
-            k = int(np.clip(np.searchsorted(s, x) - 1, 0, len(s) - 2))
-            t = float(np.clip((x - s[k]) / (s[k + 1] - s[k]), 0.0, 1.0))
-            values = np.array([mass, mass * y, mass * dz, own[0] + mass * (y * y + dz * dz)])
-            lump[k] += (1.0 - t) * values
-            lump[k + 1] += t * values
-        for key, col in zip(("m", "my", "mz", "j"), lump.T, strict=True):
-            cols[key].extend(col)
-        cols["s"].extend(s)
-        ptr.append(ptr[-1] + len(s))
-        tols.append((u.chassis.beam.force_tol, u.chassis.beam.moment_tol))
-    frame_index = {b: f for f, b in enumerate(body)}
-    a_of = [s.a for s in vb.struts]
-    parent = model.arrays.parent
-    rotations = _frame_rotations(model, body, cs)
-    lashed = {int(model.arrays.iv[model.joint_index(j)]) for j, *_ in vb.lash}
-    sprung = [
-        k
-        for k, dof in enumerate(rotations["jt_dof"])
-        if model.arrays.stiffness[dof] > 0.0 or int(dof) in lashed
-    ]
-    mounts = [
-        [
-            (STRUT_MOUNT, e, st.rate0)
-            for e, st in enumerate(vb.struts)
-            if st.a == b and st.axis in (1, 2) and st.rate0 > 0.0
-        ]
-        + [(JOINT_MOUNT, k, 0.0) for k in sprung if rotations["jt_frame"][k] == f]
-        for f, b in enumerate(body)
-    ]
-    flat = [x for members in mounts for x in members]
-
-    def placed(f: int, kind: int, ref: int) -> tuple[float, tuple[float, float, float]]:
-        if kind == JOINT_MOUNT:
-            return float(rotations["jt_station"][ref]), (0.0, 0.0, 1.0)
-        st = vb.struts[ref]
-        y, z = float(st.pa[1]), float(st.pa[2]) - zna[f]
-        return cs[f] - float(st.pa[0]), (1.0, 0.0, y) if st.axis == 2 else (0.0, 1.0, -z)
-
-    where = [placed(f, kind, ref) for f, members in enumerate(mounts) for kind, ref, _ in members]
-    frame_of_mount = [f for f, members in enumerate(mounts) for _ in members]
-    nodes = np.array(cols["s"])
-    located = [
-        _locate(nodes, ptr[f], ptr[f + 1], station)
-        for f, (station, _) in zip(frame_of_mount, where, strict=True)
-    ]
-
-    def arr(values, dtype=np.float64, shape=(-1,)):
-        return np.ascontiguousarray(np.array(values, dtype=dtype).reshape(shape))
-
-    ba = BeamArrays(
-        body=arr(body, np.int64), c=arr(cs), z_na=arr(zna), ptr=arr(ptr, np.int64),
-        s=arr(cols["s"]), inv_eiv=arr(cols["eiv"]), inv_eil=arr(cols["eil"]),
-        inv_gj=arr(cols["gj"]), m=arr(cols["m"]), my=arr(cols["my"]), mz=arr(cols["mz"]),
-        j=arr(cols["j"]), ref=arr(refs, shape=(-1, 2)), tol=arr(tols, shape=(-1, 2)),
-        strut_frame=arr([frame_index.get(a, -1) for a in a_of], np.int64),
-        body_frame=arr([frame_index.get(int(parent[b]), -1) for b in range(nb)], np.int64),
-        frame_of=arr([frame_index.get(b, -1) for b in range(nb)], np.int64),
-        **rotations,
-        mount_ptr=arr(np.cumsum([0] + [len(x) for x in mounts]), np.int64),
-        mount_kind=arr([x[0] for x in flat], np.int64),
-        mount_ref=arr([x[1] for x in flat], np.int64),
-        mount_k=arr([x[2] for x in flat]),
-        mount_node=arr([k for k, _ in located], np.int64), mount_t=arr([t for _, t in located]),
-        mount_c=arr([w[1] for w in where], shape=(-1, 3)),
-        g_ptr=arr(np.cumsum([0] + [len(x) ** 2 for x in mounts]), np.int64),
-        g=np.zeros(sum(len(x) ** 2 for x in mounts)),
-    )  # fmt: skip
-    bw = new_beam_work(ba, len(vb.struts), model.nb, model.nv)
-    for f, members in enumerate(mounts):
-        lo, n = int(ba.mount_ptr[f]), len(members)
-        block = ba.g[ba.g_ptr[f] : ba.g_ptr[f + 1]].reshape(n, n)
-        for j in range(n):
-            bw.loads[:, :] = 0.0
-            _mount_load(ba, lo + j, 1.0, bw.loads)
-            _balance(ba, f, bw)
-            march(ba, f, bw.loads, bw.deformation)
-            for i in range(n):
-                block[i, j] = _measure(ba, lo + i, bw.deformation)
-    return ba
+@njit(cache=True)
+def influence_weights(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork) -> None:
+    """The error estimate's weights into ``ba.weight``: for each nodal load component, the
+    largest deformation the solve of that unit load (balanced by its frame's d'Alembert
+    loads, with the mounts' springs of the pose q, no lash engaged) makes at any node of any
+    frame, each in its frame's tolerances."""
+    bw.previous[:, :] = 0.0
+    for f in range(ba.body.shape[0]):
+        for n in range(ba.ptr[f], ba.ptr[f + 1]):
+            for c in range(5):
+                bw.loads[:, :] = 0.0
+                bw.loads[n, c] = 1.0
+                _balance(ba, f, bw)
+                solve_beam(m, ba, ea, q, bw, False)
+                worst = 0.0
+                for g in range(ba.body.shape[0]):
+                    for i in range(ba.ptr[g], ba.ptr[g + 1]):
+                        worst = max(worst, abs(bw.deformation[i, DW]) / ba.tol[g, 0],
+                                    abs(bw.deformation[i, DV]) / ba.tol[g, 0],
+                                    abs(bw.deformation[i, DPHI]) / ba.tol[g, 1])  # fmt: skip
+                ba.weight[n, c] = worst
+    bw.deformation[:, :] = 0.0
