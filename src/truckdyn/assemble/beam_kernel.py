@@ -112,21 +112,23 @@ class BeamWork(NamedTuple):
     answers (a solve's loads corrected by its mounts' response, whose march it is; or
     extrapolated with it by :func:`truckdyn.assemble.kernel.predict_beam`); ``solved`` and
     ``shape`` the loads and deformation of a run's last solve, ``older`` and ``older_shape``
-    those of the solve before, ``solved_at`` (2,) the step counts of the two (older, last); scratch ``loads`` (nn, 5); each strut's chassis-point
-    ``mount`` displacement (ns, 3: Δy, Δz [m], φ [rad], frame axes), ``imbalance`` (nf,) the
-    largest balance correction [N]; ``joint_twist`` (nv) the deformation's roll at the
-    joints' stations as seen by their rotation coordinates [rad]; scratch ``tau`` (nv),
-    ``k`` (nm, nm) and ``b`` (nm, 2) of the mount solve, whose factorised I + G K is kept in
-    ``lu`` and ``pivot`` with the K it was factorised for, ``k_lu`` (refactorised only when
-    a lash engages or lets go); ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies'
-    inertias and bias forces of the last kinematics, kept before the forward dynamics
-    overwrites them (empty without a frame: :func:`keep_body_terms`); ``couple`` (nb) the
-    roll feedback's resultant on each frame body, about its x axis [N m]
-    (:func:`collect_loads`; zero on other bodies), ``couple_last`` (nb) the one of the
-    step before and ``couple_used`` (nb) the one the last evaluation of the dynamics used; ``residual`` (nn, 3) the last coupling iteration's deformation change,
-    scaled by the tolerances, and ``omega`` (1,) its relaxation factor (kept from step to
-    step); ``counts`` (3): steps, re-solves, coupling iterations of a run; ``error`` (1,)
-    the last error estimate (the bound on the kept deformation's error, in tolerances)."""
+    those of the solve before, ``solved_at`` (2,) the step counts of the two (older, last);
+    scratch ``loads`` (nn, 5); each strut's chassis-point ``mount`` displacement (ns, 3: Δy,
+    Δz [m], φ [rad], frame axes), ``imbalance`` (nf,) the largest balance correction [N];
+    ``joint_twist`` (nv) the deformation's roll at the joints' stations as seen by their
+    rotation coordinates [rad]; scratch ``tau`` (nv), ``k`` (nm, nm) and ``b`` (nm, 2) of
+    the mount solve, whose factorised I + G K is kept in ``lu`` and ``pivot`` with the K it
+    was factorised for, ``k_lu`` (refactorised only when a lash engages or lets go);
+    ``inertia`` (nb, 6, 6) and ``bias`` (nb, 6), the bodies' inertias and bias forces of the
+    last kinematics, kept before the forward dynamics overwrites them (empty without a
+    frame: :func:`keep_body_terms`); ``couple`` (nb) the roll feedback's resultant on each
+    frame body, about its x axis [N m] (:func:`collect_loads`; zero on other bodies),
+    ``couple_last`` (nb) the one of the step before and ``couple_used`` (nb) the one the
+    last evaluation of the dynamics used; ``residual`` (nn, 3) the last coupling
+    iteration's deformation change, scaled by the tolerances, and ``omega`` (1,) its
+    relaxation factor (kept from step to step); ``counts`` (3): steps, re-solves, coupling
+    iterations of a run; ``error`` (1,) the last error estimate (the bound on the kept
+    deformation's error, in tolerances)."""
 
     deformation: np.ndarray
     solved: np.ndarray
@@ -408,7 +410,7 @@ def _frame_acceleration(d: Data, i: int, R: np.ndarray, x: float, z: float) -> t
             + R[2, 1] * az, R[0, 2] * ax + R[1, 2] * ay + R[2, 2] * az)  # fmt: skip
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _balance(ba: BeamArrays, f: int, bw: BeamWork) -> None:
     """Spreads the unbalanced resultant of frame f's loads over its nodes by mass (a load
     m (α + β s) per plane that cancels the force and the moment about s = 0; the torque by
@@ -530,7 +532,7 @@ def _mount_load(ba: BeamArrays, i: int, scale: float, loads: np.ndarray) -> None
         loads[node, TX] += w * scale * ba.mount_c[i, 2]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                      lash: bool) -> None:  # fmt: skip
     """The mounts' stiffness K into ``bw.k``: a strut's rate on the diagonal; a joint
@@ -590,7 +592,7 @@ def _factorise(ba: BeamArrays, bw: BeamWork) -> None:
                     a[r, col] -= w * a[c, col]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                   lash: bool) -> None:  # fmt: skip
     """Step 3's mount solve over every frame at once (a joint may join two frames):
@@ -646,7 +648,7 @@ def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWor
         bw.imbalance[f] = imbalance
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def solve_beam(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                lash: bool) -> None:  # fmt: skip
     """Step 3 on the collected ``bw.loads`` at the deformation ``bw.previous``: the mount
@@ -656,7 +658,7 @@ def solve_beam(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
         march(ba, f, bw.loads, bw.deformation)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def error_estimate(ba: BeamArrays, bw: BeamWork) -> float:
     """The error estimate (§2.5): a bound on how far the present deformation is from the
     solve of the collected loads, in tolerances (≤ 1: within them at every node). For the
@@ -674,7 +676,7 @@ def error_estimate(ba: BeamArrays, bw: BeamWork) -> float:
     return e
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def beam_step(m: ModelArrays, ba: BeamArrays, ea, d: Data, q: np.ndarray, v: np.ndarray,
               qdd: np.ndarray, strut_points: np.ndarray, strut_force: np.ndarray,
               fext: np.ndarray, bw: BeamWork, force: bool) -> bool:  # fmt: skip
