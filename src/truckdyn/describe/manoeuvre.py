@@ -11,16 +11,17 @@ the key was written in and its key path.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 from pydantic import Field, PrivateAttr, model_validator
 
 from truckdyn.describe.driver import Driver
 from truckdyn.describe.files import SchemaVersion, SpecError
-from truckdyn.describe.plausible import MAX_SAMPLES, plausible
+from truckdyn.describe.plausible import MAX_SAMPLES, allowed, plausible
 from truckdyn.describe.road import NonNegative, Number, Positive, Road
 from truckdyn.describe.tree import Spec, validate_tree
 
@@ -67,7 +68,7 @@ class Manoeuvre(Spec):
     @model_validator(mode="after")
     def _samples_fit(self) -> Manoeuvre:
         samples = self.duration * (self.output_rate_hz or DEFAULT_OUTPUT_HZ)
-        if samples > MAX_SAMPLES:
+        if samples > MAX_SAMPLES and not allowed("samples"):
             raise ValueError(
                 f"duration × output_rate_hz is {samples:.3g} samples, above the {MAX_SAMPLES:g} "
                 "a run may record (docs/file-formats.md, Plausibility): shorten the run or "
@@ -76,11 +77,13 @@ class Manoeuvre(Spec):
         return self
 
 
-def load_manoeuvre(name_or_path: str | Path) -> Manoeuvre:
+def load_manoeuvre(name_or_path: str | Path, edits: Mapping[str, Any] | None = None) -> Manoeuvre:
     """Read and validate a manoeuvre file (a path, or a shipped manoeuvre's name) with its
-    includes; a :class:`SpecError` names the file and key of every problem."""
+    includes; ``edits`` ``{key path: value}`` replace values before validation
+    (:mod:`truckdyn.describe.keypaths`). A :class:`SpecError` names the file and key of every
+    problem."""
     path = find_manoeuvre(name_or_path)
-    man = validate_tree(Manoeuvre, path)
+    man = validate_tree(Manoeuvre, path, edits)
     man._source = path
     return man
 
