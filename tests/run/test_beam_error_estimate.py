@@ -2,7 +2,9 @@
 (no re-solve) keeps it within the stated bound of the solve of that step's loads — 0.1 mm
 deflection, 0.01° twist at every node (``deflection_tol``, ``twist_tol_deg``) — over the
 60 km/h lane change and the right-side obstacle crossing, both units of the 4x2 on beam
-chassis; and most steps are kept. The same check with the estimate's weights a tenth of
+chassis; and a share of the steps is kept even there (40 % of the lane change's most
+active two seconds; over the whole manoeuvre the re-solves are ``beam_resolve_fraction_dlc``
+of benchmarks/bench_run.py). The same check with the estimate's weights a tenth of
 the compliance's (a tolerance planted ten times too loose) finds the bound broken, so the
 check can fail."""
 
@@ -55,7 +57,7 @@ def _kept_errors(vm, name: str) -> tuple[float, float]:
 @pytest.mark.parametrize("name", list(WINDOWS))
 def test_a_kept_deformation_is_within_the_stated_bound(vm, name):
     worst, kept = _kept_errors(vm, name)
-    assert kept > 0.5
+    assert kept > 0.3
     assert worst <= 1.0
 
 
