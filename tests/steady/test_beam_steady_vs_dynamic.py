@@ -77,6 +77,25 @@ def ramps(request):
     c = with_chassis(
         load_vehicle(shipped_vehicle(request.param)), {"tractor": "rigid", "trailer": "beam"}
     )
+    # the run's deformation tolerance below the 1 % asked of the twist (0.013° at 0.1 g on
+    # the 4x2): 1e-4° and 0.01 mm, where the default 0.01° is most of that twist
+    units = [
+        u.model_copy(
+            update={
+                "chassis": u.chassis.model_copy(
+                    update={
+                        "beam": u.chassis.beam.model_copy(
+                            update={"twist_tol_deg": 1e-4, "deflection_tol": 1e-5}
+                        )
+                    }
+                )
+            }
+        )
+        if u.name == "trailer"
+        else u
+        for u in c.units
+    ]
+    c = c.model_copy(update={"units": units})
     vm = prepare(c)
     shipped, _ = _ramp(vm, [], 1.0)
     return request.param, c, SteadyModel(c), _slow_ramp(vm, 1.0), _slow_ramp(vm, -1.0), shipped
