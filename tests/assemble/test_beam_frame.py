@@ -133,9 +133,9 @@ def test_the_mount_solve_is_the_dense_solve_with_a_lash_engaged():
     fifth wheel's roll lash engaged (its spring joins the two frames: the rows swap)."""
     c = load_vehicle(shipped_vehicle("tractor_semitrailer_4x2"))
     vm = build_vehicle(with_chassis(c, {u.name: "beam" for u in c.units}))
-    ba, ea, m = vm.beams, vm.elements, vm.model.arrays
-    bw = new_beam_work(ba, ea.st_pa.shape[0], vm.model.nb, vm.model.nv)
-    q = vm.model.rest_q()
+    ba, ea, m = vm.beams, vm.elements, vm.tree.arrays
+    bw = new_beam_work(ba, ea.st_pa.shape[0], vm.tree.nb, vm.tree.nv)
+    q = vm.tree.rest_q()
     q[ea.ls_iq] = 1.5 * ea.ls_lash  # past every lash
     rng = np.random.default_rng(1)
     bw.loads[:, :] = rng.normal(0.0, 1e3, bw.loads.shape)

@@ -47,7 +47,7 @@ def _kept_errors(vm, name: str) -> tuple[float, float]:
         kept += 1
         probe = BeamWork(*(a.copy() for a in bw))
         probe.previous[:, :] = probe.deformation
-        solve_beam(vm.model.arrays, ba, vm.elements, run.q, probe, True)
+        solve_beam(vm.tree.arrays, ba, vm.elements, run.q, probe, True)
         change = np.abs(probe.deformation - bw.deformation)
         scaled = np.column_stack([change[:, :DPHI] / tol[:, :1], change[:, DPHI] / tol[:, 1]])
         worst = max(worst, scaled.max())
