@@ -410,7 +410,7 @@ def _frame_acceleration(d: Data, i: int, R: np.ndarray, x: float, z: float) -> t
             + R[2, 1] * az, R[0, 2] * ax + R[1, 2] * ay + R[2, 2] * az)  # fmt: skip
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _balance(ba: BeamArrays, f: int, bw: BeamWork) -> None:
     """Spreads the unbalanced resultant of frame f's loads over its nodes by mass (a load
     m (α + β s) per plane that cancels the force and the moment about s = 0; the torque by
@@ -532,7 +532,7 @@ def _mount_load(ba: BeamArrays, i: int, scale: float, loads: np.ndarray) -> None
         loads[node, TX] += w * scale * ba.mount_c[i, 2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _mount_stiffness(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                      lash: bool) -> None:  # fmt: skip
     """The mounts' stiffness K into ``bw.k``: a strut's rate on the diagonal; a joint
@@ -592,7 +592,7 @@ def _factorise(ba: BeamArrays, bw: BeamWork) -> None:
                     a[r, col] -= w * a[c, col]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                   lash: bool) -> None:  # fmt: skip
     """Step 3's mount solve over every frame at once (a joint may join two frames):
@@ -648,7 +648,7 @@ def _solve_mounts(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWor
         bw.imbalance[f] = imbalance
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def solve_beam(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
                lash: bool) -> None:  # fmt: skip
     """Step 3 on the collected ``bw.loads`` at the deformation ``bw.previous``: the mount
@@ -658,7 +658,7 @@ def solve_beam(m: ModelArrays, ba: BeamArrays, ea, q: np.ndarray, bw: BeamWork,
         march(ba, f, bw.loads, bw.deformation)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def error_estimate(ba: BeamArrays, bw: BeamWork) -> float:
     """The error estimate (§2.5): a bound on how far the present deformation is from the
     solve of the collected loads, in tolerances (≤ 1: within them at every node). For the

@@ -131,7 +131,7 @@ def accelerations(m: ModelArrays, ea: ElementArrays, d: Data, q: np.ndarray, v: 
 MAX_COUPLING_ITERATIONS = 30
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def predict_beam(ba: BeamArrays, ea: ElementArrays, bw: BeamWork) -> None:
     """Before a run's step: the deformation and the loads it answers (``bw.expected``)
     extrapolated linearly in time from the last two solves, and the roll feedback's couple
@@ -166,7 +166,7 @@ def keep_solve(bw: BeamWork) -> None:
     bw.solved_at[1] = bw.counts[0]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def coupled_beam_step(m: ModelArrays, ea: ElementArrays, ba: BeamArrays, d: Data,
                       q: np.ndarray, v: np.ndarray, x: Work, qdd: np.ndarray) -> None:  # fmt: skip
     """The beam chassis' step of a run after :func:`predict_beam` and :func:`accelerations`
