@@ -7,7 +7,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from truckdyn.multibody import forward_kinematics
-from truckdyn.run.scene import body_poses
+from truckdyn.run.scene import _quaternion, body_poses
 from truckdyn.run.simulation import prepare
 
 
@@ -26,3 +26,17 @@ def test_body_poses_are_each_rows_kinematics():
         xyzw = Rotation.from_matrix(kin.R).as_quat()
         same = np.abs(np.sum(poses[k, :, 3:] * xyzw[:, [3, 0, 1, 2]], axis=1))
         np.testing.assert_allclose(same, 1.0, rtol=0, atol=1e-12)  # q and −q alike
+
+
+def test_the_quaternion_of_any_rotation_is_scipys_up_to_sign():
+    """Every branch of the compiled conversion (random rotations, half turns about each axis
+    where the trace is −1), against SciPy's."""
+    turns = Rotation.random(400, random_state=5)
+    half = Rotation.from_rotvec(np.pi * np.eye(3))
+    matrices = np.concatenate([turns.as_matrix(), half.as_matrix()])
+    expected = Rotation.from_matrix(matrices).as_quat()[:, [3, 0, 1, 2]]
+    out = np.empty(4)
+    for R, want in zip(matrices, expected, strict=True):
+        _quaternion(np.ascontiguousarray(R), out)
+        assert abs(abs(out @ want) - 1.0) < 1e-12
+        assert abs(np.linalg.norm(out) - 1.0) < 1e-15

@@ -19,7 +19,6 @@ import math
 
 import numpy as np
 from numba import njit
-from scipy.spatial.transform import Rotation
 
 from truckdyn.assemble import VehicleModel
 from truckdyn.describe.manoeuvre import Manoeuvre
@@ -45,15 +44,64 @@ CONE_SPACING = 3.0
 
 
 @njit(cache=True, error_model="numpy")
-def _row_kinematics(m, d, q, v, position, turn) -> None:
-    """Every body's position (n, nb, 3) [m] and rotation (n, nb, 3, 3) for each row of
-    ``q`` (n, nq), through the run's own kinematics (``v`` is zero)."""
+def _quaternion(R: np.ndarray, out: np.ndarray) -> None:
+    """The unit quaternion (w, x, y, z) of the rotation matrix ``R`` into ``out``, from the
+    largest of its four components (Shepperd's method: no division by a small number)."""
+    t = R[0, 0] + R[1, 1] + R[2, 2]
+    if t > 0.0:
+        s = 2.0 * math.sqrt(1.0 + t)
+        w, x, y, z = (
+            0.25 * s,
+            (R[2, 1] - R[1, 2]) / s,
+            (R[0, 2] - R[2, 0]) / s,
+            (R[1, 0] - R[0, 1]) / s,
+        )
+    elif R[0, 0] > R[1, 1] and R[0, 0] > R[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2])
+        w, x, y, z = (
+            (R[2, 1] - R[1, 2]) / s,
+            0.25 * s,
+            (R[0, 1] + R[1, 0]) / s,
+            (R[0, 2] + R[2, 0]) / s,
+        )
+    elif R[1, 1] > R[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2])
+        w, x, y, z = (
+            (R[0, 2] - R[2, 0]) / s,
+            (R[0, 1] + R[1, 0]) / s,
+            0.25 * s,
+            (R[1, 2] + R[2, 1]) / s,
+        )
+    else:
+        s = 2.0 * math.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1])
+        w, x, y, z = (
+            (R[1, 0] - R[0, 1]) / s,
+            (R[0, 2] + R[2, 0]) / s,
+            (R[1, 2] + R[2, 1]) / s,
+            0.25 * s,
+        )
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    out[0], out[1], out[2], out[3] = w / norm, x / norm, y / norm, z / norm
+
+
+@njit(cache=True, error_model="numpy")
+def _row_poses(m, d, q, v, pose) -> None:
+    """Every body's pose (n, nb, 7: position [m], then the quaternion w, x, y, z) for each
+    row of ``q`` (n, nq), through the run's own kinematics (``v`` is zero); consecutive rows'
+    quaternions keep one sign (q and −q are one rotation), so the animation does not flip."""
     for k in range(q.shape[0]):
         kinematics(m, d, q[k], v)
         for i in range(d.r.shape[0]):
             for c in range(3):
-                position[k, i, c] = d.origin[c] + d.r[i, c]
-        turn[k] = d.R
+                pose[k, i, c] = d.origin[c] + d.r[i, c]
+            _quaternion(d.R[i], pose[k, i, 3:])
+            if k > 0:
+                dot = 0.0
+                for c in range(3, 7):
+                    dot += pose[k, i, c] * pose[k - 1, i, c]
+                if dot < 0.0:
+                    for c in range(3, 7):
+                        pose[k, i, c] = -pose[k, i, c]
 
 
 def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
@@ -63,15 +111,9 @@ def body_poses(vm: VehicleModel, q: np.ndarray) -> np.ndarray:
     m = vm.tree
     d, v = m.new_data(), np.zeros(m.nv)
     q = np.where(q.any(axis=1, keepdims=True), q, m.rest_q()[None, :])
-    n = q.shape[0]
-    position = np.empty((n, m.nb, 3))
-    turn = np.empty((n, m.nb, 3, 3))
-    _row_kinematics(m.arrays, d, np.ascontiguousarray(q), v, position, turn)
-    xyzw = Rotation.from_matrix(turn.reshape(-1, 3, 3)).as_quat().reshape(n, m.nb, 4)
-    wxyz = np.concatenate([xyzw[..., 3:], xyzw[..., :3]], axis=-1)
-    flips = np.sum(wxyz[1:] * wxyz[:-1], axis=-1) < 0.0  # q and −q are one rotation
-    sign = np.concatenate([np.ones((1, m.nb)), np.cumprod(np.where(flips, -1.0, 1.0), axis=0)])
-    return np.concatenate([position, wxyz * sign[..., None]], axis=-1)
+    pose = np.empty((q.shape[0], m.nb, 7))
+    _row_poses(m.arrays, d, np.ascontiguousarray(q), v, pose)
+    return pose
 
 
 def beam_stations(vm: VehicleModel) -> list[tuple[str, int, np.ndarray]]:
@@ -226,11 +268,21 @@ def _kind(name: str, chassis: set[str], axles: set[str]) -> str:
     return kinds.get(last, "coupling")
 
 
+@njit(cache=True)
+def _heights(road, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """(x.size, y.size) the road's height [m] at each (x, y), in one compiled loop (a call
+    per point from Python cost a quarter of a lane change's run)."""
+    z = np.empty((x.size, y.size))
+    for i in range(x.size):
+        for j in range(y.size):
+            z[i, j] = road_point(road, x[i], y[j])[0]
+    return z
+
+
 def _road(man: Manoeuvre, x_range: tuple[float, float]) -> dict | None:
     """The road's heights on a grid over ``x_range`` (m), or None where it is flat."""
-    road = build_road(man.road)
     x = np.arange(x_range[0], x_range[1] + ROAD_DX, ROAD_DX)
-    z = np.array([[road_point(road, xi, y)[0] for y in ROAD_Y] for xi in x])
+    z = _heights(build_road(man.road), x, ROAD_Y)
     if not np.any(z):
         return None
     return {
