@@ -33,8 +33,8 @@ from truckdyn.run.simulation import (
     COMMANDS,
     LOADS,
     STATUS,
-    _result,
     prepare,
+    recorded_result,
     set_commands,
     start_run,
 )
@@ -73,7 +73,7 @@ def _readers(vm: VehicleModel, run) -> dict[str, tuple[np.ndarray, np.ndarray] |
         n = int(np.prod(shape))
         arrays.append(rows[:, at : at + n].reshape(size + 1, *shape).copy())
         at += n
-    probe = _result(vm, run.man, loop.Record(*arrays), size + 1, run.sensors, _INFO)
+    probe = recorded_result(vm, run.man, loop.Record(*arrays), size + 1, run.sensors, _INFO)
     out = {}
     for name in probe.units:
         values = probe[name]
@@ -228,7 +228,7 @@ class Cosim:
 
     def result(self) -> Result:
         """The last sample as a one-row :class:`Result` (every channel of ``simulate``)."""
-        return _result(self.vm, self._man, self._run.rec, 1, self._run.sensors, _INFO)
+        return recorded_result(self.vm, self._man, self._run.rec, 1, self._run.sensors, _INFO)
 
     def channels(self) -> dict[str, str]:
         """Every channel :meth:`get` reads, with its unit."""

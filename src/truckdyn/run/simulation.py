@@ -430,7 +430,7 @@ class Run:
                 "beam_iterations": int(counts[2]),
             },
         )
-        return _result(vm, man, self.rec, kept, self.sensors, info)
+        return recorded_result(vm, man, self.rec, kept, self.sensors, info)
 
 
 def _manoeuvre_fits(c: Combination, man: Manoeuvre) -> None:
@@ -649,8 +649,11 @@ def set_commands(wanted: dict, vm: VehicleModel, pr: loop.Probes, x, who: str) -
         pr.wrench[i] = w
 
 
-def _result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
+def recorded_result(vm: VehicleModel, man: Manoeuvre, rec: loop.Record, n: int,
             sensors: list[_Sensor], info: RunInfo) -> Result:  # fmt: skip
+    """The first ``n`` rows of a run's record as a :class:`Result`: every channel in SI units,
+    the view's poses and beam stations, ``info`` with the geometry (a run's end and the
+    co-simulation's samples both build theirs here)."""
     m = vm.tree
     ch: dict[str, np.ndarray] = {}
     units: dict[str, str] = {}
